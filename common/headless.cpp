@@ -1,0 +1,250 @@
+#include "headless.hpp"
+
+#include "backend.hpp"
+#include "ref/c_api.hpp"
+#include "variants.hpp"
+#include "verify.hpp"
+
+#include <GL/gl.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+#include <stdexcept>
+
+namespace gt {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct Renderer {
+    const gt_demo &demo;
+    std::unique_ptr<HeadlessContext> context;
+    int width, height;
+
+    Renderer(const gt_demo &d, const Settings &s)
+        : demo(d), width(s.width ? s.width : d.width), height(s.height ? s.height : d.height) {
+        context = s.backend == "osmesa" ? make_osmesa_context(d.needs_depth)
+                                        : make_egl_context(d.needs_depth);
+        context->resize(width, height);
+        if (demo.init) demo.init();
+        check_gl("init()");
+    }
+
+    void check_gl(const char *where) const {
+        const GLenum e = glGetError();
+        if (e != GL_NO_ERROR) {
+            char msg[96];
+            snprintf(msg, sizeof msg, "%s: GL error 0x%04x in %s", demo.name, e, where);
+            throw std::runtime_error(msg);
+        }
+    }
+
+    // Frame N of the demo: update(1/60 s) N-1 times, then one draw (frames in between are
+    // not drawn: nobody looks at them headless).
+    Image render(const std::vector<int> &values, int frames) {
+        if (demo.update)
+            for (int f = 1; f < frames; ++f) demo.update(1.0 / 60.0);
+        glViewport(0, 0, width, height);
+        demo.draw(values.data(), width, height);
+        check_gl("draw()");
+        return context->read_pixels();
+    }
+
+    std::string renderer_name() const {
+        const std::string r = gl_renderer();
+        return r.substr(0, r.find(' '));
+    }
+};
+
+// The reference's expectation for one variant, or nullptr with the reason in *error.
+std::unique_ptr<gt_expect> expectation(const gt_demo &demo, const std::vector<int> &values,
+                                       int width, int height, std::string *error) {
+    if (!demo.reference) {
+        *error = std::string(demo.name) + " declares no reference()";
+        return nullptr;
+    }
+    auto e = std::make_unique<gt_expect>(gt_expect{ref::Expectation(width, height), {}});
+    demo.reference(values.data(), e.get());
+    if (!e->error.empty()) {
+        *error = e->error;
+        return nullptr;
+    }
+    return e;
+}
+
+struct VariantResult {
+    std::string label, stem;
+    bool reference_ok = false;
+    std::string reason;
+    Verdict verdict;
+    std::string golden; // "ok", "missing", "updated", "size", or a failure reason
+    bool golden_ok = false;
+    double render_ms = 0, reference_ms = 0, verify_ms = 0;
+    bool pass() const { return reference_ok && verdict.pass() && golden_ok; }
+};
+
+// The golden image passes if it is itself a conforming render of the current reference:
+// then it and the new render differ by at most each pixel's interval width.
+void check_golden(const ref::Expectation &expect, const std::string &path, VariantResult &r) {
+    if (!file_exists(path)) {
+        r.golden = "missing " + path + " (look at the render, then accept it with "
+                   "./gltexlab run --update-references)";
+        return;
+    }
+    const Image golden = read_png(path);
+    if (golden.width != expect.width() || golden.height != expect.height()) {
+        r.golden = path + ": size " + std::to_string(golden.width) + "x" +
+                   std::to_string(golden.height) + " differs from the render";
+        return;
+    }
+    const Verdict g = verify(expect, golden);
+    r.golden_ok = g.pass();
+    r.golden = g.pass() ? "ok" : path + " no longer matches the reference: " + g.reason();
+}
+
+VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &choices,
+                          const Choices &drawn, const std::string &out_png) {
+    const gt_demo &demo = renderer.demo;
+    VariantResult r;
+    r.label = describe(demo, choices);
+    r.stem = file_stem(demo, choices);
+    auto t0 = Clock::now();
+    const Image image = renderer.render(option_values(demo, drawn), s.frames ? s.frames : 1);
+    r.render_ms = ms_since(t0);
+    if (!out_png.empty()) write_png(out_png, image);
+    if (!s.verify && !s.all_variants && !s.mutation_test) return r;
+
+    t0 = Clock::now();
+    auto expect = expectation(demo, option_values(demo, choices), renderer.width,
+                              renderer.height, &r.reason);
+    r.reference_ms = ms_since(t0);
+    if (!expect) return r;
+    t0 = Clock::now();
+    Image mask;
+    const bool want_images = !s.out_dir.empty();
+    r.verdict = verify(expect->impl, image, want_images ? &mask : nullptr);
+    r.reference_ok = true;
+    r.reason = r.verdict.reason();
+    if (!r.verdict.pass() && want_images) {
+        write_png(s.out_dir + "/" + r.stem + ".diff.png",
+                  amplified_difference(expect->impl, image));
+        write_png(s.out_dir + "/" + r.stem + ".mask.png", mask);
+    }
+    if (s.mutation_test) {
+        r.golden_ok = true; // the mutation test asks only whether the reference notices
+    } else {
+        const std::string golden = s.references + "/" + r.stem + ".png";
+        if (s.update_references && r.verdict.pass()) {
+            make_directories(s.references);
+            write_png(golden, image);
+            r.golden = "updated";
+            r.golden_ok = true;
+        } else if (s.update_references) {
+            r.golden = "not updated: the render fails the reference";
+        } else {
+            check_golden(expect->impl, golden, r);
+        }
+    }
+    r.verify_ms = ms_since(t0);
+    return r;
+}
+
+int run_single(Renderer &renderer, const Settings &s) {
+    const gt_demo &demo = renderer.demo;
+    Choices choices = default_choices(demo);
+    for (const auto &a : s.sets) apply_assignment(demo, choices, a, "--set");
+    Choices drawn = choices;
+    for (const auto &a : s.mutations) apply_assignment(demo, drawn, a, "--mutate-gl");
+    const VariantResult r = run_variant(renderer, s, choices, drawn, s.out);
+    if (!s.verify) return 0;
+    printf("%s %s [%s %s]: %s; max error %.2f/255, PSNR %.1f dB; golden: %s\n", demo.name,
+           r.label.c_str(), s.backend.c_str(), renderer.renderer_name().c_str(),
+           r.pass() ? "pass" : "FAIL", r.verdict.max_error, r.verdict.psnr,
+           r.golden.empty() ? "-" : r.golden.c_str());
+    if (!r.reference_ok || !r.verdict.pass()) printf("  reference: %s\n", r.reason.c_str());
+    return r.pass() ? 0 : 1;
+}
+
+int run_all(Renderer &renderer, const Settings &s) {
+    const gt_demo &demo = renderer.demo;
+    make_directories(s.out_dir);
+    std::vector<VariantResult> results;
+    const auto t0 = Clock::now();
+    for (const Choices &c : all_variants(demo))
+        results.push_back(run_variant(renderer, s, c, c, s.out_dir + "/" + file_stem(demo, c) + ".png"));
+    const double total_ms = ms_since(t0);
+
+    const std::string csv_path = s.out_dir + "/report.csv";
+    std::ofstream csv(csv_path);
+    csv << "demo,variant,backend,renderer,pass,max_error,mean_error,psnr_db,outside,golden,"
+           "render_ms,reference_ms,verify_ms\n";
+    int passed = 0;
+    const VariantResult *worst = &results.front();
+    for (const auto &r : results) {
+        passed += r.pass();
+        if (r.verdict.max_error > worst->verdict.max_error) worst = &r;
+        csv << demo.name << ',' << r.label << ',' << s.backend << ',' << renderer.renderer_name()
+            << ',' << (r.pass() ? "pass" : "FAIL") << ',' << r.verdict.max_error << ','
+            << r.verdict.mean_error << ',' << r.verdict.psnr << ',' << r.verdict.outside << ','
+            << (r.golden_ok ? (r.golden == "updated" ? "updated" : "ok") : "FAIL") << ','
+            << r.render_ms << ',' << r.reference_ms << ',' << r.verify_ms << '\n';
+    }
+    if (!csv) throw std::runtime_error(csv_path + ": cannot write the report");
+    printf("%-16s %2d/%-2zu pass  worst %5.2f/255 (%s)  %s %s  %.0f ms\n", demo.name, passed,
+           results.size(), worst->verdict.max_error, worst->label.c_str(), s.backend.c_str(),
+           renderer.renderer_name().c_str(), total_ms);
+    for (const auto &r : results) {
+        if (r.pass()) continue;
+        printf("  FAIL %s: ", r.label.c_str());
+        if (!r.reference_ok || !r.verdict.pass())
+            printf("%s; see %s/%s.diff.png and .mask.png\n", r.reason.c_str(), s.out_dir.c_str(),
+                   r.stem.c_str());
+        else
+            printf("golden: %s\n", r.golden.c_str());
+    }
+    return passed == static_cast<int>(results.size()) ? 0 : 1;
+}
+
+// For every variant and every option, each other value drawn in GL while the reference keeps
+// the declared one must fail verification: the check sees every token its options set.
+int run_mutations(Renderer &renderer, const Settings &s) {
+    const gt_demo &demo = renderer.demo;
+    int cases = 0, caught = 0;
+    for (const Choices &c : all_variants(demo)) {
+        for (int k = 0; k < demo.option_count; ++k) {
+            for (int alt = 0; alt < demo.options[k].choice_count; ++alt) {
+                if (alt == c[k]) continue;
+                Choices drawn = c;
+                drawn[k] = alt;
+                const VariantResult r = run_variant(renderer, s, c, drawn, "");
+                ++cases;
+                const bool detected = r.reference_ok && !r.verdict.pass();
+                caught += detected;
+                printf("  %-8s %s, GL drew %s=%s: %s\n", detected ? "caught" : "MISSED",
+                       r.label.c_str(), demo.options[k].name, demo.options[k].choices[alt].label,
+                       detected ? (std::to_string(r.verdict.outside) + " pixels outside").c_str()
+                                : r.reason.c_str());
+            }
+        }
+    }
+    printf("%s: %d of %d one-token mutations caught [%s %s]\n", demo.name, caught, cases,
+           s.backend.c_str(), renderer.renderer_name().c_str());
+    return cases > 0 && caught == cases ? 0 : 1;
+}
+
+} // namespace
+
+int run_headless(const gt_demo &demo, const Settings &settings) {
+    Renderer renderer(demo, settings);
+    if (settings.mutation_test) return run_mutations(renderer, settings);
+    if (settings.all_variants) return run_all(renderer, settings);
+    return run_single(renderer, settings);
+}
+
+} // namespace gt

@@ -1,0 +1,24 @@
+// The latitude the reference grants an implementation, each number with its reason.
+#pragma once
+
+namespace gt::ref {
+
+// Sub-texel precision of texture coordinates and filter weights, in texels. GL leaves it to the
+// implementation; we assume at least 8 fractional bits, truncated or rounded, so a coordinate
+// may land anywhere within 2^-8 texel of the exact one. llvmpipe forms c = lrint(u*size*256)
+// (error 2^-9), softpipe uses float (error ~1e-6 texel at these sizes); float interpolation of
+// the texcoord itself adds < 1e-4 texel for the coordinates the demos use.
+constexpr double kSubTexel = 1.0 / 256.0;
+
+// Framebuffer conversion: an exact value v may become any byte within 0.5 of it (GL 2.1
+// section 2.14.9, conversion to fixed point rounds to nearest).
+constexpr double kFramebufferRounding = 0.5;
+
+// Filter arithmetic beyond that, in 8-bit units. NEAREST copies a texel: nothing. LINEAR may
+// round once more between the row lerps and the column lerp (llvmpipe's 8.8 lerp rounds each
+// to an integer: the row error 0.5 survives the convex column lerp, which adds its own 0.5 in
+// place of the framebuffer rounding).
+constexpr double kNearestArithmetic = 0.0;
+constexpr double kLinearArithmetic = 0.5;
+
+} // namespace gt::ref

@@ -1,0 +1,35 @@
+// Compares a rendered image with the reference's expectation: first against the ideal image
+// (any byte within rounding of the ideal value is conforming), then, only for the pixels that
+// fail that, against the per-pixel interval of conforming results.
+#pragma once
+
+#include "image.hpp"
+#include "ref/expectation.hpp"
+
+#include <string>
+
+namespace gt {
+
+struct Verdict {
+    long pixels = 0;
+    long outside = 0;           // pixels with a channel outside its interval
+    long unset = 0;             // pixels the reference did not describe
+    double max_error = 0;       // max |byte - ideal| over all channels, 8-bit units
+    double mean_error = 0;      // mean |byte - ideal| over all channels
+    double psnr = 0;            // against the ideal image, dB (infinity when identical)
+    int worst_excess = 0;       // how far the worst outside channel lies beyond its interval
+    int worst_x = -1, worst_y = -1, worst_channel = -1;
+    int worst_value = 0, worst_lo = 0, worst_hi = 0;
+
+    bool pass() const { return outside == 0 && unset == 0; }
+    // "ok" or "1234 pixels outside the bound, worst R at (3, 4): 200 not in [10, 12] (by 188)"
+    std::string reason() const;
+};
+
+// mask, when given, receives a failure mask: outside pixels red, the rest the render dimmed.
+Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask = nullptr);
+
+// |image - ideal| per channel, amplified 16x, alpha opaque: where the render strays, visibly.
+Image amplified_difference(const ref::Expectation &expect, const Image &image);
+
+} // namespace gt

@@ -1,0 +1,63 @@
+/* Slide "Texture magnification" and "Bilinear interpolation": a 4x4 texture blown up to fill
+ * the window. GL_NEAREST is the box filter (blocks), GL_LINEAR the tent filter: the slide's
+ * b(p_u, p_v) = (1-u')(1-v') t(x_l,y_b) + u'(1-v') t(x_r,y_b) + (1-u')v' t(x_l,y_t) + u'v' t(x_r,y_t).
+ * Keys: F filter (GL_TEXTURE_MAG_FILTER), Esc quit. */
+#include "gt_demo.h"
+#include "patterns.h"
+
+#include <GL/gl.h>
+
+enum { FILTER };
+static const gt_choice filters[] = {{"nearest", GL_NEAREST}, {"linear", GL_LINEAR}};
+static const gt_option options[] = {{"filter", 'f', GT_CHOICES(filters)}};
+
+#define TEX_SIZE 4
+static unsigned char image[TEX_SIZE * TEX_SIZE * 3];
+static GLuint tex_id;
+
+static void init(void) {
+    gt_pattern_palette4(image);
+    glGenTextures(1, &tex_id);
+    glBindTexture(GL_TEXTURE_2D, tex_id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, TEX_SIZE, TEX_SIZE, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 image);
+    /* Edges blend with the edge texels, not with a wrapped-around neighbour. */
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+static void draw(const int *opt, int width, int height) {
+    (void)width, (void)height;
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBindTexture(GL_TEXTURE_2D, tex_id);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, opt[FILTER]);
+    /* Never used (a texel covers 64 pixels: lambda = -6), set alike so no mipmap is expected. */
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, opt[FILTER]);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+
+    glBegin(GL_QUADS); /* identity matrices: the quad is the whole viewport */
+    glTexCoord2f(0, 0); glVertex2f(-1, -1);
+    glTexCoord2f(1, 0); glVertex2f(1, -1);
+    glTexCoord2f(1, 1); glVertex2f(1, 1);
+    glTexCoord2f(0, 1); glVertex2f(-1, 1);
+    glEnd();
+    glDisable(GL_TEXTURE_2D);
+}
+
+static void reference(const int *opt, gt_expect *expect) {
+    static gt_ref_texture *tex;
+    if (!tex) {
+        gt_pattern_palette4(image);
+        tex = gt_ref_texture_2d(TEX_SIZE, TEX_SIZE, 3, image);
+    }
+    const gt_ref_sampler sampler = {GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE, opt[FILTER], opt[FILTER],
+                                    {0, 0, 0, 0}};
+    gt_expect_fullscreen_quad(expect, tex, &sampler, 0, 0, 1, 1);
+}
+
+GT_DEMO(.name = "magnification", .title = "Texture magnification: nearest vs bilinear",
+        .options = options, .option_count = 1, .width = 256, .height = 256, .init = init,
+        .draw = draw, .reference = reference)

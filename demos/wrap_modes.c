@@ -1,0 +1,73 @@
+/* Slide "Texture coordinates": what if (u,v) > 1.0 or < 0.0? Repeat, mirror, clamp, border.
+ *
+ * One quad fills the window with texture coordinates from -1.5 to 2.5, four periods of an 8x8
+ * texture, so every wrap mode shows what it does outside [0, 1].
+ * Keys: W wrap mode (GL_TEXTURE_WRAP_S and _T), F filter (GL_NEAREST / GL_LINEAR), Esc quit. */
+#include "gt_demo.h"
+#include "patterns.h"
+
+#include <GL/gl.h>
+
+enum { WRAP, FILTER };
+static const gt_choice wraps[] = {{"repeat", GL_REPEAT},
+                                  {"mirrored_repeat", GL_MIRRORED_REPEAT},
+                                  {"clamp_to_edge", GL_CLAMP_TO_EDGE},
+                                  {"clamp_to_border", GL_CLAMP_TO_BORDER}};
+static const gt_choice filters[] = {{"nearest", GL_NEAREST}, {"linear", GL_LINEAR}};
+static const gt_option options[] = {{"wrap", 'w', GT_CHOICES(wraps)},
+                                    {"filter", 'f', GT_CHOICES(filters)}};
+
+#define TEX_SIZE 8
+static const float tc_lo = -1.5f, tc_hi = 2.5f;   /* well outside [0, 1] */
+static const float border[4] = {1.0f, 0.0f, 1.0f, 1.0f}; /* magenta, so the border is seen */
+static unsigned char image[TEX_SIZE * TEX_SIZE * 3];
+static GLuint tex_id;
+
+static void init(void) {
+    gt_pattern_ramps(image, TEX_SIZE);
+    glGenTextures(1, &tex_id);
+    glBindTexture(GL_TEXTURE_2D, tex_id);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    /* One level: the texture is only ever magnified, no mipmaps are sampled. */
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, TEX_SIZE, TEX_SIZE, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 image);
+}
+
+static void draw(const int *opt, int width, int height) {
+    (void)width, (void)height;
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBindTexture(GL_TEXTURE_2D, tex_id);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, opt[WRAP]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, opt[WRAP]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, opt[FILTER]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, opt[FILTER]);
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_2D);
+
+    glBegin(GL_QUADS); /* identity matrices: the quad is the whole viewport */
+    glTexCoord2f(tc_lo, tc_lo); glVertex2f(-1, -1);
+    glTexCoord2f(tc_hi, tc_lo); glVertex2f(1, -1);
+    glTexCoord2f(tc_hi, tc_hi); glVertex2f(1, 1);
+    glTexCoord2f(tc_lo, tc_hi); glVertex2f(-1, 1);
+    glEnd();
+    glDisable(GL_TEXTURE_2D);
+}
+
+/* Each pixel's texcoord is linear across the window; the wrap mode maps it into the texture
+ * (5.3 -> 0.3 under repeat) and the filter picks or blends texels (common/ref). */
+static void reference(const int *opt, gt_expect *expect) {
+    static gt_ref_texture *tex;
+    if (!tex) {
+        gt_pattern_ramps(image, TEX_SIZE);
+        tex = gt_ref_texture_2d(TEX_SIZE, TEX_SIZE, 3, image);
+    }
+    const gt_ref_sampler sampler = {opt[WRAP], opt[WRAP], opt[FILTER], opt[FILTER],
+                                    {border[0], border[1], border[2], border[3]}};
+    gt_expect_fullscreen_quad(expect, tex, &sampler, tc_lo, tc_lo, tc_hi, tc_hi);
+}
+
+GT_DEMO(.name = "wrap_modes", .title = "Texture coordinates: repeat, mirror, clamp, border",
+        .options = options, .option_count = 2, .width = 256, .height = 256, .init = init,
+        .draw = draw, .reference = reference)

@@ -1,0 +1,23 @@
+#include "patterns.h"
+
+void gt_pattern_ramps(unsigned char *rgb, int size) {
+    for (int j = 0; j < size; ++j) {
+        for (int i = 0; i < size; ++i) {
+            unsigned char *p = rgb + 3 * (j * size + i);
+            p[0] = (unsigned char)((255 * (2 * i + 1)) / (2 * size));
+            p[1] = (unsigned char)((255 * (2 * j + 1)) / (2 * size));
+            p[2] = ((i + j) & 1) ? 200 : 40;
+        }
+    }
+}
+
+void gt_pattern_palette4(unsigned char rgb[4 * 4 * 3]) {
+    static const unsigned char palette[16][3] = {
+        {255, 0, 0},     {255, 255, 0}, {0, 255, 0},   {0, 255, 255},
+        {0, 0, 255},     {255, 0, 255}, {255, 255, 255}, {0, 0, 0},
+        {128, 128, 128}, {255, 128, 0}, {0, 128, 255}, {128, 0, 255},
+        {64, 64, 64},    {192, 192, 192}, {0, 96, 0},  {255, 192, 203},
+    };
+    for (int k = 0; k < 16; ++k)
+        for (int c = 0; c < 3; ++c) rgb[3 * k + c] = palette[k][c];
+}
