@@ -1,18 +1,29 @@
 # The software reference: C++17 + GLM, no GL library (it only shares the token values).
 add_library(gltexlab_ref STATIC
-  ref/texture.cpp ref/wrap.cpp ref/sampling.cpp ref/expectation.cpp ref/screen_quad.cpp ref/c_api.cpp)
+  ref/texture.cpp ref/wrap.cpp ref/sampling.cpp ref/expectation.cpp ref/screen_quad.cpp
+  ref/c_api.cpp)
 target_include_directories(gltexlab_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gltexlab_ref PUBLIC glm::glm)
 target_compile_options(gltexlab_ref PRIVATE ${GLTEXLAB_WARNINGS})
 
-# The harness: main(), backends, snapshot, verify, report. Linked into every demo.
-add_library(gltexlab_harness STATIC
-  main.cpp cli.cpp variants.cpp headless.cpp window.cpp image.cpp verify.cpp
-  backend_gl.cpp backend_egl.cpp backend_osmesa.cpp)
+# Image files and verification against the reference: no GL either.
+add_library(gltexlab_verify STATIC image.cpp verify.cpp)
+target_include_directories(gltexlab_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gltexlab_verify PUBLIC gltexlab_ref OpenImageIO::OpenImageIO)
+target_compile_options(gltexlab_verify PRIVATE ${GLTEXLAB_WARNINGS})
+
+# Headless contexts. Order matters (see the top-level CMakeLists): OSMesa first, then GLU,
+# then EGL and GLFW; never libGL or libOpenGL.
+add_library(gltexlab_backends STATIC backend_gl.cpp backend_egl.cpp backend_osmesa.cpp)
+target_include_directories(gltexlab_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(gltexlab_backends PRIVATE ${GLTEXLAB_WARNINGS})
+target_link_libraries(gltexlab_backends PUBLIC
+  PkgConfig::OSMesa gltexlab_glu OpenGL::EGL gltexlab_verify)
+
+# The harness: main(), command line, headless runs, the window. Linked into every demo.
+add_library(gltexlab_harness STATIC main.cpp cli.cpp variants.cpp headless.cpp window.cpp)
 target_include_directories(gltexlab_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gltexlab_harness PRIVATE
   GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images")
 target_compile_options(gltexlab_harness PRIVATE ${GLTEXLAB_WARNINGS})
-# Order matters (see the top-level CMakeLists): OSMesa first, then GLU, then EGL and GLFW.
-target_link_libraries(gltexlab_harness PUBLIC
-  PkgConfig::OSMesa gltexlab_glu OpenGL::EGL glfw gltexlab_ref OpenImageIO::OpenImageIO)
+target_link_libraries(gltexlab_harness PUBLIC gltexlab_backends glfw)

@@ -43,7 +43,7 @@ static int parse_int(const std::string &flag, const std::string &text, int lo, i
     char *end = nullptr;
     const long v = std::strtol(text.c_str(), &end, 10);
     if (text.empty() || *end || v < lo || v > hi)
-        throw UsageError(flag + " " + text + ": expected a whole number from " +
+        throw UsageError(flag + " '" + text + "': expected a whole number from " +
                          std::to_string(lo) + " to " + std::to_string(hi));
     return static_cast<int>(v);
 }
@@ -66,8 +66,8 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
             const std::string v = value();
             const auto x = v.find('x');
             if (x == std::string::npos) throw UsageError("--size " + v + ": expected WxH, e.g. 256x256");
-            s.width = parse_int("--size", v.substr(0, x), 1, 16384);
-            s.height = parse_int("--size", v.substr(x + 1), 1, 16384);
+            s.width = parse_int("--size " + v + ": width", v.substr(0, x), 1, 16384);
+            s.height = parse_int("--size " + v + ": height", v.substr(x + 1), 1, 16384);
         } else if (a == "--set") s.sets.push_back(value());
         else if (a == "--mutate-gl") s.mutations.push_back(value());
         else if (a == "--frames") s.frames = parse_int(a, value(), 1, 1000000);

@@ -176,8 +176,12 @@ int run_all(Renderer &renderer, const Settings &s) {
     make_directories(s.out_dir);
     std::vector<VariantResult> results;
     const auto t0 = Clock::now();
-    for (const Choices &c : all_variants(demo))
-        results.push_back(run_variant(renderer, s, c, c, s.out_dir + "/" + file_stem(demo, c) + ".png"));
+    for (const Choices &c : all_variants(demo)) {
+        Choices drawn = c; // --mutate-gl: GL draws a wrong state, the reference keeps c
+        for (const auto &a : s.mutations) apply_assignment(demo, drawn, a, "--mutate-gl");
+        results.push_back(
+            run_variant(renderer, s, c, drawn, s.out_dir + "/" + file_stem(demo, c) + ".png"));
+    }
     const double total_ms = ms_since(t0);
 
     const std::string csv_path = s.out_dir + "/report.csv";
@@ -203,8 +207,9 @@ int run_all(Renderer &renderer, const Settings &s) {
         if (r.pass()) continue;
         printf("  FAIL %s: ", r.label.c_str());
         if (!r.reference_ok || !r.verdict.pass())
-            printf("%s; see %s/%s.diff.png and .mask.png\n", r.reason.c_str(), s.out_dir.c_str(),
-                   r.stem.c_str());
+            printf("%s; see %s/%s.diff.png and .mask.png%s\n", r.reason.c_str(),
+                   s.out_dir.c_str(), r.stem.c_str(),
+                   s.update_references ? "; golden not updated" : "");
         else
             printf("golden: %s\n", r.golden.c_str());
     }

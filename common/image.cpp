@@ -15,6 +15,10 @@ namespace fs = std::filesystem;
 OIIO_NAMESPACE_USING
 
 void write_png(const std::string &path, const Image &image) {
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty() && !fs::is_directory(parent))
+        throw std::runtime_error(path + ": cannot write: directory " + parent.string() +
+                                 " does not exist");
     const std::string tmp = path + ".tmp" + std::to_string(getpid());
     auto out = ImageOutput::create("png");
     if (!out) throw std::runtime_error(path + ": OpenImageIO has no PNG writer");

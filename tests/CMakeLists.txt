@@ -1,1 +1,73 @@
+include(GoogleTest)
+find_program(XVFB_RUN xvfb-run REQUIRED)
+find_program(XDOTOOL xdotool REQUIRED)
+find_program(READELF readelf REQUIRED)
 
+# unit: the reference's formulas and the verifier, no GL.
+add_executable(ref_tests ref_wrap_test.cpp ref_sampling_test.cpp verify_test.cpp)
+target_link_libraries(ref_tests PRIVATE gltexlab_verify GTest::gtest_main)
+target_compile_options(ref_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+
+# stress: the reference far from the origin and at every size, fixed seeds.
+add_executable(ref_stress_tests ref_stress_test.cpp)
+target_link_libraries(ref_stress_tests PRIVATE gltexlab_ref GTest::gtest_main)
+target_compile_options(ref_stress_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_stress_tests TEST_PREFIX stress. PROPERTIES LABELS stress)
+
+set(drivers llvmpipe softpipe)
+set(backends egl osmesa)
+
+# snapshot: the backends themselves, on both drivers.
+add_executable(gl_backend_tests gl_backend_test.cpp)
+target_link_libraries(gl_backend_tests PRIVATE gltexlab_backends GTest::gtest_main)
+target_compile_options(gl_backend_tests PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME snapshot.backends.${driver} COMMAND gl_backend_tests)
+  set_tests_properties(snapshot.backends.${driver} PROPERTIES
+    ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
+endforeach()
+add_test(NAME unit.link_order.gl_backend_tests
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gl_backend_tests> -P ${CMAKE_CURRENT_SOURCE_DIR}/link_order.cmake)
+set_tests_properties(unit.link_order.gl_backend_tests PROPERTIES LABELS unit)
+
+set(out ${CMAKE_BINARY_DIR}/test-out)
+foreach(demo IN LISTS GLTEXLAB_DEMOS)
+  add_test(NAME unit.link_order.${demo}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${demo}> -P ${CMAKE_CURRENT_SOURCE_DIR}/link_order.cmake)
+  set_tests_properties(unit.link_order.${demo} PROPERTIES LABELS unit)
+  foreach(driver IN LISTS drivers)
+    # Every variant against the reference's bounds and its golden image, on each backend.
+    foreach(backend IN LISTS backends)
+      set(name snapshot.${demo}.${backend}.${driver})
+      add_test(NAME ${name} COMMAND ${demo} --headless --all-variants --backend ${backend}
+        --out-dir ${out}/${demo}/${backend}-${driver}
+        --references ${PROJECT_SOURCE_DIR}/reference_images/${demo})
+      set_tests_properties(${name} PROPERTIES ENVIRONMENT GALLIUM_DRIVER=${driver}
+        LABELS snapshot FIXTURES_SETUP renders.${demo}.${driver})
+    endforeach()
+    # EGL and OSMesa drive the same Mesa driver: their bytes must be identical.
+    set(name snapshot.${demo}.egl_equals_osmesa.${driver})
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DDIR_A=${out}/${demo}/egl-${driver}
+      -DDIR_B=${out}/${demo}/osmesa-${driver} -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_renders.cmake)
+    set_tests_properties(${name} PROPERTIES LABELS snapshot FIXTURES_REQUIRED renders.${demo}.${driver})
+    # Every one-token change of an option in the GL calls (not in the reference) must fail.
+    set(name snapshot.${demo}.mutations.${driver})
+    add_test(NAME ${name} COMMAND ${demo} --headless --mutation-test)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
+  endforeach()
+endforeach()
+
+add_test(NAME unit.cli.wrap_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
+  $<TARGET_FILE:wrap_modes> ${out}/cli)
+set_tests_properties(unit.cli.wrap_modes PROPERTIES LABELS unit)
+
+# window: a real GLFW window under Xvfb; a key press must change what it shows.
+add_test(NAME window.wrap_modes.key_w COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
+  bash ${CMAKE_CURRENT_SOURCE_DIR}/window_key_test.sh $<TARGET_FILE:wrap_modes> w
+  "wrap=mirrored_repeat filter=nearest" "--set wrap=mirrored_repeat" ${out}/window-wrap_modes)
+add_test(NAME window.magnification.key_f COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
+  bash ${CMAKE_CURRENT_SOURCE_DIR}/window_key_test.sh $<TARGET_FILE:magnification> f
+  "filter=linear" "--set filter=linear" ${out}/window-magnification)
+set_tests_properties(window.wrap_modes.key_w window.magnification.key_f PROPERTIES
+  LABELS window RESOURCE_LOCK xvfb)

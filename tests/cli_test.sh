@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Bad input gets a one-line error naming the option or file and the reason, a non-zero exit
+# and no crash; golden images already written survive a failed --update-references.
+# usage: cli_test.sh DEMO_EXE WORKDIR   (DEMO_EXE: wrap_modes)
+set -uo pipefail
+exe=$1 work=$2
+rm -rf "$work" && mkdir -p "$work"
+failures=0 passes=0
+
+# expect RC PATTERN -- ARGS...: exit status RC and one line on stderr matching PATTERN
+expect() {
+  local want_rc=$1 pattern=$2; shift 3
+  "$exe" "$@" >"$work/out" 2>"$work/err"
+  local rc=$?
+  local lines; lines=$(wc -l <"$work/err")
+  if [ "$rc" -ne "$want_rc" ] || ! grep -qE -- "$pattern" "$work/err" || [ "$lines" -ne 1 ]; then
+    echo "FAIL: $* -> rc $rc (want $want_rc), stderr ($lines lines):"; cat "$work/err"; failures=$((failures + 1))
+  else
+    echo "ok: $* -> $(cat "$work/err")"; passes=$((passes + 1))
+  fi
+}
+
+expect 2 '--bogus: unknown option; valid: ' -- --bogus
+expect 2 "'foo' is not a value of wrap; valid: repeat, mirrored_repeat, clamp_to_edge, clamp_to_border" -- --headless --set wrap=foo
+expect 2 "has no option 'nope'; options: wrap, filter" -- --headless --set nope=1
+expect 2 'expected NAME=VALUE' -- --headless --set wrap
+expect 2 "--size 0x5: width '0': expected a whole number from 1 to 16384" -- --headless --size 0x5
+expect 2 '--size 12: expected WxH' -- --headless --size 12
+expect 2 '--backend vulkan: valid: egl, osmesa' -- --headless --backend vulkan
+expect 2 '--out a.jpg: the file name must end in .png' -- --headless --out a.jpg
+expect 2 '--frames: needs a value' -- --headless --frames
+expect 2 "--frames 'x': expected a whole number" -- --headless --frames x
+expect 2 '--all-variants needs --out-dir' -- --headless --all-variants
+expect 1 '/nonexistent-dir/x.png: ' -- --headless --out /nonexistent-dir/x.png
+env -u DISPLAY "$exe" --size 8x8 >"$work/out" 2>"$work/err"
+if [ $? -eq 1 ] && grep -q 'cannot open a window' "$work/err"; then echo "ok: no DISPLAY -> $(tail -1 "$work/err")"; passes=$((passes + 1))
+else echo "FAIL: window without DISPLAY:"; cat "$work/err"; failures=$((failures + 1)); fi
+
+# A failing render must not replace golden images: draw linear where nearest is declared.
+mkdir -p "$work/golden"
+"$exe" --headless --all-variants --out-dir "$work/render" --references "$work/golden" --update-references >/dev/null
+cp -r "$work/golden" "$work/golden.before"
+"$exe" --headless --all-variants --out-dir "$work/render2" --references "$work/golden" \
+  --update-references --mutate-gl filter=linear >"$work/out" 2>&1
+rc=$?
+if [ $rc -ne 0 ] && diff -r "$work/golden" "$work/golden.before" >/dev/null &&
+   grep -q 'golden not updated' "$work/out"; then
+  echo "ok: failing renders left the golden images untouched (rc $rc)"; passes=$((passes + 1))
+else
+  echo "FAIL: a failing --update-references changed golden images or passed (rc $rc):"; cat "$work/out"
+  failures=$((failures + 1))
+fi
+[ -z "$(find "$work/golden" -name '*.tmp*')" ] || { echo "FAIL: temporary files left behind"; failures=$((failures + 1)); }
+
+echo "$passes passed, $failures failed"
+[ $failures -eq 0 ]

@@ -1,0 +1,20 @@
+# The linking trap (DESIGN.md): libOSMesa must come before any libGL/libOpenGL in an
+# executable's DT_NEEDED list, or GLU binds to glvnd and crashes under OSMesa.
+# cmake -DEXE=... -P link_order.cmake
+execute_process(COMMAND readelf -d "${EXE}" OUTPUT_VARIABLE dyn RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "readelf failed on ${EXE}")
+endif()
+string(REGEX MATCHALL "Shared library: \\[[^]]+\\]" needed "${dyn}")
+set(seen_osmesa FALSE)
+foreach(entry IN LISTS needed)
+  if(entry MATCHES "libOSMesa")
+    set(seen_osmesa TRUE)
+  elseif(entry MATCHES "lib(GL|OpenGL)\\.so" AND NOT seen_osmesa)
+    message(FATAL_ERROR "${EXE}: ${entry} comes before libOSMesa")
+  endif()
+endforeach()
+if(NOT seen_osmesa)
+  message(FATAL_ERROR "${EXE} does not link libOSMesa")
+endif()
+message(STATUS "${EXE}: libOSMesa first; needed: ${needed}")

@@ -1,0 +1,119 @@
+// NEAREST, LINEAR (the slide's bilinear formula), the magnification switch, and the
+// conforming interval, against values computed by hand.
+#include "ref/gl_tokens.hpp"
+#include "ref/precision.hpp"
+#include "ref/sampling.hpp"
+#include "ref/screen_quad.hpp"
+
+#include <gtest/gtest.h>
+
+using namespace gt::ref;
+
+namespace {
+// 2x2 luminance-like texture (R = G = B): t(0,0)=0, t(1,0)=100, t(0,1)=200, t(1,1)=40.
+Texture2D two_by_two() {
+    const std::uint8_t v[4] = {0, 100, 200, 40};
+    std::uint8_t rgb[12];
+    for (int k = 0; k < 4; ++k) rgb[3 * k] = rgb[3 * k + 1] = rgb[3 * k + 2] = v[k];
+    return make_texture_2d(2, 2, 3, rgb);
+}
+Sampler sampler(int wrap, int filter) {
+    Sampler s;
+    s.wrap_s = s.wrap_t = wrap;
+    s.min_filter = s.mag_filter = filter;
+    s.border = Color(255, 0, 255, 255);
+    return s;
+}
+} // namespace
+
+TEST(Sampling, RgbTexturesReadAlphaOne) {
+    EXPECT_EQ(two_by_two().at(1, 1), Texel(40, 40, 40, 255));
+}
+
+TEST(Sampling, NearestPicksFloorOfUTimesSize) {
+    const Texture2D tex = two_by_two();
+    const Sampler smp = sampler(GL_REPEAT, GL_NEAREST);
+    EXPECT_EQ(sample_nearest(tex, smp, 0.25, 0.25).r, 0);
+    EXPECT_EQ(sample_nearest(tex, smp, 0.75, 0.25).r, 100);
+    EXPECT_EQ(sample_nearest(tex, smp, 0.25, 0.75).r, 200);
+    EXPECT_EQ(sample_nearest(tex, smp, 5.3 + 0.45, 0.75).r, 40); // 5.75 -> 0.75 under repeat
+}
+
+TEST(Sampling, BilinearMatchesTheSlideFormulaByHand) {
+    const Texture2D tex = two_by_two();
+    const Sampler smp = sampler(GL_CLAMP_TO_EDGE, GL_LINEAR);
+    // s = t = 0.5: p = (u - 1/2, v - 1/2) = (0.5, 0.5), u' = v' = 0.5, all four weights 1/4.
+    EXPECT_DOUBLE_EQ(sample_linear(tex, smp, 0.5, 0.5).r, (0 + 100 + 200 + 40) / 4.0);
+    // s = 0.375, t = 0.625: p = (0.25, 0.75): (1-u')(1-v') = 0.1875, u'(1-v') = 0.0625,
+    // (1-u')v' = 0.5625, u'v' = 0.1875 -> 0.0625*100 + 0.5625*200 + 0.1875*40 = 126.25.
+    EXPECT_DOUBLE_EQ(sample_linear(tex, smp, 0.375, 0.625).r, 126.25);
+    // At a texel center the filter returns that texel.
+    EXPECT_DOUBLE_EQ(sample_linear(tex, smp, 0.75, 0.25).r, 100);
+}
+
+TEST(Sampling, BilinearBlendsWithTheBorderColorOnlyUnderClampToBorder) {
+    const Texture2D tex = two_by_two();
+    // s = 0, t = 0.25: p_u = -0.5, half texel 0 and half border.
+    EXPECT_DOUBLE_EQ(sample_linear(tex, sampler(GL_CLAMP_TO_BORDER, GL_LINEAR), 0.0, 0.25).r,
+                     127.5);
+    EXPECT_DOUBLE_EQ(sample_linear(tex, sampler(GL_CLAMP_TO_EDGE, GL_LINEAR), 0.0, 0.25).r, 0);
+    EXPECT_DOUBLE_EQ(sample_linear(tex, sampler(GL_REPEAT, GL_LINEAR), 0.0, 0.25).r, 50);
+}
+
+TEST(Sampling, MagnificationSwitchPointFollowsTheSpec) {
+    Sampler smp = sampler(GL_REPEAT, GL_LINEAR);
+    smp.min_filter = GL_NEAREST;
+    EXPECT_EQ(filter_for_lod(smp, 0.0), GL_LINEAR); // lambda <= c = 0: magnified
+    EXPECT_EQ(filter_for_lod(smp, 0.3), GL_NEAREST);
+    smp.min_filter = GL_NEAREST_MIPMAP_NEAREST; // c = 0.5 for this pair
+    EXPECT_EQ(filter_for_lod(smp, 0.3), GL_LINEAR);
+}
+
+TEST(SamplingRange, NearestAwayFromATexelEdgeIsExact) {
+    const Texture2D tex = two_by_two();
+    const ColorRange r = sample_range(tex, sampler(GL_REPEAT, GL_NEAREST), GL_NEAREST, 0.3, 0.3);
+    EXPECT_DOUBLE_EQ(r.lo.r, 0 - kFramebufferRounding);
+    EXPECT_DOUBLE_EQ(r.hi.r, 0 + kFramebufferRounding); // only byte 0 is conforming
+}
+
+TEST(SamplingRange, NearestWithinSubTexelPrecisionOfAnEdgeAcceptsBothTexels) {
+    const Texture2D tex = two_by_two();
+    const double s = 0.5 + 0.25 * kSubTexel; // u = 1 + kSubTexel/2: either texel may be chosen
+    const ColorRange r = sample_range(tex, sampler(GL_REPEAT, GL_NEAREST), GL_NEAREST, s, 0.25);
+    EXPECT_DOUBLE_EQ(r.lo.r, -0.5);
+    EXPECT_DOUBLE_EQ(r.hi.r, 100.5);
+}
+
+TEST(SamplingRange, LinearWidensByWeightPrecisionAndTwoRoundings) {
+    // Texels 0 and 255 side by side, halfway: 127.5, and a weight off by kSubTexel moves the
+    // result by 255 * kSubTexel; then 0.5 intermediate and 0.5 final rounding.
+    std::uint8_t rgb[6] = {0, 0, 0, 255, 255, 255};
+    const Texture2D tex = make_texture_2d(2, 1, 3, rgb);
+    const ColorRange r =
+        sample_range(tex, sampler(GL_CLAMP_TO_EDGE, GL_LINEAR), GL_LINEAR, 0.5, 0.5);
+    const double slack = 255 * kSubTexel + kFramebufferRounding + kLinearArithmetic;
+    EXPECT_NEAR(r.lo.r, 127.5 - slack, 1e-9);
+    EXPECT_NEAR(r.hi.r, 127.5 + slack, 1e-9);
+}
+
+TEST(SamplingRange, LinearAcrossATexelCenterSeesBothPatches) {
+    // 0, 255, 0: at the middle texel's center the filter peaks at 255; a box around it must
+    // not report a value above the peak, and must reach down the slopes on both sides.
+    std::uint8_t rgb[9] = {0, 0, 0, 255, 255, 255, 0, 0, 0};
+    const Texture2D tex = make_texture_2d(3, 1, 3, rgb);
+    const ColorRange r =
+        sample_range(tex, sampler(GL_CLAMP_TO_EDGE, GL_LINEAR), GL_LINEAR, 0.5, 0.5);
+    const double slack = kFramebufferRounding + kLinearArithmetic;
+    EXPECT_NEAR(r.hi.r, 255 + slack, 1e-9);
+    EXPECT_NEAR(r.lo.r, 255 - 255 * kSubTexel - slack, 1e-9);
+}
+
+TEST(ScreenQuad, TexcoordsAtPixelCentersAndLod) {
+    const glm::dvec2 lo(-1.5), hi(2.5);
+    EXPECT_DOUBLE_EQ(fullscreen_texcoord(lo, hi, 0, 0, 256, 256).x, -1.5 + 0.5 / 256 * 4);
+    EXPECT_DOUBLE_EQ(fullscreen_texcoord(lo, hi, 255, 0, 256, 256).x, -1.5 + 255.5 / 256 * 4);
+    // 4 periods of 8 texels over 256 pixels: 1/8 texel per pixel, lambda = -3 (magnified).
+    EXPECT_DOUBLE_EQ(fullscreen_lod(lo, hi, 256, 256, 8, 8), -3.0);
+    // Non-square: rho is the larger of the two scale factors.
+    EXPECT_DOUBLE_EQ(fullscreen_lod({0, 0}, {1, 1}, 64, 16, 128, 8), 1.0);
+}

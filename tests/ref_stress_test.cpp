@@ -1,0 +1,76 @@
+// Numerical stress of the reference: huge and tiny coordinates, every wrap mode and filter,
+// fixed seeds. Wrapping must stay periodic far from the origin, and the conforming interval
+// must always contain the ideal value and stay within the representable range plus slack.
+#include "ref/gl_tokens.hpp"
+#include "ref/precision.hpp"
+#include "ref/sampling.hpp"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace gt::ref;
+
+namespace {
+const int kWraps[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER};
+const int kFilters[] = {GL_NEAREST, GL_LINEAR};
+
+Texture2D random_texture(std::mt19937 &rng, int w, int h) {
+    std::vector<std::uint8_t> rgba(static_cast<size_t>(w) * h * 4);
+    for (auto &b : rgba) b = static_cast<std::uint8_t>(rng() & 255);
+    return make_texture_2d(w, h, 4, rgba.data());
+}
+} // namespace
+
+TEST(Stress, RepeatIsPeriodicFarFromTheOrigin) {
+    std::mt19937 rng(1);
+    const Texture2D tex = random_texture(rng, 16, 8);
+    Sampler smp;
+    for (int filter : kFilters) {
+        smp.min_filter = smp.mag_filter = filter;
+        for (int wrap : {GL_REPEAT, GL_MIRRORED_REPEAT}) {
+            smp.wrap_s = smp.wrap_t = wrap;
+            for (int n = 0; n < 20000; ++n) {
+                // Dyadic fractions: s + 2k is exact in double, so any difference is the
+                // reference's, not the input's.
+                const double s = (rng() % 4096) / 4096.0, t = (rng() % 4096) / 4096.0;
+                const double k = 2.0 * static_cast<double>(rng() % 1000000);
+                EXPECT_EQ(sample(tex, smp, filter, s, t), sample(tex, smp, filter, s + k, t - k))
+                    << "wrap 0x" << std::hex << wrap << " filter 0x" << filter << " s " << s;
+            }
+        }
+    }
+}
+
+TEST(Stress, IntervalAlwaysContainsTheIdealAndStaysInRange) {
+    std::mt19937 rng(2);
+    std::uniform_real_distribution<double> coord(-1e4, 1e4), small(-1e-7, 1e-7);
+    const double slack = kFramebufferRounding + kLinearArithmetic + 1e-9;
+    long cases = 0;
+    for (int size : {1, 2, 3, 16, 1024}) {
+        const Texture2D tex = random_texture(rng, size, std::max(1, size / 2));
+        for (int wrap : kWraps) {
+            for (int filter : kFilters) {
+                Sampler smp;
+                smp.wrap_s = smp.wrap_t = wrap;
+                smp.min_filter = smp.mag_filter = filter;
+                smp.border = Color(rng() & 255, rng() & 255, rng() & 255, 255);
+                for (int n = 0; n < 2000; ++n, ++cases) {
+                    const bool tiny = n % 2;
+                    const double s = tiny ? small(rng) : coord(rng);
+                    const double t = tiny ? 1.0 + small(rng) : coord(rng);
+                    const Color v = sample(tex, smp, filter, s, t);
+                    const ColorRange r = sample_range(tex, smp, filter, s, t);
+                    for (int c = 0; c < 4; ++c) {
+                        ASSERT_TRUE(std::isfinite(v[c]));
+                        ASSERT_LE(r.lo[c], v[c]);
+                        ASSERT_GE(r.hi[c], v[c]);
+                        ASSERT_GE(r.lo[c], -slack);
+                        ASSERT_LE(r.hi[c], 255 + slack);
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_EQ(cases, 5L * 5 * 2 * 2000);
+}
