@@ -28,10 +28,12 @@ class EglContext final : public HeadlessContext {
             eglGetProcAddress("eglGetPlatformDisplayEXT"));
         if (!get_platform_display)
             throw std::runtime_error("EGL: no eglGetPlatformDisplayEXT (EGL_EXT_platform_base)");
-        display_ = get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+        display_ =
+            get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         EGLint major = 0, minor = 0;
         if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor))
-            throw std::runtime_error(egl_error("surfaceless display (EGL_MESA_platform_surfaceless)"));
+            throw std::runtime_error(
+                egl_error("surfaceless display (EGL_MESA_platform_surfaceless)"));
         if (!eglBindAPI(EGL_OPENGL_API)) throw std::runtime_error(egl_error("eglBindAPI(OpenGL)"));
         const EGLint attribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                   EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};

@@ -12,14 +12,20 @@ Image read_framebuffer(int width, int height) {
     return image;
 }
 
-Image HeadlessContext::read_pixels() const { return read_framebuffer(width_, height_); }
+Image HeadlessContext::read_pixels() const {
+    return read_framebuffer(width_, height_);
+}
 
 static std::string gl_string(GLenum name) {
     const GLubyte *s = glGetString(name);
     return s ? reinterpret_cast<const char *>(s) : "(none)";
 }
 
-std::string gl_renderer() { return gl_string(GL_RENDERER); }
-std::string gl_version() { return gl_string(GL_VERSION); }
+std::string gl_renderer() {
+    return gl_string(GL_RENDERER);
+}
+std::string gl_version() {
+    return gl_string(GL_VERSION);
+}
 
 } // namespace gt

@@ -12,28 +12,30 @@
 namespace gt {
 
 std::string usage(const gt_demo &demo) {
-    std::string u = std::string("usage: ") + demo.name + " [options]\n" + "  " + demo.title +
-                    "\n\n"
-                    "  (no options)            open a window; keys cycle the options below\n"
-                    "  --headless              render without a window\n"
-                    "  --backend egl|osmesa    headless backend (default egl)\n"
-                    "  --size WxH              framebuffer size\n"
-                    "  --set NAME=VALUE        choose an option value (repeatable)\n"
-                    "  --frames N              window: quit after N frames; headless: render frame N\n"
-                    "  --out FILE.png          write the rendered image\n"
-                    "  --verify                headless: check against the reference and golden image\n"
-                    "  --all-variants          headless: render and verify every combination\n"
-                    "  --out-dir DIR           where --all-variants writes images and report.csv\n"
-                    "  --references DIR        golden images (default " GT_REFERENCE_DIR "/NAME)\n"
-                    "  --update-references     accept renders that pass the reference as golden\n"
-                    "  --mutate-gl NAME=VALUE  draw with VALUE but verify against the declared one\n"
-                    "  --mutation-test         every one-option change must fail verification\n"
-                    "  --describe              print the options and keys\n\n"
-                    "options:\n";
+    std::string u =
+        std::string("usage: ") + demo.name + " [options]\n" + "  " + demo.title +
+        "\n\n"
+        "  (no options)            open a window; keys cycle the options below\n"
+        "  --headless              render without a window\n"
+        "  --backend egl|osmesa    headless backend (default egl)\n"
+        "  --size WxH              framebuffer size\n"
+        "  --set NAME=VALUE        choose an option value (repeatable)\n"
+        "  --frames N              window: quit after N frames; headless: render frame N\n"
+        "  --out FILE.png          write the rendered image\n"
+        "  --verify                headless: check against the reference and golden image\n"
+        "  --all-variants          headless: render and verify every combination\n"
+        "  --out-dir DIR           where --all-variants writes images and report.csv\n"
+        "  --references DIR        golden images (default " GT_REFERENCE_DIR "/NAME)\n"
+        "  --update-references     accept renders that pass the reference as golden\n"
+        "  --mutate-gl NAME=VALUE  draw with VALUE but verify against the declared one\n"
+        "  --mutation-test         every one-option change must fail verification\n"
+        "  --describe              print the options and keys\n\n"
+        "options:\n";
     for (int k = 0; k < demo.option_count; ++k) {
         const gt_option &o = demo.options[k];
         u += std::string("  ") + o.name + " (key " + static_cast<char>(o.key) + "):";
-        for (int c = 0; c < o.choice_count; ++c) u += std::string(" ") + o.choices[c].label;
+        for (int c = 0; c < o.choice_count; ++c)
+            u += std::string(" ") + o.choices[c].label;
         u += "\n";
     }
     return u;
@@ -57,7 +59,8 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
             if (i + 1 >= argc) throw UsageError(a + ": needs a value (see --help)");
             return argv[++i];
         };
-        if (a == "--headless") s.headless = true;
+        if (a == "--headless")
+            s.headless = true;
         else if (a == "--backend") {
             s.backend = value();
             if (s.backend != "egl" && s.backend != "osmesa")
@@ -65,35 +68,51 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
         } else if (a == "--size") {
             const std::string v = value();
             const auto x = v.find('x');
-            if (x == std::string::npos) throw UsageError("--size " + v + ": expected WxH, e.g. 256x256");
+            if (x == std::string::npos)
+                throw UsageError("--size " + v + ": expected WxH, e.g. 256x256");
             s.width = parse_int("--size " + v + ": width", v.substr(0, x), 1, 16384);
             s.height = parse_int("--size " + v + ": height", v.substr(x + 1), 1, 16384);
-        } else if (a == "--set") s.sets.push_back(value());
-        else if (a == "--mutate-gl") s.mutations.push_back(value());
-        else if (a == "--frames") s.frames = parse_int(a, value(), 1, 1000000);
+        } else if (a == "--set")
+            s.sets.push_back(value());
+        else if (a == "--mutate-gl")
+            s.mutations.push_back(value());
+        else if (a == "--frames")
+            s.frames = parse_int(a, value(), 1, 1000000);
         else if (a == "--out") {
             s.out = value();
             if (s.out.size() < 5 || s.out.compare(s.out.size() - 4, 4, ".png") != 0)
                 throw UsageError("--out " + s.out + ": the file name must end in .png");
-        } else if (a == "--verify") s.verify = true;
-        else if (a == "--all-variants") s.all_variants = true;
-        else if (a == "--mutation-test") s.mutation_test = true;
-        else if (a == "--out-dir") s.out_dir = value();
-        else if (a == "--references") s.references = value();
-        else if (a == "--update-references") s.update_references = true;
-        else if (a == "--describe") s.describe = true;
-        else if (a == "--help" || a == "-h") s.help = true;
+        } else if (a == "--verify")
+            s.verify = true;
+        else if (a == "--all-variants")
+            s.all_variants = true;
+        else if (a == "--mutation-test")
+            s.mutation_test = true;
+        else if (a == "--out-dir")
+            s.out_dir = value();
+        else if (a == "--references")
+            s.references = value();
+        else if (a == "--update-references")
+            s.update_references = true;
+        else if (a == "--describe")
+            s.describe = true;
+        else if (a == "--help" || a == "-h")
+            s.help = true;
         else
-            throw UsageError(a + ": unknown option; valid: --headless --backend --size --set "
-                                 "--frames --out --verify --all-variants --out-dir --references "
-                                 "--update-references --mutate-gl --mutation-test --describe --help");
+            throw UsageError(a +
+                             ": unknown option; valid: --headless --backend --size --set "
+                             "--frames --out --verify --all-variants --out-dir --references "
+                             "--update-references --mutate-gl --mutation-test --describe --help");
     }
     // Validate the assignments now, so a typo fails before any context is made.
     Choices scratch = default_choices(demo);
-    for (const auto &a : s.sets) apply_assignment(demo, scratch, a, "--set");
-    for (const auto &a : s.mutations) apply_assignment(demo, scratch, a, "--mutate-gl");
+    for (const auto &a : s.sets)
+        apply_assignment(demo, scratch, a, "--set");
+    for (const auto &a : s.mutations)
+        apply_assignment(demo, scratch, a, "--mutate-gl");
     const bool batch = s.all_variants || s.mutation_test;
-    if (batch && !s.headless) throw UsageError("--all-variants and --mutation-test need --headless");
+    if (batch && !s.headless)
+        throw UsageError("--all-variants and --mutation-test need --headless");
     if (s.all_variants && s.out_dir.empty()) throw UsageError("--all-variants needs --out-dir DIR");
     if (s.update_references && !s.all_variants)
         throw UsageError("--update-references goes with --all-variants");

@@ -11,7 +11,7 @@ namespace gt {
 struct Settings {
     bool headless = false;
     std::string backend = "egl";
-    int width = 0, height = 0; // 0: the demo's default
+    int width = 0, height = 0;          // 0: the demo's default
     std::vector<std::string> sets;      // --set NAME=VALUE
     std::vector<std::string> mutations; // --mutate-gl NAME=VALUE
     int frames = 0;                     // window: quit after N frames; headless: render frame N
@@ -20,7 +20,7 @@ struct Settings {
     bool all_variants = false;
     bool mutation_test = false;
     std::string out_dir;
-    std::string references;             // golden images of this demo
+    std::string references; // golden images of this demo
     bool update_references = false;
     bool describe = false;
     bool help = false;

@@ -20,10 +20,10 @@ gt_ref_texture *gt_ref_texture_2d(int width, int height, int components,
 void gt_ref_texture_free(gt_ref_texture *texture);
 
 typedef struct gt_ref_sampler {
-    int wrap_s, wrap_t;     /* GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP, _TO_EDGE, _TO_BORDER */
-    int min_filter;         /* GL_NEAREST or GL_LINEAR (mipmapped filters come later) */
-    int mag_filter;         /* GL_NEAREST or GL_LINEAR */
-    float border_color[4];  /* GL_TEXTURE_BORDER_COLOR */
+    int wrap_s, wrap_t;    /* GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP, _TO_EDGE, _TO_BORDER */
+    int min_filter;        /* GL_NEAREST or GL_LINEAR (mipmapped filters come later) */
+    int mag_filter;        /* GL_NEAREST or GL_LINEAR */
+    float border_color[4]; /* GL_TEXTURE_BORDER_COLOR */
 } gt_ref_sampler;
 
 int gt_expect_width(const gt_expect *expect);

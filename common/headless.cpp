@@ -49,7 +49,8 @@ struct Renderer {
     // not drawn: nobody looks at them headless).
     Image render(const std::vector<int> &values, int frames) {
         if (demo.update)
-            for (int f = 1; f < frames; ++f) demo.update(1.0 / 60.0);
+            for (int f = 1; f < frames; ++f)
+                demo.update(1.0 / 60.0);
         glViewport(0, 0, width, height);
         demo.draw(values.data(), width, height);
         check_gl("draw()");
@@ -93,7 +94,8 @@ struct VariantResult {
 // then it and the new render differ by at most each pixel's interval width.
 void check_golden(const ref::Expectation &expect, const std::string &path, VariantResult &r) {
     if (!file_exists(path)) {
-        r.golden = "missing " + path + " (look at the render, then accept it with "
+        r.golden = "missing " + path +
+                   " (look at the render, then accept it with "
                    "./gltexlab run --update-references)";
         return;
     }
@@ -121,8 +123,8 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     if (!s.verify && !s.all_variants && !s.mutation_test) return r;
 
     t0 = Clock::now();
-    auto expect = expectation(demo, option_values(demo, choices), renderer.width,
-                              renderer.height, &r.reason);
+    auto expect =
+        expectation(demo, option_values(demo, choices), renderer.width, renderer.height, &r.reason);
     r.reference_ms = ms_since(t0);
     if (!expect) return r;
     t0 = Clock::now();
@@ -158,9 +160,11 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
 int run_single(Renderer &renderer, const Settings &s) {
     const gt_demo &demo = renderer.demo;
     Choices choices = default_choices(demo);
-    for (const auto &a : s.sets) apply_assignment(demo, choices, a, "--set");
+    for (const auto &a : s.sets)
+        apply_assignment(demo, choices, a, "--set");
     Choices drawn = choices;
-    for (const auto &a : s.mutations) apply_assignment(demo, drawn, a, "--mutate-gl");
+    for (const auto &a : s.mutations)
+        apply_assignment(demo, drawn, a, "--mutate-gl");
     const VariantResult r = run_variant(renderer, s, choices, drawn, s.out);
     if (!s.verify) return 0;
     printf("%s %s [%s %s]: %s; max error %.2f/255, PSNR %.1f dB; golden: %s\n", demo.name,
@@ -178,7 +182,8 @@ int run_all(Renderer &renderer, const Settings &s) {
     const auto t0 = Clock::now();
     for (const Choices &c : all_variants(demo)) {
         Choices drawn = c; // --mutate-gl: GL draws a wrong state, the reference keeps c
-        for (const auto &a : s.mutations) apply_assignment(demo, drawn, a, "--mutate-gl");
+        for (const auto &a : s.mutations)
+            apply_assignment(demo, drawn, a, "--mutate-gl");
         results.push_back(
             run_variant(renderer, s, c, drawn, s.out_dir + "/" + file_stem(demo, c) + ".png"));
     }
@@ -207,9 +212,8 @@ int run_all(Renderer &renderer, const Settings &s) {
         if (r.pass()) continue;
         printf("  FAIL %s: ", r.label.c_str());
         if (!r.reference_ok || !r.verdict.pass())
-            printf("%s; see %s/%s.diff.png and .mask.png%s\n", r.reason.c_str(),
-                   s.out_dir.c_str(), r.stem.c_str(),
-                   s.update_references ? "; golden not updated" : "");
+            printf("%s; see %s/%s.diff.png and .mask.png%s\n", r.reason.c_str(), s.out_dir.c_str(),
+                   r.stem.c_str(), s.update_references ? "; golden not updated" : "");
         else
             printf("golden: %s\n", r.golden.c_str());
     }

@@ -58,14 +58,17 @@ Image read_png(const std::string &path) {
             std::uint8_t *dst = image.pixel(x, y);
             const int n = spec.nchannels;
             const bool gray = n < 3; // gray (and gray + alpha) widens to RGB
-            for (int c = 0; c < 3; ++c) dst[c] = src[gray ? 0 : c];
+            for (int c = 0; c < 3; ++c)
+                dst[c] = src[gray ? 0 : c];
             dst[3] = n == 4 ? src[3] : n == 2 ? src[1] : 255;
         }
     }
     return image;
 }
 
-bool file_exists(const std::string &path) { return fs::exists(path); }
+bool file_exists(const std::string &path) {
+    return fs::exists(path);
+}
 
 void make_directories(const std::string &path) {
     std::error_code ec;

@@ -13,7 +13,8 @@ static void describe_demo(const gt_demo &demo) {
     for (int k = 0; k < demo.option_count; ++k) {
         const gt_option &o = demo.options[k];
         printf("\t%s [%c]:", o.name, std::toupper(o.key));
-        for (int c = 0; c < o.choice_count; ++c) printf(" %s", o.choices[c].label);
+        for (int c = 0; c < o.choice_count; ++c)
+            printf(" %s", o.choices[c].label);
         printf("\n");
     }
 }

@@ -2,17 +2,21 @@
 
 namespace gt {
 
-Choices default_choices(const gt_demo &demo) { return Choices(demo.option_count, 0); }
+Choices default_choices(const gt_demo &demo) {
+    return Choices(demo.option_count, 0);
+}
 
 static std::string choice_list(const gt_option &opt) {
     std::string s;
-    for (int k = 0; k < opt.choice_count; ++k) s += (k ? ", " : "") + std::string(opt.choices[k].label);
+    for (int k = 0; k < opt.choice_count; ++k)
+        s += (k ? ", " : "") + std::string(opt.choices[k].label);
     return s;
 }
 
 static std::string option_list(const gt_demo &demo) {
     std::string s;
-    for (int k = 0; k < demo.option_count; ++k) s += (k ? ", " : "") + std::string(demo.options[k].name);
+    for (int k = 0; k < demo.option_count; ++k)
+        s += (k ? ", " : "") + std::string(demo.options[k].name);
     return demo.option_count ? s : "(this demo has no options)";
 }
 
@@ -20,8 +24,8 @@ void apply_assignment(const gt_demo &demo, Choices &choices, const std::string &
                       const char *flag) {
     const auto eq = assignment.find('=');
     if (eq == std::string::npos)
-        throw UsageError(std::string(flag) + " " + assignment + ": expected NAME=VALUE; options: " +
-                         option_list(demo));
+        throw UsageError(std::string(flag) + " " + assignment +
+                         ": expected NAME=VALUE; options: " + option_list(demo));
     const std::string name = assignment.substr(0, eq), value = assignment.substr(eq + 1);
     for (int k = 0; k < demo.option_count; ++k) {
         const gt_option &opt = demo.options[k];
@@ -32,8 +36,8 @@ void apply_assignment(const gt_demo &demo, Choices &choices, const std::string &
                 return;
             }
         }
-        throw UsageError(std::string(flag) + " " + assignment + ": '" + value + "' is not a value of " +
-                         name + "; valid: " + choice_list(opt));
+        throw UsageError(std::string(flag) + " " + assignment + ": '" + value +
+                         "' is not a value of " + name + "; valid: " + choice_list(opt));
     }
     throw UsageError(std::string(flag) + " " + assignment + ": " + demo.name + " has no option '" +
                      name + "'; options: " + option_list(demo));
@@ -41,7 +45,8 @@ void apply_assignment(const gt_demo &demo, Choices &choices, const std::string &
 
 std::vector<int> option_values(const gt_demo &demo, const Choices &choices) {
     std::vector<int> values(GT_MAX_OPTIONS, 0);
-    for (int k = 0; k < demo.option_count; ++k) values[k] = demo.options[k].choices[choices[k]].gl;
+    for (int k = 0; k < demo.option_count; ++k)
+        values[k] = demo.options[k].choices[choices[k]].gl;
     return values;
 }
 
@@ -67,7 +72,8 @@ std::vector<Choices> all_variants(const gt_demo &demo) {
     for (;;) {
         out.push_back(c);
         int k = demo.option_count - 1;
-        while (k >= 0 && ++c[k] == demo.options[k].choice_count) c[k--] = 0;
+        while (k >= 0 && ++c[k] == demo.options[k].choice_count)
+            c[k--] = 0;
         if (k < 0) return out;
     }
 }

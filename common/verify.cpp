@@ -10,11 +10,10 @@ std::string Verdict::reason() const {
     if (pass()) return "ok";
     if (unset) return std::to_string(unset) + " pixels not described by the reference";
     static const char *channel = "RGBA";
-    return std::to_string(outside) + " pixels outside the bound, worst " +
-           channel[worst_channel] + " at (" + std::to_string(worst_x) + ", " +
-           std::to_string(worst_y) + "): " + std::to_string(worst_value) + " not in [" +
-           std::to_string(worst_lo) + ", " + std::to_string(worst_hi) + "] (by " +
-           std::to_string(worst_excess) + ")";
+    return std::to_string(outside) + " pixels outside the bound, worst " + channel[worst_channel] +
+           " at (" + std::to_string(worst_x) + ", " + std::to_string(worst_y) +
+           "): " + std::to_string(worst_value) + " not in [" + std::to_string(worst_lo) + ", " +
+           std::to_string(worst_hi) + "] (by " + std::to_string(worst_excess) + ")";
 }
 
 Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask) {
@@ -31,7 +30,8 @@ Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask) 
             const std::uint8_t *px = image.pixel(x, y);
             if (mask) {
                 std::uint8_t *m = mask->pixel(x, y);
-                for (int c = 0; c < 3; ++c) m[c] = px[c] / 4;
+                for (int c = 0; c < 3; ++c)
+                    m[c] = px[c] / 4;
                 m[3] = 255;
             }
             if (!expect.is_set(x, y)) {
@@ -74,8 +74,8 @@ Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask) 
     const double channels = 4.0 * std::max<long>(1, v.pixels - v.unset);
     v.mean_error = sum / channels;
     const double mse = sum_sq / channels;
-    v.psnr = mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse)
-                     : std::numeric_limits<double>::infinity();
+    v.psnr =
+        mse > 0 ? 10.0 * std::log10(255.0 * 255.0 / mse) : std::numeric_limits<double>::infinity();
     return v;
 }
 

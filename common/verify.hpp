@@ -12,12 +12,12 @@ namespace gt {
 
 struct Verdict {
     long pixels = 0;
-    long outside = 0;           // pixels with a channel outside its interval
-    long unset = 0;             // pixels the reference did not describe
-    double max_error = 0;       // max |byte - ideal| over all channels, 8-bit units
-    double mean_error = 0;      // mean |byte - ideal| over all channels
-    double psnr = 0;            // against the ideal image, dB (infinity when identical)
-    int worst_excess = 0;       // how far the worst outside channel lies beyond its interval
+    long outside = 0;      // pixels with a channel outside its interval
+    long unset = 0;        // pixels the reference did not describe
+    double max_error = 0;  // max |byte - ideal| over all channels, 8-bit units
+    double mean_error = 0; // mean |byte - ideal| over all channels
+    double psnr = 0;       // against the ideal image, dB (infinity when identical)
+    int worst_excess = 0;  // how far the worst outside channel lies beyond its interval
     int worst_x = -1, worst_y = -1, worst_channel = -1;
     int worst_value = 0, worst_lo = 0, worst_hi = 0;
 

@@ -59,7 +59,8 @@ int run_window(const gt_demo &demo, const Settings &s) {
                                  std::string(getenv("DISPLAY") ? getenv("DISPLAY") : "unset") +
                                  "); use --headless, or run under xvfb-run");
     WindowState st{&demo, default_choices(demo)};
-    for (const auto &a : s.sets) apply_assignment(demo, st.choices, a, "--set");
+    for (const auto &a : s.sets)
+        apply_assignment(demo, st.choices, a, "--set");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
     glfwWindowHint(GLFW_DEPTH_BITS, demo.needs_depth ? 24 : 0);
@@ -104,8 +105,10 @@ int run_window(const gt_demo &demo, const Settings &s) {
             if (s.frames && ++frames >= s.frames) break;
         }
         // Nothing changes without input unless the demo animates: then don't redraw.
-        if (demo.update) glfwPollEvents();
-        else glfwWaitEvents();
+        if (demo.update)
+            glfwPollEvents();
+        else
+            glfwWaitEvents();
     }
     glfwDestroyWindow(window);
     glfwTerminate();

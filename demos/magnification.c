@@ -1,6 +1,6 @@
 /* Slide "Texture magnification" and "Bilinear interpolation": a 4x4 texture blown up to fill
- * the window. GL_NEAREST is the box filter (blocks), GL_LINEAR the tent filter: the slide's
- * b(p_u, p_v) = (1-u')(1-v') t(x_l,y_b) + u'(1-v') t(x_r,y_b) + (1-u')v' t(x_l,y_t) + u'v' t(x_r,y_t).
+ * the window. GL_NEAREST is the box filter (blocks), GL_LINEAR the tent filter, the slide's
+ *   b = (1-u')(1-v') t(xl,yb) + u'(1-v') t(xr,yb) + (1-u')v' t(xl,yt) + u'v' t(xr,yt).
  * Keys: F filter (GL_TEXTURE_MAG_FILTER), Esc quit. */
 #include "gt_demo.h"
 #include "patterns.h"
@@ -20,8 +20,7 @@ static void init(void) {
     glGenTextures(1, &tex_id);
     glBindTexture(GL_TEXTURE_2D, tex_id);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, TEX_SIZE, TEX_SIZE, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                 image);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, TEX_SIZE, TEX_SIZE, 0, GL_RGB, GL_UNSIGNED_BYTE, image);
     /* Edges blend with the edge texels, not with a wrapped-around neighbour. */
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
@@ -38,12 +37,14 @@ static void draw(const int *opt, int width, int height) {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     glEnable(GL_TEXTURE_2D);
 
+    /* clang-format off */
     glBegin(GL_QUADS); /* identity matrices: the quad is the whole viewport */
     glTexCoord2f(0, 0); glVertex2f(-1, -1);
     glTexCoord2f(1, 0); glVertex2f(1, -1);
     glTexCoord2f(1, 1); glVertex2f(1, 1);
     glTexCoord2f(0, 1); glVertex2f(-1, 1);
     glEnd();
+    /* clang-format on */
     glDisable(GL_TEXTURE_2D);
 }
 
@@ -53,8 +54,8 @@ static void reference(const int *opt, gt_expect *expect) {
         gt_pattern_palette4(image);
         tex = gt_ref_texture_2d(TEX_SIZE, TEX_SIZE, 3, image);
     }
-    const gt_ref_sampler sampler = {GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE, opt[FILTER], opt[FILTER],
-                                    {0, 0, 0, 0}};
+    const gt_ref_sampler sampler = {
+        GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE, opt[FILTER], opt[FILTER], {0, 0, 0, 0}};
     gt_expect_fullscreen_quad(expect, tex, &sampler, 0, 0, 1, 1);
 }
 

@@ -18,7 +18,7 @@ static const gt_option options[] = {{"wrap", 'w', GT_CHOICES(wraps)},
                                     {"filter", 'f', GT_CHOICES(filters)}};
 
 #define TEX_SIZE 8
-static const float tc_lo = -1.5f, tc_hi = 2.5f;   /* well outside [0, 1] */
+static const float tc_lo = -1.5f, tc_hi = 2.5f;          /* well outside [0, 1] */
 static const float border[4] = {1.0f, 0.0f, 1.0f, 1.0f}; /* magenta, so the border is seen */
 static unsigned char image[TEX_SIZE * TEX_SIZE * 3];
 static GLuint tex_id;
@@ -29,8 +29,7 @@ static void init(void) {
     glBindTexture(GL_TEXTURE_2D, tex_id);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     /* One level: the texture is only ever magnified, no mipmaps are sampled. */
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, TEX_SIZE, TEX_SIZE, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                 image);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, TEX_SIZE, TEX_SIZE, 0, GL_RGB, GL_UNSIGNED_BYTE, image);
 }
 
 static void draw(const int *opt, int width, int height) {
@@ -46,12 +45,14 @@ static void draw(const int *opt, int width, int height) {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     glEnable(GL_TEXTURE_2D);
 
+    /* clang-format off */
     glBegin(GL_QUADS); /* identity matrices: the quad is the whole viewport */
     glTexCoord2f(tc_lo, tc_lo); glVertex2f(-1, -1);
     glTexCoord2f(tc_hi, tc_lo); glVertex2f(1, -1);
     glTexCoord2f(tc_hi, tc_hi); glVertex2f(1, 1);
     glTexCoord2f(tc_lo, tc_hi); glVertex2f(-1, 1);
     glEnd();
+    /* clang-format on */
     glDisable(GL_TEXTURE_2D);
 }
 
@@ -63,7 +64,10 @@ static void reference(const int *opt, gt_expect *expect) {
         gt_pattern_ramps(image, TEX_SIZE);
         tex = gt_ref_texture_2d(TEX_SIZE, TEX_SIZE, 3, image);
     }
-    const gt_ref_sampler sampler = {opt[WRAP], opt[WRAP], opt[FILTER], opt[FILTER],
+    const gt_ref_sampler sampler = {opt[WRAP],
+                                    opt[WRAP],
+                                    opt[FILTER],
+                                    opt[FILTER],
                                     {border[0], border[1], border[2], border[3]}};
     gt_expect_fullscreen_quad(expect, tex, &sampler, tc_lo, tc_lo, tc_hi, tc_hi);
 }

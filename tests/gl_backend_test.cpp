@@ -15,7 +15,8 @@ namespace {
 class Backend : public ::testing::TestWithParam<std::string> {
   protected:
     std::unique_ptr<gt::HeadlessContext> make() {
-        auto ctx = GetParam() == "egl" ? gt::make_egl_context(false) : gt::make_osmesa_context(false);
+        auto ctx =
+            GetParam() == "egl" ? gt::make_egl_context(false) : gt::make_osmesa_context(false);
         ctx->resize(8, 8);
         return ctx;
     }
@@ -33,7 +34,8 @@ TEST_P(Backend, RunsOnTheRequestedDriver) {
 TEST_P(Backend, GluBuild2DMipmapsHalvesWithTheRoundedBoxFilter) {
     auto ctx = make();
     unsigned char rgb[4 * 4 * 3];
-    for (int k = 0; k < 48; ++k) rgb[k] = static_cast<unsigned char>((k * 53 + 11) & 255);
+    for (int k = 0; k < 48; ++k)
+        rgb[k] = static_cast<unsigned char>((k * 53 + 11) & 255);
     GLuint tex = 0;
     glGenTextures(1, &tex);
     glBindTexture(GL_TEXTURE_2D, tex);

@@ -14,7 +14,8 @@ namespace {
 Texture2D two_by_two() {
     const std::uint8_t v[4] = {0, 100, 200, 40};
     std::uint8_t rgb[12];
-    for (int k = 0; k < 4; ++k) rgb[3 * k] = rgb[3 * k + 1] = rgb[3 * k + 2] = v[k];
+    for (int k = 0; k < 4; ++k)
+        rgb[3 * k] = rgb[3 * k + 1] = rgb[3 * k + 2] = v[k];
     return make_texture_2d(2, 2, 3, rgb);
 }
 Sampler sampler(int wrap, int filter) {

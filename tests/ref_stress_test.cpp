@@ -12,12 +12,14 @@
 using namespace gt::ref;
 
 namespace {
-const int kWraps[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER};
+const int kWraps[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE,
+                      GL_CLAMP_TO_BORDER};
 const int kFilters[] = {GL_NEAREST, GL_LINEAR};
 
 Texture2D random_texture(std::mt19937 &rng, int w, int h) {
     std::vector<std::uint8_t> rgba(static_cast<size_t>(w) * h * 4);
-    for (auto &b : rgba) b = static_cast<std::uint8_t>(rng() & 255);
+    for (auto &b : rgba)
+        b = static_cast<std::uint8_t>(rng() & 255);
     return make_texture_2d(w, h, 4, rgba.data());
 }
 } // namespace

@@ -15,7 +15,8 @@ TEST(Wrap, SlideExampleRepeatUsesTheFractionalPart) {
 
 static std::vector<int> indices(int mode, int from, int to, int size, bool linear) {
     std::vector<int> v;
-    for (int i = from; i <= to; ++i) v.push_back(wrap_index(mode, i, size, linear));
+    for (int i = from; i <= to; ++i)
+        v.push_back(wrap_index(mode, i, size, linear));
     return v;
 }
 
@@ -30,7 +31,8 @@ TEST(Wrap, MirroredRepeatReflectsAtEveryEdge) {
 }
 
 TEST(Wrap, ClampToEdgeRepeatsTheEdgeTexel) {
-    EXPECT_EQ(indices(GL_CLAMP_TO_EDGE, -2, 5, 4, true), (std::vector<int>{0, 0, 0, 1, 2, 3, 3, 3}));
+    EXPECT_EQ(indices(GL_CLAMP_TO_EDGE, -2, 5, 4, true),
+              (std::vector<int>{0, 0, 0, 1, 2, 3, 3, 3}));
 }
 
 TEST(Wrap, ClampToBorderSelectsTheBorderOutside) {
@@ -49,4 +51,6 @@ TEST(Wrap, ClampClampsTheCoordinateAndBlendsWithTheBorderOnlyWhenLinear) {
     EXPECT_EQ(wrap_index(GL_CLAMP, 4, 4, true), kBorderTexel);
 }
 
-TEST(Wrap, UnknownModeIsAnError) { EXPECT_THROW(wrap_index(0x1234, 0, 4, false), std::invalid_argument); }
+TEST(Wrap, UnknownModeIsAnError) {
+    EXPECT_THROW(wrap_index(0x1234, 0, 4, false), std::invalid_argument);
+}

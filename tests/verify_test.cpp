@@ -90,7 +90,8 @@ TEST(ImageFiles, PngRoundTripKeepsRowsAndLeavesNoTemporaryFile) {
     img.pixel(0, 0)[0] = 255; // bottom-left
     img.pixel(2, 1)[2] = 7;   // top-right
     for (int y = 0; y < 2; ++y)
-        for (int x = 0; x < 3; ++x) img.pixel(x, y)[3] = 255;
+        for (int x = 0; x < 3; ++x)
+            img.pixel(x, y)[3] = 255;
     write_png(path, img);
     const Image back = read_png(path);
     EXPECT_EQ(back.rgba, img.rgba);

@@ -20,7 +20,8 @@ gt::ref::Sampler to_sampler(const gt_ref_sampler &s) {
     smp.wrap_t = s.wrap_t;
     smp.min_filter = s.min_filter;
     smp.mag_filter = s.mag_filter;
-    for (int c = 0; c < 4; ++c) smp.border[c] = static_cast<double>(s.border_color[c]) * 255.0;
+    for (int c = 0; c < 4; ++c)
+        smp.border[c] = static_cast<double>(s.border_color[c]) * 255.0;
     return smp;
 }
 } // namespace
@@ -37,17 +38,22 @@ gt_ref_texture *gt_ref_texture_2d(int width, int height, int components,
     }
 }
 
-void gt_ref_texture_free(gt_ref_texture *texture) { delete texture; }
+void gt_ref_texture_free(gt_ref_texture *texture) {
+    delete texture;
+}
 
-int gt_expect_width(const gt_expect *expect) { return expect->impl.width(); }
-int gt_expect_height(const gt_expect *expect) { return expect->impl.height(); }
+int gt_expect_width(const gt_expect *expect) {
+    return expect->impl.width();
+}
+int gt_expect_height(const gt_expect *expect) {
+    return expect->impl.height();
+}
 
 void gt_expect_texture_2d(gt_expect *expect, int x, int y, const gt_ref_texture *texture,
                           const gt_ref_sampler *sampler, double s, double t, double lambda) {
     record_errors(expect, [&] {
         if (!texture) throw std::invalid_argument("reference: texture could not be made");
-        expect->impl.set_texture_sample(x, y, texture->texture, to_sampler(*sampler), s, t,
-                                        lambda);
+        expect->impl.set_texture_sample(x, y, texture->texture, to_sampler(*sampler), s, t, lambda);
     });
 }
 

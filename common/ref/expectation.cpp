@@ -40,8 +40,8 @@ std::uint16_t Expectation::sampler_slot(const Sampler &smp) {
 void Expectation::set_texture_sample(int x, int y, const std::shared_ptr<const Texture2D> &tex,
                                      const Sampler &smp, double s, double t, double lambda) {
     check(x, y);
-    Source src{Kind::texture, texture_slot(tex), sampler_slot(smp), filter_for_lod(smp, lambda),
-               s, t};
+    Source src{
+        Kind::texture, texture_slot(tex), sampler_slot(smp), filter_for_lod(smp, lambda), s, t};
     ideal_[index(x, y)] = sample(*tex, smp, src.filter, s, t);
     source_[index(x, y)] = src;
 }
@@ -50,8 +50,7 @@ void Expectation::byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) co
     const Source &src = source_[index(x, y)];
     ColorRange r;
     if (src.kind == Kind::texture) {
-        r = sample_range(*textures_[src.texture], samplers_[src.sampler], src.filter, src.s,
-                         src.t);
+        r = sample_range(*textures_[src.texture], samplers_[src.sampler], src.filter, src.s, src.t);
     } else if (src.kind == Kind::color) {
         r = {ideal_[index(x, y)] - 0.5, ideal_[index(x, y)] + 0.5}; // framebuffer rounding
     } else {

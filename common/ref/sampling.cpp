@@ -19,13 +19,11 @@ Color fetch(const Texture2D &tex, const Sampler &smp, int i, int j, bool linear)
 Color sample_nearest(const Texture2D &tex, const Sampler &smp, double s, double t) {
     const double u = wrap_coordinate(smp.wrap_s, s) * tex.width;
     const double v = wrap_coordinate(smp.wrap_t, t) * tex.height;
-    return fetch(tex, smp, static_cast<int>(std::floor(u)), static_cast<int>(std::floor(v)),
-                 false);
+    return fetch(tex, smp, static_cast<int>(std::floor(u)), static_cast<int>(std::floor(v)), false);
 }
 
 // Bilinear in texel space: (pu, pv) = (u - 1/2, v - 1/2), the slide's p_u, p_v.
-static Color bilinear_texel_space(const Texture2D &tex, const Sampler &smp, double pu,
-                                  double pv) {
+static Color bilinear_texel_space(const Texture2D &tex, const Sampler &smp, double pu, double pv) {
     const double xl = std::floor(pu), yb = std::floor(pv);
     const double uf = pu - xl, vf = pv - yb; // (u', v') = (p_u - floor(p_u), p_v - floor(p_v))
     const int il = static_cast<int>(xl), jb = static_cast<int>(yb);
@@ -69,14 +67,14 @@ Candidates candidates(double x, double d, bool linear) {
     Candidates c;
     c.x[c.n++] = x - d;
     if (linear)
-        for (double k = std::ceil(x - d); k <= x + d && c.n < 3; k += 1.0) c.x[c.n++] = k;
+        for (double k = std::ceil(x - d); k <= x + d && c.n < 3; k += 1.0)
+            c.x[c.n++] = k;
     c.x[c.n++] = x + d;
     return c;
 }
 } // namespace
 
-ColorRange sample_range(const Texture2D &tex, const Sampler &smp, int filter, double s,
-                        double t) {
+ColorRange sample_range(const Texture2D &tex, const Sampler &smp, int filter, double s, double t) {
     const bool linear = filter == GL_LINEAR;
     const double half = linear ? 0.5 : 0.0;
     const double u = wrap_coordinate(smp.wrap_s, s) * tex.width - half;

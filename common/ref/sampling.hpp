@@ -45,7 +45,6 @@ Color sample(const Texture2D &tex, const Sampler &smp, int filter, double s, dou
 
 // Min and max per channel of the filtered value over every coordinate within kSubTexel of
 // (s, t) in texel space, widened by arithmetic and framebuffer rounding (precision.hpp).
-ColorRange sample_range(const Texture2D &tex, const Sampler &smp, int filter, double s,
-                        double t);
+ColorRange sample_range(const Texture2D &tex, const Sampler &smp, int filter, double s, double t);
 
 } // namespace gt::ref

@@ -9,7 +9,9 @@
 
 namespace gt::ref {
 
-double fractional_part(double s) { return s - std::floor(s); }
+double fractional_part(double s) {
+    return s - std::floor(s);
+}
 
 double wrap_coordinate(int wrap_mode, double s) {
     return wrap_mode == GL_CLAMP ? std::clamp(s, 0.0, 1.0) : s;
@@ -21,7 +23,9 @@ static int positive_mod(int a, int m) {
 }
 
 // mirror(a) of the GL 4.6 wrap table: a for a >= 0, -(1 + a) otherwise.
-static int mirror(int a) { return a >= 0 ? a : -(1 + a); }
+static int mirror(int a) {
+    return a >= 0 ? a : -(1 + a);
+}
 
 int wrap_index(int wrap_mode, int i, int size, bool linear) {
     int j;
@@ -46,12 +50,18 @@ int wrap_index(int wrap_mode, int i, int size, bool linear) {
 
 const char *wrap_mode_name(int wrap_mode) {
     switch (wrap_mode) {
-    case GL_REPEAT: return "GL_REPEAT";
-    case GL_MIRRORED_REPEAT: return "GL_MIRRORED_REPEAT";
-    case GL_CLAMP_TO_EDGE: return "GL_CLAMP_TO_EDGE";
-    case GL_CLAMP: return "GL_CLAMP";
-    case GL_CLAMP_TO_BORDER: return "GL_CLAMP_TO_BORDER";
-    default: return "unknown wrap mode";
+    case GL_REPEAT:
+        return "GL_REPEAT";
+    case GL_MIRRORED_REPEAT:
+        return "GL_MIRRORED_REPEAT";
+    case GL_CLAMP_TO_EDGE:
+        return "GL_CLAMP_TO_EDGE";
+    case GL_CLAMP:
+        return "GL_CLAMP";
+    case GL_CLAMP_TO_BORDER:
+        return "GL_CLAMP_TO_BORDER";
+    default:
+        return "unknown wrap mode";
     }
 }
 
