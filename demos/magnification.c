@@ -21,9 +21,10 @@ static void init(void) {
     glBindTexture(GL_TEXTURE_2D, tex_id);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, TEX_SIZE, TEX_SIZE, 0, GL_RGB, GL_UNSIGNED_BYTE, image);
-    /* Edges blend with the edge texels, not with a wrapped-around neighbour. */
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    /* As on the slide "Using textures in OpenGL". Under GL_LINEAR the outermost half texel
+     * blends with the opposite edge: the texture is one tile of an endless plane. */
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
 }
 
 static void draw(const int *opt, int width, int height) {
@@ -54,8 +55,7 @@ static void reference(const int *opt, gt_expect *expect) {
         gt_pattern_palette4(image);
         tex = gt_ref_texture_2d(TEX_SIZE, TEX_SIZE, 3, image);
     }
-    const gt_ref_sampler sampler = {
-        GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE, opt[FILTER], opt[FILTER], {0, 0, 0, 0}};
+    const gt_ref_sampler sampler = {GL_REPEAT, GL_REPEAT, opt[FILTER], opt[FILTER], {0, 0, 0, 0}};
     gt_expect_fullscreen_quad(expect, tex, &sampler, 0, 0, 1, 1);
 }
 

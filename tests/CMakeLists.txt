@@ -71,3 +71,14 @@ add_test(NAME window.magnification.key_f COMMAND ${XVFB_RUN} -a -s "-screen 0 64
   "filter=linear" "--set filter=linear" ${out}/window-magnification)
 set_tests_properties(window.wrap_modes.key_w window.magnification.key_f PROPERTIES
   LABELS window RESOURCE_LOCK xvfb)
+
+# snapshot: one token changed in the demo's own GL calls (through an LD_PRELOAD shim), not in
+# its reference, must fail its test.
+add_library(token_swap_shim MODULE token_swap_shim.c)
+target_compile_options(token_swap_shim PRIVATE ${GLTEXLAB_WARNINGS})
+target_link_libraries(token_swap_shim PRIVATE ${CMAKE_DL_LIBS})
+foreach(demo IN LISTS GLTEXLAB_DEMOS)
+  add_test(NAME snapshot.${demo}.token_swaps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/token_swap_test.sh
+    $<TARGET_FILE:token_swap_shim> $<TARGET_FILE:${demo}> ${out}/token-swaps-${demo})
+  set_tests_properties(snapshot.${demo}.token_swaps PROPERTIES LABELS snapshot)
+endforeach()
