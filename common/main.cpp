@@ -22,6 +22,7 @@ static void describe_demo(const gt_demo &demo) {
 int main(int argc, char **argv) {
     const gt_demo &demo = gt_demo_main;
     try {
+        gt::validate_demo(demo);
         const gt::Settings settings = gt::parse_command_line(demo, argc, argv);
         if (settings.help) {
             fputs(gt::usage(demo).c_str(), stdout);

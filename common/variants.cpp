@@ -1,5 +1,7 @@
 #include "variants.hpp"
 
+#include <cctype>
+
 namespace gt {
 
 Choices default_choices(const gt_demo &demo) {
@@ -50,20 +52,45 @@ std::vector<int> option_values(const gt_demo &demo, const Choices &choices) {
     return values;
 }
 
-std::string describe(const gt_demo &demo, const Choices &choices) {
+// "name=label" pairs joined by `between`, with `assign` between name and label.
+static std::string join(const gt_demo &demo, const Choices &choices, const char *between,
+                        const char *assign) {
     std::string s;
     for (int k = 0; k < demo.option_count; ++k)
-        s += (k ? " " : "") + std::string(demo.options[k].name) + "=" +
+        s += (k ? between : "") + std::string(demo.options[k].name) + assign +
              demo.options[k].choices[choices[k]].label;
     return demo.option_count ? s : "default";
 }
 
+std::string describe(const gt_demo &demo, const Choices &choices) {
+    return join(demo, choices, " ", "=");
+}
+
 std::string file_stem(const gt_demo &demo, const Choices &choices) {
-    std::string s;
-    for (int k = 0; k < demo.option_count; ++k)
-        s += (k ? "_" : "") + std::string(demo.options[k].name) + "-" +
-             demo.options[k].choices[choices[k]].label;
-    return demo.option_count ? s : "default";
+    return join(demo, choices, "_", "-");
+}
+
+void validate_demo(const gt_demo &demo) {
+    auto bad = [&](const std::string &why) {
+        throw std::logic_error(std::string("demo declaration of ") + demo.name + ": " + why);
+    };
+    if (demo.option_count < 0 || demo.option_count > GT_MAX_OPTIONS)
+        bad("option_count must be 0.." + std::to_string(GT_MAX_OPTIONS));
+    if (demo.width <= 0 || demo.height <= 0 || !demo.draw) bad("needs width, height and draw()");
+    for (int k = 0; k < demo.option_count; ++k) {
+        const gt_option &o = demo.options[k];
+        if (o.choice_count < 1 || o.choice_count > GT_MAX_CHOICES)
+            bad(std::string("option ") + o.name + " needs 1.." + std::to_string(GT_MAX_CHOICES) +
+                " choices");
+        for (int j = 0; j < k; ++j)
+            if (std::tolower(demo.options[j].key) == std::tolower(o.key))
+                bad(std::string("options ") + demo.options[j].name + " and " + o.name +
+                    " share key " + o.key);
+        for (int c = 0; c < o.choice_count; ++c)
+            if (std::string(o.choices[c].label).find_first_of("= /") != std::string::npos)
+                bad(std::string("label '") + o.choices[c].label +
+                    "' may not contain '=', ' ' or '/' (--set and file names use them)");
+    }
 }
 
 std::vector<Choices> all_variants(const gt_demo &demo) {

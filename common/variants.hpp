@@ -17,6 +17,10 @@ struct UsageError : std::runtime_error {
 // One choice index per option of the demo.
 using Choices = std::vector<int>;
 
+// Throws std::logic_error if the demo's declaration breaks a rule the harness relies on
+// (option count, unique keys, labels usable in file names).
+void validate_demo(const gt_demo &demo);
+
 Choices default_choices(const gt_demo &demo);
 
 // Applies "name=label" (from --set or --mutate-gl). Throws UsageError naming the valid ones.
