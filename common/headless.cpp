@@ -99,7 +99,13 @@ void check_golden(const ref::Expectation &expect, const std::string &path, Varia
                    "./gltexlab run --update-references)";
         return;
     }
-    const Image golden = read_png(path);
+    Image golden;
+    try {
+        golden = read_png(path);
+    } catch (const std::exception &e) {
+        r.golden = std::string("unreadable: ") + e.what(); // say so, and go on to the others
+        return;
+    }
     if (golden.width != expect.width() || golden.height != expect.height()) {
         r.golden = path + ": size " + std::to_string(golden.width) + "x" +
                    std::to_string(golden.height) + " differs from the render";

@@ -50,6 +50,17 @@ else
   echo "FAIL: a failing --update-references changed golden images or passed (rc $rc):"; cat "$work/out"
   failures=$((failures + 1))
 fi
+# A corrupt golden image is reported by name; the other variants are still checked.
+cp -r "$work/golden.before" "$work/corrupt"
+echo "not a png" >"$work/corrupt/wrap-repeat_filter-nearest.png"
+"$exe" --headless --all-variants --out-dir "$work/render3" --references "$work/corrupt" >"$work/out" 2>&1
+rc=$?
+if [ $rc -eq 1 ] && grep -q 'FAIL wrap=repeat filter=nearest: golden: unreadable: .*wrap-repeat_filter-nearest.png' "$work/out" &&
+   grep -q ' 7/8  pass' "$work/out"; then
+  echo "ok: corrupt golden -> $(grep 'unreadable' "$work/out")"; passes=$((passes + 1))
+else
+  echo "FAIL: corrupt golden image (rc $rc):"; cat "$work/out"; failures=$((failures + 1))
+fi
 [ -z "$(find "$work/golden" -name '*.tmp*')" ] || { echo "FAIL: temporary files left behind"; failures=$((failures + 1)); }
 
 echo "$passes passed, $failures failed"
