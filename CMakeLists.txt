@@ -14,7 +14,9 @@ if(GLTEXLAB_WERROR)
 endif()
 
 # Dependencies, found the CMake way. No vendored copies.
-find_package(OpenGL REQUIRED COMPONENTS EGL)
+# The OpenGL component (glvnd's libOpenGL) is found for its headers; see the trap below for why
+# no target links it.
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 find_package(glfw3 3.3 REQUIRED)
