@@ -14,7 +14,7 @@ tmp=$(mktemp -d)
 mkdir -p "$res"
 demos=$(grep -Ev '^[[:space:]]*(#|$)' demos/demos.txt)
 raw=$res/suite_raw.csv
-echo "demo,variant,backend,renderer,pass,max_error,mean_error,psnr_db,outside,golden,render_ms,reference_ms,verify_ms,rep,process_ms" >"$raw"
+echo "demo,variant,backend,renderer,pass,max_error,mean_error,psnr_db,outside,golden,render_ms,reference_ms,verify_ms,file,rep,process_ms" >"$raw"
 for driver in llvmpipe softpipe; do
   for backend in egl osmesa; do
     for d in $demos; do
@@ -38,8 +38,8 @@ rm -rf "$tmp"
   tail -n +2 "$raw" | cut -d, -f1,3,4 | sort -u | while IFS=, read -r d b r; do
     rows=$(awk -F, -v d="$d" -v b="$b" -v r="$r" '$1==d && $3==b && $4==r' "$raw")
     med() { echo "$rows" | cut -d, -f"$1" | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
-    n=$(echo "$rows" | awk -F, '$14==1' | wc -l)
-    proc=$(echo "$rows" | awk -F, '{print $14","$15}' | sort -u | cut -d, -f2 | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}')
+    n=$(echo "$rows" | awk -F, '$15==1' | wc -l)
+    proc=$(echo "$rows" | awk -F, '{print $15","$16}' | sort -u | cut -d, -f2 | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}')
     worst=$(echo "$rows" | cut -d, -f6 | sort -g | tail -1)
     echo "$d,$b,$r,$n,$proc,$(med 11),$(med 12),$(med 13),$worst"
   done

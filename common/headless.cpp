@@ -116,6 +116,13 @@ void check_golden(const ref::Expectation &expect, const std::string &path, Varia
     r.golden = g.pass() ? "ok" : path + " no longer matches the reference: " + g.reason();
 }
 
+// What GL draws for declared choices c: c itself, unless --mutate-gl names a wrong state.
+Choices drawn_choices(const gt_demo &demo, const Settings &s, Choices c) {
+    for (const auto &a : s.mutations)
+        apply_assignment(demo, c, a, "--mutate-gl");
+    return c;
+}
+
 VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &choices,
                           const Choices &drawn, const std::string &out_png) {
     const gt_demo &demo = renderer.demo;
@@ -134,12 +141,12 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     r.reference_ms = ms_since(t0);
     if (!expect) return r;
     t0 = Clock::now();
-    Image mask;
-    const bool want_images = !s.out_dir.empty();
-    r.verdict = verify(expect->impl, image, want_images ? &mask : nullptr);
+    r.verdict = verify(expect->impl, image);
     r.reference_ok = true;
     r.reason = r.verdict.reason();
-    if (!r.verdict.pass() && want_images) {
+    if (!r.verdict.pass() && !s.out_dir.empty()) {
+        Image mask; // only failures pay for a second pass that paints the mask
+        verify(expect->impl, image, &mask);
         write_png(s.out_dir + "/" + r.stem + ".diff.png",
                   amplified_difference(expect->impl, image));
         write_png(s.out_dir + "/" + r.stem + ".mask.png", mask);
@@ -168,10 +175,8 @@ int run_single(Renderer &renderer, const Settings &s) {
     Choices choices = default_choices(demo);
     for (const auto &a : s.sets)
         apply_assignment(demo, choices, a, "--set");
-    Choices drawn = choices;
-    for (const auto &a : s.mutations)
-        apply_assignment(demo, drawn, a, "--mutate-gl");
-    const VariantResult r = run_variant(renderer, s, choices, drawn, s.out);
+    const VariantResult r =
+        run_variant(renderer, s, choices, drawn_choices(demo, s, choices), s.out);
     if (!s.verify) return 0;
     printf("%s %s [%s %s]: %s; max error %.2f/255, PSNR %.1f dB; golden: %s\n", demo.name,
            r.label.c_str(), s.backend.c_str(), renderer.renderer_name().c_str(),
@@ -186,19 +191,15 @@ int run_all(Renderer &renderer, const Settings &s) {
     make_directories(s.out_dir);
     std::vector<VariantResult> results;
     const auto t0 = Clock::now();
-    for (const Choices &c : all_variants(demo)) {
-        Choices drawn = c; // --mutate-gl: GL draws a wrong state, the reference keeps c
-        for (const auto &a : s.mutations)
-            apply_assignment(demo, drawn, a, "--mutate-gl");
-        results.push_back(
-            run_variant(renderer, s, c, drawn, s.out_dir + "/" + file_stem(demo, c) + ".png"));
-    }
+    for (const Choices &c : all_variants(demo))
+        results.push_back(run_variant(renderer, s, c, drawn_choices(demo, s, c),
+                                      s.out_dir + "/" + file_stem(demo, c) + ".png"));
     const double total_ms = ms_since(t0);
 
     const std::string csv_path = s.out_dir + "/report.csv";
     std::ofstream csv(csv_path);
     csv << "demo,variant,backend,renderer,pass,max_error,mean_error,psnr_db,outside,golden,"
-           "render_ms,reference_ms,verify_ms\n";
+           "render_ms,reference_ms,verify_ms,file\n";
     int passed = 0;
     const VariantResult *worst = &results.front();
     for (const auto &r : results) {
@@ -208,7 +209,7 @@ int run_all(Renderer &renderer, const Settings &s) {
             << ',' << (r.pass() ? "pass" : "FAIL") << ',' << r.verdict.max_error << ','
             << r.verdict.mean_error << ',' << r.verdict.psnr << ',' << r.verdict.outside << ','
             << (r.golden_ok ? (r.golden == "updated" ? "updated" : "ok") : "FAIL") << ','
-            << r.render_ms << ',' << r.reference_ms << ',' << r.verify_ms << '\n';
+            << r.render_ms << ',' << r.reference_ms << ',' << r.verify_ms << ',' << r.stem << '\n';
     }
     if (!csv) throw std::runtime_error(csv_path + ": cannot write the report");
     printf("%-16s %2d/%-2zu pass  worst %5.2f/255 (%s)  %s %s  %.0f ms\n", demo.name, passed,

@@ -48,21 +48,4 @@ int wrap_index(int wrap_mode, int i, int size, bool linear) {
     return (j < 0 || j >= size) ? kBorderTexel : j;
 }
 
-const char *wrap_mode_name(int wrap_mode) {
-    switch (wrap_mode) {
-    case GL_REPEAT:
-        return "GL_REPEAT";
-    case GL_MIRRORED_REPEAT:
-        return "GL_MIRRORED_REPEAT";
-    case GL_CLAMP_TO_EDGE:
-        return "GL_CLAMP_TO_EDGE";
-    case GL_CLAMP:
-        return "GL_CLAMP";
-    case GL_CLAMP_TO_BORDER:
-        return "GL_CLAMP_TO_BORDER";
-    default:
-        return "unknown wrap mode";
-    }
-}
-
 } // namespace gt::ref

@@ -19,7 +19,4 @@ int wrap_index(int wrap_mode, int i, int size, bool linear);
 // The slide's example: "to repeat textures, use just the fractional part: 5.3 -> 0.3".
 double fractional_part(double s);
 
-// A readable token name for messages: "GL_MIRRORED_REPEAT".
-const char *wrap_mode_name(int wrap_mode);
-
 } // namespace gt::ref
