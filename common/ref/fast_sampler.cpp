@@ -3,9 +3,61 @@
 #include "gl_tokens.hpp"
 #include "wrap.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#include <immintrin.h>
+#define GT_REF_AVX2_KERNEL 1 // compiled for AVX2, taken where the CPU has it
+#endif
 
 namespace gt::ref {
+
+namespace {
+Float4 to_float4(const Texel &t) {
+#if defined(__SSE2__)
+    // Widen bytes to 32-bit lanes and convert: GCC turns __builtin_convertvector of bytes into
+    // four scalar conversions.
+    int bits;
+    std::memcpy(&bits, &t, sizeof bits);
+    const __m128i zero = _mm_setzero_si128();
+    const __m128i lanes =
+        _mm_unpacklo_epi16(_mm_unpacklo_epi8(_mm_cvtsi32_si128(bits), zero), zero);
+    return reinterpret_cast<Float4>(_mm_cvtepi32_ps(lanes));
+#else
+    using Byte4 = std::uint8_t __attribute__((vector_size(4)));
+    Byte4 b;
+    std::memcpy(&b, &t, sizeof b);
+    return __builtin_convertvector(b, Float4);
+#endif
+}
+
+Float4 to_float4(const Color &c) {
+    return Float4{static_cast<float>(c.r), static_cast<float>(c.g), static_cast<float>(c.b),
+                  static_cast<float>(c.a)};
+}
+
+Color to_color(Float4 v) { return {v[0], v[1], v[2], v[3]}; }
+
+// x + a (y - x): the slide's bilinear formula factored into lerps (fast_sampler.hpp says how
+// far from the double result this lands).
+Float4 lerp(Float4 x, Float4 y, float a) { return x + a * (y - x); }
+
+// wrap_index(mode, i + 1, size, true) without a second division under GL_REPEAT.
+int next_index(int wrap_mode, int i, int size) {
+    if (wrap_mode != GL_REPEAT) return wrap_index(wrap_mode, i + 1, size, true);
+    const int w = positive_mod(i, size) + 1;
+    return w == size ? 0 : w;
+}
+
+bool has_border(int wrap_mode) { return wrap_mode == GL_CLAMP || wrap_mode == GL_CLAMP_TO_BORDER; }
+bool power_of_two(int n) { return (n & (n - 1)) == 0; }
+} // namespace
 
 FastTexture2D::FastTexture2D(const Texture &tex, const Sampler &smp)
     : tex_(tex), smp_(with_texel_border(tex, smp)), switch_(magnification_switch(smp)),
@@ -14,53 +66,72 @@ FastTexture2D::FastTexture2D(const Texture &tex, const Sampler &smp)
     between_levels_ = linear_between_levels(smp.min_filter);
     level_filter_ = level_filter(smp.min_filter);
     needs_lambda_ = mipmapped_ || level_filter_ != smp.mag_filter;
+    any_border_ = has_border(smp.wrap_s) || has_border(smp.wrap_t);
+    border4_ = to_float4(smp_.border);
+    // The four-point kernel: LINEAR on every level it may read, and wrap modes it does with
+    // vector integer ops (a mask for GL_REPEAT on power-of-two levels, a clamp for
+    // GL_CLAMP_TO_EDGE).
+    four_point_kernel_ = smp.mag_filter == GL_LINEAR && level_filter_ == GL_LINEAR;
+    levels_.resize(static_cast<size_t>(tex.level_count()));
+    for (int k = 0; k < tex.level_count(); ++k) {
+        const Level &l = tex.level(k);
+        FastLevel &f = levels_[static_cast<size_t>(k)];
+        f.texels = l.texels.data();
+        f.width = l.width;
+        f.height = l.height;
+        // GL_REPEAT on power-of-two sizes (most textures) wraps both neighbours with a mask.
+        f.repeat_mask = smp.wrap_s == GL_REPEAT && smp.wrap_t == GL_REPEAT &&
+                        power_of_two(l.width) && power_of_two(l.height);
+        const bool s_ok = smp.wrap_s == GL_CLAMP_TO_EDGE ||
+                          (smp.wrap_s == GL_REPEAT && power_of_two(l.width));
+        const bool t_ok = smp.wrap_t == GL_CLAMP_TO_EDGE ||
+                          (smp.wrap_t == GL_REPEAT && power_of_two(l.height));
+        if (k >= base_ && k <= std::max(base_, last_)) four_point_kernel_ &= s_ok && t_ok;
+    }
 }
 
-Color FastTexture2D::level_nearest(int level, double s, double t) const {
-    const Level &l = tex_.level(level);
+__attribute__((always_inline)) inline Color FastTexture2D::level_nearest(int level, double s, double t) const {
+    const FastLevel &l = levels_[static_cast<size_t>(level)];
     const double u = wrap_coordinate(smp_.wrap_s, s) * l.width;
     const double v = wrap_coordinate(smp_.wrap_t, t) * l.height;
     const int i = wrap_index(smp_.wrap_s, floor_to_int(u), l.width, false);
     const int j = wrap_index(smp_.wrap_t, floor_to_int(v), l.height, false);
     if (i == kBorderTexel || j == kBorderTexel) return smp_.border;
-    return Color(l.at(i, j));
+    return Color(l.texels[static_cast<size_t>(j) * l.width + i]);
 }
 
-namespace {
-// wrap_index(mode, i + 1, size, true) without a second division under GL_REPEAT.
-int next_index(int wrap_mode, int i, int size) {
-    if (wrap_mode != GL_REPEAT) return wrap_index(wrap_mode, i + 1, size, true);
-    const int w = positive_mod(i, size) + 1;
-    return w == size ? 0 : w;
-}
-} // namespace
-
-Color FastTexture2D::level_linear(int level, double s, double t) const {
-    const Level &l = tex_.level(level);
+__attribute__((always_inline)) inline Float4 FastTexture2D::level_linear(int level, double s, double t) const {
+    const FastLevel &l = levels_[static_cast<size_t>(level)];
     const double pu = wrap_coordinate(smp_.wrap_s, s) * l.width - 0.5;
     const double pv = wrap_coordinate(smp_.wrap_t, t) * l.height - 0.5;
     const int i0 = floor_to_int(pu), j0 = floor_to_int(pv);
-    const double a = pu - i0, b = pv - j0;
-    const int i[2] = {wrap_index(smp_.wrap_s, i0, l.width, true),
-                      next_index(smp_.wrap_s, i0, l.width)};
-    const int j[2] = {wrap_index(smp_.wrap_t, j0, l.height, true),
-                      next_index(smp_.wrap_t, j0, l.height)};
-    Color texel[2][2];
+    const float a = static_cast<float>(pu - i0), b = static_cast<float>(pv - j0);
+    int i[2], j[2];
+    if (l.repeat_mask) {
+        i[0] = i0 & (l.width - 1);
+        i[1] = (i0 + 1) & (l.width - 1);
+        j[0] = j0 & (l.height - 1);
+        j[1] = (j0 + 1) & (l.height - 1);
+    } else {
+        i[0] = wrap_index(smp_.wrap_s, i0, l.width, true);
+        i[1] = next_index(smp_.wrap_s, i0, l.width);
+        j[0] = wrap_index(smp_.wrap_t, j0, l.height, true);
+        j[1] = next_index(smp_.wrap_t, j0, l.height);
+    }
+    Float4 texel[2][2];
     for (int dj = 0; dj < 2; ++dj)
         for (int di = 0; di < 2; ++di)
-            texel[dj][di] = (i[di] == kBorderTexel || j[dj] == kBorderTexel)
-                                ? smp_.border
-                                : Color(l.texels[static_cast<size_t>(j[dj]) * l.width + i[di]]);
-    // The slide's formula, same order of terms as sampling.cpp.
-    return (1 - a) * (1 - b) * texel[0][0] + a * (1 - b) * texel[0][1] + (1 - a) * b * texel[1][0] +
-           a * b * texel[1][1];
+            texel[dj][di] = any_border_ && (i[di] == kBorderTexel || j[dj] == kBorderTexel)
+                                ? border4_
+                                : to_float4(l.texels[static_cast<size_t>(j[dj]) * l.width + i[di]]);
+    return lerp(lerp(texel[0][0], texel[0][1], a), lerp(texel[1][0], texel[1][1], a), b);
 }
 
-Color FastTexture2D::level_sample(int level, int filter, double s, double t) const {
-    return filter == GL_LINEAR ? level_linear(level, s, t) : level_nearest(level, s, t);
+inline Color FastTexture2D::level_sample(int level, int filter, double s, double t) const {
+    return filter == GL_LINEAR ? to_color(level_linear(level, s, t)) : level_nearest(level, s, t);
 }
 
-Color FastTexture2D::sample(double s, double t, double lambda) const {
+inline Color FastTexture2D::sample_inline(double s, double t, double lambda) const {
     if (lambda <= switch_) return level_sample(base_, smp_.mag_filter, s, t);
     if (!mipmapped_) return level_sample(base_, level_filter_, s, t);
     const double x = base_ + lambda;
@@ -73,8 +144,214 @@ Color FastTexture2D::sample(double s, double t, double lambda) const {
     if (x >= last_) return level_sample(last_, level_filter_, s, t);
     const int d1 = floor_to_int(x);
     const double w = x - d1;
-    return (1 - w) * level_sample(d1, level_filter_, s, t) +
-           w * level_sample(d1 + 1, level_filter_, s, t);
+    if (level_filter_ == GL_LINEAR) // trilinear: the lerp between levels in float too
+        return to_color(lerp(level_linear(d1, s, t), level_linear(d1 + 1, s, t),
+                             static_cast<float>(w)));
+    return (1 - w) * level_nearest(d1, s, t) + w * level_nearest(d1 + 1, s, t);
+}
+
+Color FastTexture2D::sample(double s, double t, double lambda) const {
+    return sample_inline(s, t, lambda);
+}
+
+FastTexture2D::LinearLevels FastTexture2D::linear_levels(double lambda) const {
+    // sample_inline's choices for a LINEAR-only sampler, as (a, b, w).
+    if (lambda <= switch_ || !mipmapped_) return {base_, base_, 0.0f};
+    const double x = base_ + lambda;
+    if (!between_levels_) {
+        const int d = -floor_to_int(-(x + 0.5)) - 1;
+        const int level = d <= base_ ? base_ : d >= last_ ? last_ : d;
+        return {level, level, 0.0f};
+    }
+    if (x >= last_) return {last_, last_, 0.0f};
+    const int d1 = floor_to_int(x);
+    return {d1, d1 + 1, static_cast<float>(x - d1)};
+}
+
+namespace {
+using Double4 = double __attribute__((vector_size(32)));
+using Int4 = std::int32_t __attribute__((vector_size(16)));
+
+// floor(x) per lane by truncation, as floor_to_int (the caller checked the range).
+Int4 floor4(Double4 x) {
+    const Int4 i = __builtin_convertvector(x, Int4);
+    return i + __builtin_convertvector(__builtin_convertvector(i, Double4) > x, Int4);
+}
+
+// The pair of texel indices (i0, i0 + 1) under GL_REPEAT (size a power of two) or
+// GL_CLAMP_TO_EDGE, as wrap_index and next_index give them.
+void wrap4(int wrap_mode, Int4 i0, int size, Int4 &first, Int4 &second) {
+    if (wrap_mode == GL_REPEAT) {
+        first = i0 & (size - 1);
+        second = (i0 + 1) & (size - 1);
+        return;
+    }
+    const Int4 zero = {0, 0, 0, 0}, last = zero + (size - 1);
+    const Int4 i1 = i0 + 1;
+    first = i0 < zero ? zero : i0 > last ? last : i0;
+    second = i1 < zero ? zero : i1 > last ? last : i1;
+}
+} // namespace
+
+bool FastTexture2D::level_linear4(int level, const double *s, const double *t,
+                                  Float4 out[4]) const {
+    const FastLevel &l = levels_[static_cast<size_t>(level)];
+    const Double4 s4 = {s[0], s[1], s[2], s[3]}, t4 = {t[0], t[1], t[2], t[3]};
+    const Double4 pu = s4 * static_cast<double>(l.width) - 0.5;
+    const Double4 pv = t4 * static_cast<double>(l.height) - 0.5;
+    for (int k = 0; k < 4; ++k)
+        if (!(std::abs(pu[k]) < 1073741824.0 && std::abs(pv[k]) < 1073741824.0)) return false;
+    const Int4 i0 = floor4(pu), j0 = floor4(pv);
+    const Float4 a = __builtin_convertvector(pu - __builtin_convertvector(i0, Double4), Float4);
+    const Float4 b = __builtin_convertvector(pv - __builtin_convertvector(j0, Double4), Float4);
+    Int4 i[2], j[2];
+    wrap4(smp_.wrap_s, i0, l.width, i[0], i[1]);
+    wrap4(smp_.wrap_t, j0, l.height, j[0], j[1]);
+    const Int4 row[2] = {j[0] * l.width, j[1] * l.width};
+    for (int k = 0; k < 4; ++k) {
+        const Texel *r0 = l.texels + row[0][k], *r1 = l.texels + row[1][k];
+        out[k] = lerp(lerp(to_float4(r0[i[0][k]]), to_float4(r0[i[1][k]]), a[k]),
+                      lerp(to_float4(r1[i[0][k]]), to_float4(r1[i[1][k]]), a[k]), b[k]);
+    }
+    return true;
+}
+
+#if GT_REF_AVX2_KERNEL
+// Eight points on one level, AVX2, channels in separate registers: level_linear4's math with
+// the same roundings in the same order (floor by roundpd instead of truncation: equal in
+// floor_to_int's range), so its results are bit-identical. The texel words come by gathers.
+struct FastTexture2D::Linear8 {
+    __m256 channel[4]; // R, G, B, A of points 0..7
+};
+
+namespace {
+__attribute__((target("avx2"))) __m256i wrap8(int wrap_mode, __m256i i, int size) {
+    if (wrap_mode == GL_REPEAT) return _mm256_and_si256(i, _mm256_set1_epi32(size - 1));
+    return _mm256_min_epi32(_mm256_max_epi32(i, _mm256_setzero_si256()),
+                            _mm256_set1_epi32(size - 1));
+}
+
+__attribute__((target("avx2"))) __m256 lerp8(__m256 x, __m256 y, __m256 a) {
+    return _mm256_add_ps(x, _mm256_mul_ps(a, _mm256_sub_ps(y, x)));
+}
+
+// floor(s * size - 0.5) for eight doubles, its fraction as floats; false if out of range.
+__attribute__((target("avx2"))) bool texel_position8(const double *s, int size, __m256i &index,
+                                                      __m256 &fraction) {
+    const __m256d scale = _mm256_set1_pd(size), half = _mm256_set1_pd(0.5);
+    const __m256d p0 = _mm256_sub_pd(_mm256_mul_pd(_mm256_loadu_pd(s), scale), half);
+    const __m256d p1 = _mm256_sub_pd(_mm256_mul_pd(_mm256_loadu_pd(s + 4), scale), half);
+    const __m256d sign = _mm256_set1_pd(-0.0), limit = _mm256_set1_pd(1073741824.0);
+    const int in0 = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_andnot_pd(sign, p0), limit, _CMP_LT_OQ));
+    const int in1 = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_andnot_pd(sign, p1), limit, _CMP_LT_OQ));
+    if ((in0 & in1) != 15) return false;
+    const __m256d f0 = _mm256_floor_pd(p0), f1 = _mm256_floor_pd(p1);
+    index = _mm256_set_m128i(_mm256_cvttpd_epi32(f1), _mm256_cvttpd_epi32(f0));
+    fraction = _mm256_set_m128(_mm256_cvtpd_ps(_mm256_sub_pd(p1, f1)),
+                               _mm256_cvtpd_ps(_mm256_sub_pd(p0, f0)));
+    return true;
+}
+} // namespace
+
+__attribute__((target("avx2"))) bool FastTexture2D::level_linear8(int level, const double *s,
+                                                                   const double *t,
+                                                                   Linear8 &out) const {
+    const FastLevel &l = levels_[static_cast<size_t>(level)];
+    __m256i i0, j0;
+    __m256 a, b;
+    if (!texel_position8(s, l.width, i0, a) || !texel_position8(t, l.height, j0, b)) return false;
+    const __m256i one = _mm256_set1_epi32(1), width = _mm256_set1_epi32(l.width);
+    const __m256i ia = wrap8(smp_.wrap_s, i0, l.width);
+    const __m256i ib = wrap8(smp_.wrap_s, _mm256_add_epi32(i0, one), l.width);
+    const __m256i ra = _mm256_mullo_epi32(wrap8(smp_.wrap_t, j0, l.height), width);
+    const __m256i rb = _mm256_mullo_epi32(wrap8(smp_.wrap_t, _mm256_add_epi32(j0, one), l.height),
+                                          width);
+    const int *texels = reinterpret_cast<const int *>(l.texels);
+    const __m256i word[4] = {_mm256_i32gather_epi32(texels, _mm256_add_epi32(ra, ia), 4),
+                             _mm256_i32gather_epi32(texels, _mm256_add_epi32(ra, ib), 4),
+                             _mm256_i32gather_epi32(texels, _mm256_add_epi32(rb, ia), 4),
+                             _mm256_i32gather_epi32(texels, _mm256_add_epi32(rb, ib), 4)};
+    const __m256i byte = _mm256_set1_epi32(255);
+    for (int c = 0; c < 4; ++c) {
+        __m256 v[4];
+        for (int k = 0; k < 4; ++k)
+            v[k] = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(word[k], 8 * c), byte));
+        out.channel[c] = lerp8(lerp8(v[0], v[1], a), lerp8(v[2], v[3], a), b);
+    }
+    return true;
+}
+
+__attribute__((target("avx2"))) bool FastTexture2D::sample8(const double *s, const double *t,
+                                                             const LinearLevels *lv,
+                                                             Color *out) const {
+    Linear8 va, vb;
+    if (!level_linear8(lv[0].a, s, t, va)) return false;
+    if (lv[0].b != lv[0].a) {
+        if (!level_linear8(lv[0].b, s, t, vb)) return false;
+        const __m256 w = _mm256_setr_ps(lv[0].w, lv[1].w, lv[2].w, lv[3].w, lv[4].w, lv[5].w,
+                                        lv[6].w, lv[7].w);
+        for (int c = 0; c < 4; ++c)
+            va.channel[c] = lerp8(va.channel[c], vb.channel[c], w);
+    }
+    for (int half = 0; half < 2; ++half) { // channel registers to Colors
+        __m128 p[4];
+        for (int c = 0; c < 4; ++c)
+            p[c] = half ? _mm256_extractf128_ps(va.channel[c], 1)
+                        : _mm256_castps256_ps128(va.channel[c]);
+        _MM_TRANSPOSE4_PS(p[0], p[1], p[2], p[3]);
+        for (int k = 0; k < 4; ++k)
+            _mm256_storeu_pd(&out[4 * half + k][0], _mm256_cvtps_pd(p[k]));
+    }
+    return true;
+}
+#endif
+
+bool FastTexture2D::sample4(const double *s, const double *t, const LinearLevels *lv,
+                            Color *out) const {
+    Float4 va[4], vb[4];
+    if (!level_linear4(lv[0].a, s, t, va)) return false;
+    if (lv[0].b == lv[0].a) {
+        for (int m = 0; m < 4; ++m)
+            out[m] = to_color(va[m]);
+        return true;
+    }
+    if (!level_linear4(lv[0].b, s, t, vb)) return false;
+    for (int m = 0; m < 4; ++m)
+        out[m] = to_color(lerp(va[m], vb[m], lv[m].w));
+    return true;
+}
+
+void FastTexture2D::sample_n(const double *s, const double *t, const double *lambda, int n,
+                             Color *out) const {
+    int k = 0;
+    if (four_point_kernel_) {
+#if GT_REF_AVX2_KERNEL
+        static const bool avx2 = __builtin_cpu_supports("avx2");
+        const int group = avx2 ? 8 : 4;
+#else
+        const int group = 4;
+#endif
+        for (; k + group <= n; k += group) {
+            LinearLevels lv[8];
+            bool same = true;
+            for (int m = 0; m < group; ++m) {
+                lv[m] = linear_levels(lambda[k + m]);
+                same = same && lv[m].a == lv[0].a && lv[m].b == lv[0].b;
+            }
+#if GT_REF_AVX2_KERNEL
+            if (same && (group == 8 ? sample8(s + k, t + k, lv, out + k)
+                                    : sample4(s + k, t + k, lv, out + k)))
+                continue;
+#else
+            if (same && sample4(s + k, t + k, lv, out + k)) continue;
+#endif
+            // Levels differ within the group, or a coordinate is out of range (reported there).
+            for (int m = 0; m < group; ++m)
+                out[k + m] = sample_inline(s[k + m], t[k + m], lambda[k + m]);
+        }
+    }
+    for (; k < n; ++k)
+        out[k] = sample_inline(s[k], t[k], lambda[k]);
 }
 
 } // namespace gt::ref

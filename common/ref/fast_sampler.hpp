@@ -1,7 +1,22 @@
 // The ideal value of a 2D texture lookup, fast: the math of sample_lod (filter.cpp) specialized
 // once per texture and sampler (levels resolved, border converted, four wrapped indices per
 // bilinear lookup instead of eight), for the per-pixel ideal image that every verification
-// computes. ref_stress_tests checks it equals sample_lod.
+// computes.
+//
+// Where it departs from sample_lod, and why that is sound:
+// - Texel selection, the bilinear weights and lambda are computed in double exactly as
+//   sample_lod computes them; only the LINEAR filter's lerps (and the lerp between two LINEAR
+//   levels) run in float, four channels per SIMD register. A lerp x + a (y - x) of values in
+//   [0, 255] adds at most 4 roundings of half an ulp of 255, 2^-17 each (a's conversion,
+//   y - x, the product, the sum) and carries its inputs' errors convexly; a border color's
+//   conversion to float adds one more. Trilinear nests three lerps (row, column, level):
+//   1 + 3 * 4 = 13 roundings, 9.9e-5, plus sample_lod's own double rounding (~1e-13), below
+//   kFastIdealError = 2^-13. NEAREST copies are exact.
+// - Every LINEAR result's bounds carry kLinearArithmetic (0.5) or kMipLerpArithmetic (0.5) of
+//   latitude, far beyond 2^-13, so a byte within 0.5 of this ideal is still inside the bounds:
+//   the verifier's fast path stays sound.
+// ref_stress_tests checks both against sample_lod (to kFastIdealError) and against each other
+// (sample_n's four-pixel kernel must equal sample exactly).
 #pragma once
 
 #include "filter.hpp"
@@ -10,6 +25,13 @@
 
 namespace gt::ref {
 
+// How far the fast ideal may lie from sample_lod's, in 8-bit units (derived above).
+constexpr double kFastIdealError = 1.0 / 8192;
+
+// Four float channels in one SIMD register (GCC/Clang vector extension: SSE on x86-64, NEON
+// on ARM): a bilinear lookup is three lerps of four channels, one register operation each.
+using Float4 = float __attribute__((vector_size(16)));
+
 class FastTexture2D {
   public:
     // tex must outlive this (it is read, not copied).
@@ -17,19 +39,50 @@ class FastTexture2D {
     FastTexture2D(Texture &&, const Sampler &) = delete;
     // At (s, t) and level of detail lambda.
     Color sample(double s, double t, double lambda) const;
+    // sample() at n points: out[k] = sample(s[k], t[k], lambda[k]). Four points whose lambdas
+    // pick the same levels take one kernel that computes their texel indices and weights
+    // together (LINEAR filters, GL_REPEAT on power-of-two levels or GL_CLAMP_TO_EDGE).
+    void sample_n(const double *s, const double *t, const double *lambda, int n, Color *out) const;
     // False when every lambda gives the same result (one filter on one level): no log2 then.
     bool needs_lambda() const { return needs_lambda_; }
 
   private:
+    struct FastLevel {
+        const Texel *texels;
+        int width, height;
+        bool repeat_mask; // GL_REPEAT on both axes and power-of-two sizes: wrap by a mask
+    };
+    // The levels (a, b) a LINEAR-only sampler reads at lambda, blended by w (b == a, w == 0 on
+    // one level).
+    struct LinearLevels {
+        int a, b;
+        float w;
+    };
+    Color sample_inline(double s, double t, double lambda) const;
     Color level_nearest(int level, double s, double t) const;
-    Color level_linear(int level, double s, double t) const;
+    Float4 level_linear(int level, double s, double t) const;
     Color level_sample(int level, int filter, double s, double t) const;
+    LinearLevels linear_levels(double lambda) const;
+    // Four points on one level: their LINEAR results. False (nothing written) when a
+    // coordinate is out of floor_to_int's range, so the caller takes the path that reports it.
+    bool level_linear4(int level, const double *s, const double *t, Float4 out[4]) const;
+    // Four (or, where the CPU has AVX2, eight) points whose levels lv[0] gives: their results,
+    // or false as level_linear4.
+    bool sample4(const double *s, const double *t, const LinearLevels *lv, Color *out) const;
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+    struct Linear8; // eight points' channels, one AVX register each
+    bool sample8(const double *s, const double *t, const LinearLevels *lv, Color *out) const;
+    bool level_linear8(int level, const double *s, const double *t, Linear8 &out) const;
+#endif
 
     const Texture &tex_;
+    std::vector<FastLevel> levels_;
+    Float4 border4_;
     Sampler smp_;
     double switch_;
     int base_, last_;
-    bool mipmapped_, between_levels_, needs_lambda_;
+    bool mipmapped_, between_levels_, needs_lambda_, any_border_;
+    bool four_point_kernel_; // sample_n's kernel applies (see there)
     int level_filter_;
 };
 

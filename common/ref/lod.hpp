@@ -7,6 +7,11 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
 namespace gt::ref {
 
 // Derivatives of (u, v, w) = (s * width, t * height, r * depth) of the base level, along window
@@ -43,9 +48,46 @@ double lod_area(const TexelDerivatives &d);
 
 // lambda_base = log2(rho); lambda' = lambda_base + clamp(bias, -max_bias, max_bias); lambda is
 // lambda' clamped to [min_lod, max_lod] (GL 2.1 eq. 3.17).
+inline double bias_and_clamp(double lambda_base, const Sampler &smp) {
+    const double lambda =
+        lambda_base + std::clamp(smp.lod_bias, -smp.max_lod_bias, smp.max_lod_bias);
+    return std::clamp(lambda, smp.min_lod, smp.max_lod);
+}
 double lambda_from_rho(double rho, const Sampler &smp);
-// The same from rho^2 (log2(rho) = log2(rho^2) / 2, one square root fewer).
-double lambda_from_rho_squared(double rho2, const Sampler &smp);
+
+// log2(x) within 1e-12 of std::log2 (a series on the mantissa; libm's log2 took a third of the
+// fast ideal's time). Zero, negative, subnormal, infinite and NaN x go to std::log2.
+inline double log2_series(double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    const int biased = static_cast<int>(bits >> 52); // the sign bit makes negatives >= 2048
+    if (biased <= 0 || biased >= 2047) return std::log2(x);
+    bits = (bits & 0x000fffffffffffffu) | 0x3ff0000000000000u; // mantissa m in [1, 2)
+    double m;
+    std::memcpy(&m, &bits, sizeof m);
+    int e = biased - 1023;
+    if (m > 1.4142135623730951) {
+        m *= 0.5;
+        ++e;
+    }
+    // ln m = 2 atanh z = 2 (z + z^3/3 + ... + z^13/13 + ...), z = (m - 1)/(m + 1), |z| <= 3 - 2
+    // sqrt 2 = 0.1716: the first term left out, 2 z^15 / 15 / ln 2, is below 6.4e-13.
+    const double z = (m - 1) / (m + 1), z2 = z * z;
+    const double series =
+        1 + z2 * (1.0 / 3 +
+                  z2 * (1.0 / 5 +
+                        z2 * (1.0 / 7 + z2 * (1.0 / 9 + z2 * (1.0 / 11 + z2 * (1.0 / 13))))));
+    return e + z * series * 2.8853900817779268; // 2 / ln 2
+}
+
+// lambda from rho^2 (log2(rho) = log2(rho^2) / 2, one square root fewer), log2 by
+// log2_series: it runs once per pixel of every projective ideal.
+inline double lambda_from_rho_squared(double rho2, const Sampler &smp) {
+    return bias_and_clamp(0.5 * log2_series(rho2), smp);
+}
+// lambda[k] = lambda_from_rho_squared(rho2[k], smp) for k < n, bit for bit; four at a time
+// where the CPU has AVX2.
+void lambda_from_rho_squared_n(const double *rho2, int n, const Sampler &smp, double *lambda);
 
 struct LodRange {
     double lo, hi;

@@ -5,6 +5,7 @@
 #include "gl_tokens.hpp"
 #include "precision.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <utility>
@@ -76,7 +77,7 @@ Color ProjectiveTexture::ideal(int x, int y) const {
 }
 
 void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
-    const double px = x0 + 0.5, py = y + 0.5;
+    const double py = y + 0.5;
     if (anisotropic_) { // EWA on the levels of lambda' (anisotropic.hpp)
         for (int x = x0; x < x1; ++x) {
             glm::dvec3 dx, dy;
@@ -96,26 +97,37 @@ void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
         }
         return;
     }
-    // map_.at and map_.derivatives along the row, inlined: this runs for every pixel of
-    // every render. The planes are evaluated afresh per pixel (no running sums: exact).
+    // map_.at and map_.derivatives along the row, inlined, in chunks the fast sampler takes at
+    // once: this runs for every pixel of every render. The planes are evaluated afresh per
+    // pixel (no running sums: exact).
     const double w = base_size_.x, h = base_size_.y;
     const bool lod = fast_.needs_lambda();
-    for (int x = x0; x < x1; ++x) {
-        const double fx = px + (x - x0);
-        const double S = map_.s.x * fx + map_.s.y * py + map_.s.z;
-        const double T = map_.t.x * fx + map_.t.y * py + map_.t.z;
-        const double Q = map_.q.x * fx + map_.q.y * py + map_.q.z;
-        const double inv_q = 1 / Q, s = S * inv_q, t = T * inv_q;
-        double lambda = 0;
-        if (lod) {
-            const double ux = (map_.s.x - s * map_.q.x) * inv_q * w;
-            const double uy = (map_.s.y - s * map_.q.y) * inv_q * w;
-            const double vx = (map_.t.x - t * map_.q.x) * inv_q * h;
-            const double vy = (map_.t.y - t * map_.q.y) * inv_q * h;
-            // GL's rho = max(|dx|, |dy|) in texels, taken squared.
-            lambda = lambda_from_rho_squared(std::max(ux * ux + vx * vx, uy * uy + vy * vy), smp_);
+    constexpr int kChunk = 64;
+    double s[kChunk], t[kChunk], inv_q[kChunk], lambda[kChunk];
+    for (int c0 = x0; c0 < x1; c0 += kChunk) {
+        const int n = std::min(kChunk, x1 - c0);
+        for (int k = 0; k < n; ++k) {
+            const double fx = c0 + k + 0.5;
+            const double S = map_.s.x * fx + map_.s.y * py + map_.s.z;
+            const double T = map_.t.x * fx + map_.t.y * py + map_.t.z;
+            inv_q[k] = 1 / (map_.q.x * fx + map_.q.y * py + map_.q.z);
+            s[k] = S * inv_q[k];
+            t[k] = T * inv_q[k];
         }
-        out[x - x0] = fast_.sample(s, t, lambda);
+        if (!lod) {
+            std::fill(lambda, lambda + n, 0.0);
+        } else {
+            for (int k = 0; k < n; ++k) {
+                const double ux = (map_.s.x - s[k] * map_.q.x) * inv_q[k] * w;
+                const double uy = (map_.s.y - s[k] * map_.q.y) * inv_q[k] * w;
+                const double vx = (map_.t.x - t[k] * map_.q.x) * inv_q[k] * h;
+                const double vy = (map_.t.y - t[k] * map_.q.y) * inv_q[k] * h;
+                // GL's rho = max(|dx|, |dy|) in texels, taken squared.
+                lambda[k] = std::max(ux * ux + vx * vx, uy * uy + vy * vy);
+            }
+            lambda_from_rho_squared_n(lambda, n, smp_, lambda);
+        }
+        fast_.sample_n(s, t, lambda, n, out + (c0 - x0));
     }
 }
 
