@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 using namespace gt::ref;
@@ -90,6 +91,54 @@ TEST(Lod, BiasIsClampedThenLambdaIsClampedToMinMaxLod) {
     EXPECT_DOUBLE_EQ(lambda_from_rho(1.0, s), 0.25); // log2 1 = 0 < min_lod
     EXPECT_DOUBLE_EQ(lambda_from_rho(64.0, s), 2.5); // 6 > max_lod
     EXPECT_DOUBLE_EQ(lambda_from_rho(0.0, s), 0.25); // log2 0 = -inf
+}
+
+TEST(Lod, Log2SeriesIsWithinItsTruncationBound) {
+    // log2_series leaves out the series from 2 z^15 / 15 / ln 2 on (< 6.4e-13, lod.hpp); its
+    // dozen double roundings add < 2e-13 at exponents up to 1023. So 1e-12 against libm.
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> mantissa(1, 2);
+    std::uniform_int_distribution<int> exponent(-1021, 1023);
+    double worst = 0;
+    for (int n = 0; n < 100000; ++n) {
+        const double x = std::ldexp(mantissa(rng), exponent(rng));
+        worst = std::max(worst, std::abs(log2_series(x) - std::log2(x)));
+    }
+    // The worst |z| is at the split m = sqrt 2: both sides of it.
+    for (double m = 1.4142135623730951 - 1e-6; m < 1.4142135623730951 + 1e-6; m += 1e-8)
+        worst = std::max(worst, std::abs(log2_series(m) - std::log2(m)));
+    EXPECT_LT(worst, 1e-12);
+    for (int e = -1022; e <= 1023; ++e)
+        ASSERT_EQ(log2_series(std::ldexp(1.0, e)), e); // z = 0: exact
+    // Zero, subnormals, infinity, negatives and NaN are libm's.
+    EXPECT_EQ(log2_series(0.0), -HUGE_VAL);
+    EXPECT_EQ(log2_series(HUGE_VAL), HUGE_VAL);
+    EXPECT_EQ(log2_series(1e-310), std::log2(1e-310));
+    EXPECT_TRUE(std::isnan(log2_series(-1.0)));
+    EXPECT_TRUE(std::isnan(log2_series(std::nan(""))));
+}
+
+TEST(Lod, LambdaFourAtATimeEqualsOneAtATime) {
+    // lambda_from_rho_squared_n's AVX2 lanes repeat lambda_from_rho_squared's operations: equal
+    // bit for bit, through bias and both clamps, and special values fall back to it.
+    std::mt19937_64 rng(6);
+    std::uniform_real_distribution<double> exponent(-40, 40);
+    for (int trial = 0; trial < 200; ++trial) {
+        Sampler smp;
+        smp.lod_bias = trial % 3 ? 0.0 : exponent(rng) / 8;
+        if (trial % 2) {
+            smp.min_lod = exponent(rng) / 10;
+            smp.max_lod = smp.min_lod + std::abs(exponent(rng)) / 10;
+        }
+        constexpr int kCount = 37;
+        double rho2[kCount], lambda[kCount];
+        for (int k = 0; k < kCount; ++k)
+            rho2[k] = std::exp2(exponent(rng));
+        if (trial % 5 == 0) rho2[trial % kCount] = trial % 2 ? 0.0 : HUGE_VAL;
+        lambda_from_rho_squared_n(rho2, kCount, smp, lambda);
+        for (int k = 0; k < kCount; ++k)
+            ASSERT_EQ(lambda[k], lambda_from_rho_squared(rho2[k], smp)) << "rho^2 " << rho2[k];
+    }
 }
 
 TEST(Lod, RangeSpansTheRhoBoundsAndLog2Precision) {

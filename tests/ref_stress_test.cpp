@@ -79,9 +79,9 @@ TEST(Stress, IntervalAlwaysContainsTheIdealAndStaysInRange) {
 }
 
 TEST(Stress, FastIdealEqualsTheGenericSampler) {
-    // FastTexture2D re-implements sample_lod for speed; both evaluate the same formulas in the
-    // same order, so they agree to rounding (1e-9 of an 8-bit unit leaves room for a compiler
-    // contracting a multiply-add differently in one of them).
+    // FastTexture2D re-implements sample_lod for speed: the same texel choices and weights in
+    // double, its LINEAR lerps in float, so they agree to kFastIdealError (2^-13, derived in
+    // fast_sampler.hpp from the float lerps' roundings).
     std::mt19937 rng(3);
     const int min_filters[] = {GL_NEAREST,
                                GL_LINEAR,
@@ -123,10 +123,82 @@ TEST(Stress, FastIdealEqualsTheGenericSampler) {
                         const Color a = fast.sample(s, t, lambda);
                         const Color b = sample_lod(tex, smp, 0, {s, t, 0}, lambda);
                         for (int c = 0; c < 4; ++c)
-                            ASSERT_NEAR(a[c], b[c], 1e-9)
+                            ASSERT_NEAR(a[c], b[c], kFastIdealError)
                                 << "size " << size << " min 0x" << std::hex << min_filter;
                     }
                 }
     }
     EXPECT_EQ(cases, 4L * 5 * 6 * 2 * 200);
+}
+
+TEST(Stress, FastIdealOfManyPointsEqualsOnePointAtATime) {
+    // sample_n's kernels (four points portable, eight with AVX2) compute what sample computes
+    // with the same roundings in the same order: bit-identical, every format, wrap pair, filter
+    // pair and level range, with groups of points on one level (the kernel) and on several
+    // (one at a time).
+    std::mt19937 rng(4);
+    std::uniform_real_distribution<double> coord(-3, 3), lod(-2, 8);
+    const int min_filters[] = {GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR,
+                               GL_NEAREST_MIPMAP_LINEAR};
+    long kernel_cases = 0;
+    for (int size : {1, 8, 16, 37}) {
+        Texture tex;
+        tex.base_format = size == 16 ? GL_LUMINANCE_ALPHA : GL_RGBA;
+        tex.faces.resize(1);
+        for (int w = size, h = std::max(1, size / 4);;
+             w = std::max(1, w / 2), h = std::max(1, h / 2)) {
+            tex.faces[0].push_back(random_texture(rng, w, h));
+            if (w == 1 && h == 1) break;
+        }
+        for (int wrap_s : kWraps)
+            for (int wrap_t : kWraps)
+                for (int min_filter : min_filters)
+                    for (int mag_filter : kFilters) {
+                        Sampler smp;
+                        smp.wrap_s = wrap_s;
+                        smp.wrap_t = wrap_t;
+                        smp.min_filter = min_filter;
+                        smp.mag_filter = mag_filter;
+                        smp.base_level = static_cast<int>(rng() % tex.level_count());
+                        FastTexture2D fast(tex, smp);
+                        // The kernel takes LINEAR on both sides and the wraps it does in vector
+                        // integer ops: a mask (REPEAT, power-of-two sizes) or a clamp.
+                        bool power_of_two = true; // every level it may read
+                        for (int l = smp.base_level; l <= last_mip_level(tex, smp); ++l) {
+                            const Level &level = tex.level(l);
+                            power_of_two = power_of_two && (level.width & (level.width - 1)) == 0 &&
+                                           (level.height & (level.height - 1)) == 0;
+                        }
+                        auto vector_wrap = [&](int wrap) {
+                            return wrap == GL_CLAMP_TO_EDGE || (wrap == GL_REPEAT && power_of_two);
+                        };
+                        ASSERT_EQ(fast.kernel_applies(),
+                                  mag_filter == GL_LINEAR &&
+                                      min_filter != GL_NEAREST_MIPMAP_LINEAR &&
+                                      vector_wrap(wrap_s) && vector_wrap(wrap_t));
+                        kernel_cases += fast.kernel_applies();
+                        for (int width : {4, 8}) {
+                            fast.set_kernel_width(width);
+                            constexpr int kPoints = 67; // not a multiple of 4 or 8
+                            double s[kPoints], t[kPoints], lambda[kPoints];
+                            for (int k = 0; k < kPoints; ++k) {
+                                s[k] = coord(rng);
+                                t[k] = coord(rng);
+                                // Every other group of 8 shares one lambda (one level pair), the
+                                // rest pick theirs.
+                                lambda[k] = (k / 8) % 2 && k % 8 ? lambda[k - 1] : lod(rng);
+                            }
+                            Color out[kPoints];
+                            fast.sample_n(s, t, lambda, kPoints, out);
+                            for (int k = 0; k < kPoints; ++k) {
+                                const Color one = fast.sample(s[k], t[k], lambda[k]);
+                                for (int c = 0; c < 4; ++c)
+                                    ASSERT_EQ(out[k][c], one[c])
+                                        << "size " << size << " point " << k << " width "
+                                        << fast.kernel_width();
+                            }
+                        }
+                    }
+    }
+    EXPECT_GT(kernel_cases, 0);
 }

@@ -42,11 +42,15 @@ Float4 to_float4(const Color &c) {
                   static_cast<float>(c.a)};
 }
 
-Color to_color(Float4 v) { return {v[0], v[1], v[2], v[3]}; }
+Color to_color(Float4 v) {
+    return {v[0], v[1], v[2], v[3]};
+}
 
 // x + a (y - x): the slide's bilinear formula factored into lerps (fast_sampler.hpp says how
 // far from the double result this lands).
-Float4 lerp(Float4 x, Float4 y, float a) { return x + a * (y - x); }
+Float4 lerp(Float4 x, Float4 y, float a) {
+    return x + a * (y - x);
+}
 
 // wrap_index(mode, i + 1, size, true) without a second division under GL_REPEAT.
 int next_index(int wrap_mode, int i, int size) {
@@ -55,8 +59,12 @@ int next_index(int wrap_mode, int i, int size) {
     return w == size ? 0 : w;
 }
 
-bool has_border(int wrap_mode) { return wrap_mode == GL_CLAMP || wrap_mode == GL_CLAMP_TO_BORDER; }
-bool power_of_two(int n) { return (n & (n - 1)) == 0; }
+bool has_border(int wrap_mode) {
+    return wrap_mode == GL_CLAMP || wrap_mode == GL_CLAMP_TO_BORDER;
+}
+bool power_of_two(int n) {
+    return (n & (n - 1)) == 0;
+}
 } // namespace
 
 FastTexture2D::FastTexture2D(const Texture &tex, const Sampler &smp)
@@ -68,10 +76,11 @@ FastTexture2D::FastTexture2D(const Texture &tex, const Sampler &smp)
     needs_lambda_ = mipmapped_ || level_filter_ != smp.mag_filter;
     any_border_ = has_border(smp.wrap_s) || has_border(smp.wrap_t);
     border4_ = to_float4(smp_.border);
-    // The four-point kernel: LINEAR on every level it may read, and wrap modes it does with
+    // sample_n's kernel: LINEAR on every level it may read, and wrap modes it does with
     // vector integer ops (a mask for GL_REPEAT on power-of-two levels, a clamp for
     // GL_CLAMP_TO_EDGE).
-    four_point_kernel_ = smp.mag_filter == GL_LINEAR && level_filter_ == GL_LINEAR;
+    kernel_applies_ = smp.mag_filter == GL_LINEAR && level_filter_ == GL_LINEAR;
+    kernel_width_ = kernel_width_max();
     levels_.resize(static_cast<size_t>(tex.level_count()));
     for (int k = 0; k < tex.level_count(); ++k) {
         const Level &l = tex.level(k);
@@ -82,15 +91,16 @@ FastTexture2D::FastTexture2D(const Texture &tex, const Sampler &smp)
         // GL_REPEAT on power-of-two sizes (most textures) wraps both neighbours with a mask.
         f.repeat_mask = smp.wrap_s == GL_REPEAT && smp.wrap_t == GL_REPEAT &&
                         power_of_two(l.width) && power_of_two(l.height);
-        const bool s_ok = smp.wrap_s == GL_CLAMP_TO_EDGE ||
-                          (smp.wrap_s == GL_REPEAT && power_of_two(l.width));
-        const bool t_ok = smp.wrap_t == GL_CLAMP_TO_EDGE ||
-                          (smp.wrap_t == GL_REPEAT && power_of_two(l.height));
-        if (k >= base_ && k <= std::max(base_, last_)) four_point_kernel_ &= s_ok && t_ok;
+        const bool s_ok =
+            smp.wrap_s == GL_CLAMP_TO_EDGE || (smp.wrap_s == GL_REPEAT && power_of_two(l.width));
+        const bool t_ok =
+            smp.wrap_t == GL_CLAMP_TO_EDGE || (smp.wrap_t == GL_REPEAT && power_of_two(l.height));
+        if (k >= base_ && k <= std::max(base_, last_)) kernel_applies_ &= s_ok && t_ok;
     }
 }
 
-__attribute__((always_inline)) inline Color FastTexture2D::level_nearest(int level, double s, double t) const {
+__attribute__((always_inline)) inline Color FastTexture2D::level_nearest(int level, double s,
+                                                                         double t) const {
     const FastLevel &l = levels_[static_cast<size_t>(level)];
     const double u = wrap_coordinate(smp_.wrap_s, s) * l.width;
     const double v = wrap_coordinate(smp_.wrap_t, t) * l.height;
@@ -100,7 +110,8 @@ __attribute__((always_inline)) inline Color FastTexture2D::level_nearest(int lev
     return Color(l.texels[static_cast<size_t>(j) * l.width + i]);
 }
 
-__attribute__((always_inline)) inline Float4 FastTexture2D::level_linear(int level, double s, double t) const {
+__attribute__((always_inline)) inline Float4 FastTexture2D::level_linear(int level, double s,
+                                                                         double t) const {
     const FastLevel &l = levels_[static_cast<size_t>(level)];
     const double pu = wrap_coordinate(smp_.wrap_s, s) * l.width - 0.5;
     const double pv = wrap_coordinate(smp_.wrap_t, t) * l.height - 0.5;
@@ -145,8 +156,8 @@ inline Color FastTexture2D::sample_inline(double s, double t, double lambda) con
     const int d1 = floor_to_int(x);
     const double w = x - d1;
     if (level_filter_ == GL_LINEAR) // trilinear: the lerp between levels in float too
-        return to_color(lerp(level_linear(d1, s, t), level_linear(d1 + 1, s, t),
-                             static_cast<float>(w)));
+        return to_color(
+            lerp(level_linear(d1, s, t), level_linear(d1 + 1, s, t), static_cast<float>(w)));
     return (1 - w) * level_nearest(d1, s, t) + w * level_nearest(d1 + 1, s, t);
 }
 
@@ -237,13 +248,15 @@ __attribute__((target("avx2"))) __m256 lerp8(__m256 x, __m256 y, __m256 a) {
 
 // floor(s * size - 0.5) for eight doubles, its fraction as floats; false if out of range.
 __attribute__((target("avx2"))) bool texel_position8(const double *s, int size, __m256i &index,
-                                                      __m256 &fraction) {
+                                                     __m256 &fraction) {
     const __m256d scale = _mm256_set1_pd(size), half = _mm256_set1_pd(0.5);
     const __m256d p0 = _mm256_sub_pd(_mm256_mul_pd(_mm256_loadu_pd(s), scale), half);
     const __m256d p1 = _mm256_sub_pd(_mm256_mul_pd(_mm256_loadu_pd(s + 4), scale), half);
     const __m256d sign = _mm256_set1_pd(-0.0), limit = _mm256_set1_pd(1073741824.0);
-    const int in0 = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_andnot_pd(sign, p0), limit, _CMP_LT_OQ));
-    const int in1 = _mm256_movemask_pd(_mm256_cmp_pd(_mm256_andnot_pd(sign, p1), limit, _CMP_LT_OQ));
+    const int in0 =
+        _mm256_movemask_pd(_mm256_cmp_pd(_mm256_andnot_pd(sign, p0), limit, _CMP_LT_OQ));
+    const int in1 =
+        _mm256_movemask_pd(_mm256_cmp_pd(_mm256_andnot_pd(sign, p1), limit, _CMP_LT_OQ));
     if ((in0 & in1) != 15) return false;
     const __m256d f0 = _mm256_floor_pd(p0), f1 = _mm256_floor_pd(p1);
     index = _mm256_set_m128i(_mm256_cvttpd_epi32(f1), _mm256_cvttpd_epi32(f0));
@@ -253,9 +266,8 @@ __attribute__((target("avx2"))) bool texel_position8(const double *s, int size, 
 }
 } // namespace
 
-__attribute__((target("avx2"))) bool FastTexture2D::level_linear8(int level, const double *s,
-                                                                   const double *t,
-                                                                   Linear8 &out) const {
+__attribute__((target("avx2"))) bool
+FastTexture2D::level_linear8(int level, const double *s, const double *t, Linear8 &out) const {
     const FastLevel &l = levels_[static_cast<size_t>(level)];
     __m256i i0, j0;
     __m256 a, b;
@@ -264,8 +276,8 @@ __attribute__((target("avx2"))) bool FastTexture2D::level_linear8(int level, con
     const __m256i ia = wrap8(smp_.wrap_s, i0, l.width);
     const __m256i ib = wrap8(smp_.wrap_s, _mm256_add_epi32(i0, one), l.width);
     const __m256i ra = _mm256_mullo_epi32(wrap8(smp_.wrap_t, j0, l.height), width);
-    const __m256i rb = _mm256_mullo_epi32(wrap8(smp_.wrap_t, _mm256_add_epi32(j0, one), l.height),
-                                          width);
+    const __m256i rb =
+        _mm256_mullo_epi32(wrap8(smp_.wrap_t, _mm256_add_epi32(j0, one), l.height), width);
     const int *texels = reinterpret_cast<const int *>(l.texels);
     const __m256i word[4] = {_mm256_i32gather_epi32(texels, _mm256_add_epi32(ra, ia), 4),
                              _mm256_i32gather_epi32(texels, _mm256_add_epi32(ra, ib), 4),
@@ -281,15 +293,14 @@ __attribute__((target("avx2"))) bool FastTexture2D::level_linear8(int level, con
     return true;
 }
 
-__attribute__((target("avx2"))) bool FastTexture2D::sample8(const double *s, const double *t,
-                                                             const LinearLevels *lv,
-                                                             Color *out) const {
+__attribute__((target("avx2"))) bool
+FastTexture2D::sample8(const double *s, const double *t, const LinearLevels *lv, Color *out) const {
     Linear8 va, vb;
     if (!level_linear8(lv[0].a, s, t, va)) return false;
     if (lv[0].b != lv[0].a) {
         if (!level_linear8(lv[0].b, s, t, vb)) return false;
-        const __m256 w = _mm256_setr_ps(lv[0].w, lv[1].w, lv[2].w, lv[3].w, lv[4].w, lv[5].w,
-                                        lv[6].w, lv[7].w);
+        const __m256 w =
+            _mm256_setr_ps(lv[0].w, lv[1].w, lv[2].w, lv[3].w, lv[4].w, lv[5].w, lv[6].w, lv[7].w);
         for (int c = 0; c < 4; ++c)
             va.channel[c] = lerp8(va.channel[c], vb.channel[c], w);
     }
@@ -321,16 +332,20 @@ bool FastTexture2D::sample4(const double *s, const double *t, const LinearLevels
     return true;
 }
 
+int FastTexture2D::kernel_width_max() {
+#if GT_REF_AVX2_KERNEL
+    static const int width = __builtin_cpu_supports("avx2") ? 8 : 4;
+    return width;
+#else
+    return 4;
+#endif
+}
+
 void FastTexture2D::sample_n(const double *s, const double *t, const double *lambda, int n,
                              Color *out) const {
     int k = 0;
-    if (four_point_kernel_) {
-#if GT_REF_AVX2_KERNEL
-        static const bool avx2 = __builtin_cpu_supports("avx2");
-        const int group = avx2 ? 8 : 4;
-#else
-        const int group = 4;
-#endif
+    if (kernel_applies_) {
+        const int group = kernel_width_;
         for (; k + group <= n; k += group) {
             LinearLevels lv[8];
             bool same = true;

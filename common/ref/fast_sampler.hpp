@@ -39,12 +39,18 @@ class FastTexture2D {
     FastTexture2D(Texture &&, const Sampler &) = delete;
     // At (s, t) and level of detail lambda.
     Color sample(double s, double t, double lambda) const;
-    // sample() at n points: out[k] = sample(s[k], t[k], lambda[k]). Four points whose lambdas
-    // pick the same levels take one kernel that computes their texel indices and weights
-    // together (LINEAR filters, GL_REPEAT on power-of-two levels or GL_CLAMP_TO_EDGE).
+    // sample() at n points, bit for bit: out[k] = sample(s[k], t[k], lambda[k]). Groups of
+    // kernel_width() points whose lambdas pick the same levels take one kernel that computes
+    // their texel indices and weights together (LINEAR filters, GL_REPEAT on power-of-two
+    // levels or GL_CLAMP_TO_EDGE); the rest go one at a time.
     void sample_n(const double *s, const double *t, const double *lambda, int n, Color *out) const;
     // False when every lambda gives the same result (one filter on one level): no log2 then.
     bool needs_lambda() const { return needs_lambda_; }
+    // Whether sample_n's kernel applies to this texture and sampler, and how many points it
+    // takes at once: 8 where the CPU has AVX2, else 4. Tests set 4 to check the portable one.
+    bool kernel_applies() const { return kernel_applies_; }
+    int kernel_width() const { return kernel_width_; }
+    void set_kernel_width(int points) { kernel_width_ = points == 8 ? kernel_width_max() : 4; }
 
   private:
     struct FastLevel {
@@ -82,8 +88,10 @@ class FastTexture2D {
     double switch_;
     int base_, last_;
     bool mipmapped_, between_levels_, needs_lambda_, any_border_;
-    bool four_point_kernel_; // sample_n's kernel applies (see there)
+    bool kernel_applies_;
+    int kernel_width_;
     int level_filter_;
+    static int kernel_width_max(); // 8 with AVX2, else 4
 };
 
 } // namespace gt::ref

@@ -69,9 +69,8 @@ namespace {
 __attribute__((target("avx2"))) bool lambda4(const double *x, const Sampler &smp, double *out) {
     const __m256i bits = _mm256_loadu_si256(reinterpret_cast<const __m256i *>(x));
     const __m256i biased = _mm256_srli_epi64(bits, 52);
-    const __m256i special =
-        _mm256_or_si256(_mm256_cmpeq_epi64(biased, _mm256_setzero_si256()),
-                        _mm256_cmpgt_epi64(biased, _mm256_set1_epi64x(2046)));
+    const __m256i special = _mm256_or_si256(_mm256_cmpeq_epi64(biased, _mm256_setzero_si256()),
+                                            _mm256_cmpgt_epi64(biased, _mm256_set1_epi64x(2046)));
     if (!_mm256_testz_si256(special, special)) return false;
     // e = biased - 1023 as a double: the integer in the mantissa of 2^52, minus 2^52 (exact).
     const __m256d two52 = _mm256_set1_pd(4503599627370496.0);
@@ -93,11 +92,11 @@ __attribute__((target("avx2"))) bool lambda4(const double *x, const Sampler &smp
     for (const double c : {1.0 / 11, 1.0 / 9, 1.0 / 7, 1.0 / 5, 1.0 / 3})
         series = _mm256_mul_pd(z2, _mm256_add_pd(_mm256_set1_pd(c), series));
     series = _mm256_add_pd(one, series);
-    const __m256d log2x =
-        _mm256_add_pd(e, _mm256_mul_pd(_mm256_mul_pd(z, series), _mm256_set1_pd(2.8853900817779268)));
-    const __m256d lambda =
-        _mm256_add_pd(_mm256_mul_pd(_mm256_set1_pd(0.5), log2x),
-                      _mm256_set1_pd(std::clamp(smp.lod_bias, -smp.max_lod_bias, smp.max_lod_bias)));
+    const __m256d log2x = _mm256_add_pd(
+        e, _mm256_mul_pd(_mm256_mul_pd(z, series), _mm256_set1_pd(2.8853900817779268)));
+    const __m256d lambda = _mm256_add_pd(
+        _mm256_mul_pd(_mm256_set1_pd(0.5), log2x),
+        _mm256_set1_pd(std::clamp(smp.lod_bias, -smp.max_lod_bias, smp.max_lod_bias)));
     // max_pd(a, b) = a > b ? a : b, min_pd(a, b) = a < b ? a : b: std::clamp's choices exactly.
     _mm256_storeu_pd(out, _mm256_min_pd(_mm256_set1_pd(smp.max_lod),
                                         _mm256_max_pd(_mm256_set1_pd(smp.min_lod), lambda)));

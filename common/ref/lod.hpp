@@ -74,9 +74,9 @@ inline double log2_series(double x) {
     // sqrt 2 = 0.1716: the first term left out, 2 z^15 / 15 / ln 2, is below 6.4e-13.
     const double z = (m - 1) / (m + 1), z2 = z * z;
     const double series =
-        1 + z2 * (1.0 / 3 +
-                  z2 * (1.0 / 5 +
-                        z2 * (1.0 / 7 + z2 * (1.0 / 9 + z2 * (1.0 / 11 + z2 * (1.0 / 13))))));
+        1 +
+        z2 * (1.0 / 3 +
+              z2 * (1.0 / 5 + z2 * (1.0 / 7 + z2 * (1.0 / 9 + z2 * (1.0 / 11 + z2 * (1.0 / 13))))));
     return e + z * series * 2.8853900817779268; // 2 / ln 2
 }
 
