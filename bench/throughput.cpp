@@ -6,7 +6,10 @@
 // where a render misses the ideal), and of each driver's frame, all in the same run.
 // Writes bench/results/throughput.csv and throughput.svg.
 //
-//   bench_throughput [--frames N]        all engines (drivers run as child processes)
+//   bench_throughput [--frames N] [--rounds R]   all engines (drivers run as child processes),
+//                                        R rounds of all of them (default 3), each engine's
+//                                        median over the rounds: a load that drifts during
+//                                        the run then weighs on every engine alike
 //   bench_throughput --reference-only    the reference alone (for a profiler)
 //   bench_throughput --gl DRIVER         one driver's numbers as CSV lines (internal)
 #include "backend.hpp"
@@ -131,7 +134,7 @@ std::vector<Row> run_reference(int frames) {
     for (const FilterCase &f : kCases) {
         const gt::ref::Sampler smp = sampler(f);
         std::vector<double> ideal, bounds;
-        for (int k = 0; k < std::max(3, frames / 4); ++k) {
+        for (int k = 0; k < frames; ++k) {
             gt::ref::Expectation e(kSize, kSize);
             auto t0 = std::chrono::steady_clock::now();
             gt::ref::expect_projective(e, tex, smp, map, 0, 0, kSize, kSize);
@@ -178,7 +181,7 @@ std::vector<Row> run_driver(const char *self, const std::string &driver, int fra
 } // namespace
 
 int main(int argc, char **argv) try {
-    int frames = 20;
+    int frames = 20, rounds = 3;
     bool reference_only = false;
     std::string gl_driver;
     for (int k = 1; k < argc; ++k) {
@@ -189,24 +192,48 @@ int main(int argc, char **argv) try {
                 return 2;
             }
             frames = gt::bench::parse_count(argv[++k], "bench_throughput", "--frames");
+        } else if (a == "--rounds") {
+            if (k + 1 == argc) {
+                std::fprintf(stderr, "bench_throughput: --rounds needs a number\n");
+                return 2;
+            }
+            rounds = gt::bench::parse_count(argv[++k], "bench_throughput", "--rounds");
         } else if (a == "--reference-only") {
             reference_only = true; // for profiling the reference
         } else if (a == "--gl" && k + 1 < argc) {
             gl_driver = argv[++k];
         } else {
             std::fprintf(stderr,
-                         "bench_throughput: unknown option %s (use --frames N, --reference-only)\n",
+                         "bench_throughput: unknown option %s (use --frames N, --rounds R, "
+                         "--reference-only)\n",
                          a.c_str());
             return 2;
         }
     }
     if (!gl_driver.empty()) return run_gl(gl_driver, frames);
 
-    std::vector<Row> rows = run_reference(frames);
-    for (const char *driver : {"llvmpipe", "softpipe"}) {
-        if (reference_only) break;
-        const auto more = run_driver(argv[0], driver, driver[0] == 'l' ? frames : frames / 4 + 1);
-        rows.insert(rows.end(), more.begin(), more.end());
+    // Every round measures every engine; each row is the median of its rounds.
+    std::map<std::pair<std::string, std::string>, std::vector<double>> per_round;
+    std::vector<Row> order;
+    auto add = [&](const std::vector<Row> &more) {
+        for (const Row &r : more) {
+            auto &v = per_round[{r.filter, r.engine}];
+            if (v.empty()) order.push_back(r);
+            v.push_back(r.seconds);
+        }
+    };
+    for (int round = 0; round < rounds; ++round) {
+        std::fprintf(stderr, "bench_throughput: round %d of %d\n", round + 1, rounds);
+        add(run_reference(frames));
+        for (const char *driver : {"llvmpipe", "softpipe"}) {
+            if (reference_only) break;
+            add(run_driver(argv[0], driver, driver[0] == 'l' ? frames : frames / 4 + 1));
+        }
+    }
+    std::vector<Row> rows;
+    for (Row r : order) {
+        r.seconds = median(per_round[{r.filter, r.engine}]);
+        rows.push_back(r);
     }
     const std::filesystem::path dir = GT_BENCH_RESULTS;
     std::filesystem::create_directories(dir);

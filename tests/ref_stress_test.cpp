@@ -138,8 +138,8 @@ TEST(Stress, FastIdealOfManyPointsEqualsOnePointAtATime) {
     // (one at a time).
     std::mt19937 rng(4);
     std::uniform_real_distribution<double> coord(-3, 3), lod(-2, 8);
-    const int min_filters[] = {GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR,
-                               GL_NEAREST_MIPMAP_LINEAR};
+    const int min_filters[] = {GL_NEAREST, GL_LINEAR, GL_LINEAR_MIPMAP_NEAREST,
+                               GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST_MIPMAP_LINEAR};
     long kernel_cases = 0;
     for (int size : {1, 8, 16, 37}) {
         Texture tex;
@@ -162,20 +162,22 @@ TEST(Stress, FastIdealOfManyPointsEqualsOnePointAtATime) {
                         smp.base_level = static_cast<int>(rng() % tex.level_count());
                         FastTexture2D fast(tex, smp);
                         // The kernel takes LINEAR on both sides and the wraps it does in vector
-                        // integer ops: a mask (REPEAT, power-of-two sizes) or a clamp.
-                        bool power_of_two = true; // every level it may read
+                        // integer ops, per axis: a mask (REPEAT, power-of-two sizes on every
+                        // level read) or a clamp (CLAMP_TO_EDGE).
+                        bool pot_width = true, pot_height = true;
                         for (int l = smp.base_level; l <= last_mip_level(tex, smp); ++l) {
                             const Level &level = tex.level(l);
-                            power_of_two = power_of_two && (level.width & (level.width - 1)) == 0 &&
-                                           (level.height & (level.height - 1)) == 0;
+                            pot_width = pot_width && (level.width & (level.width - 1)) == 0;
+                            pot_height = pot_height && (level.height & (level.height - 1)) == 0;
                         }
-                        auto vector_wrap = [&](int wrap) {
-                            return wrap == GL_CLAMP_TO_EDGE || (wrap == GL_REPEAT && power_of_two);
+                        auto vector_wrap = [&](int wrap, bool pot) {
+                            return wrap == GL_CLAMP_TO_EDGE || (wrap == GL_REPEAT && pot);
                         };
-                        ASSERT_EQ(fast.kernel_applies(),
-                                  mag_filter == GL_LINEAR &&
-                                      min_filter != GL_NEAREST_MIPMAP_LINEAR &&
-                                      vector_wrap(wrap_s) && vector_wrap(wrap_t));
+                        const bool linear_levels =
+                            min_filter != GL_NEAREST && min_filter != GL_NEAREST_MIPMAP_LINEAR;
+                        ASSERT_EQ(fast.kernel_applies(), mag_filter == GL_LINEAR && linear_levels &&
+                                                             vector_wrap(wrap_s, pot_width) &&
+                                                             vector_wrap(wrap_t, pot_height));
                         kernel_cases += fast.kernel_applies();
                         for (int width : {4, 8}) {
                             fast.set_kernel_width(width);

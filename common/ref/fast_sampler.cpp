@@ -142,41 +142,32 @@ inline Color FastTexture2D::level_sample(int level, int filter, double s, double
     return filter == GL_LINEAR ? to_color(level_linear(level, s, t)) : level_nearest(level, s, t);
 }
 
-inline Color FastTexture2D::sample_inline(double s, double t, double lambda) const {
-    if (lambda <= switch_) return level_sample(base_, smp_.mag_filter, s, t);
-    if (!mipmapped_) return level_sample(base_, level_filter_, s, t);
+FastTexture2D::LevelPick FastTexture2D::pick(double lambda) const {
+    if (lambda <= switch_) return {smp_.mag_filter, base_, base_, 0};
+    if (!mipmapped_) return {level_filter_, base_, base_, 0};
     const double x = base_ + lambda;
     if (!between_levels_) {
         // GL 2.1 eq. 3.19 as choose_levels: ceil(x + 1/2) - 1, with ceil(y) = -floor(-y).
         const int d = -floor_to_int(-(x + 0.5)) - 1;
         const int level = d <= base_ ? base_ : d >= last_ ? last_ : d;
-        return level_sample(level, level_filter_, s, t);
+        return {level_filter_, level, level, 0};
     }
-    if (x >= last_) return level_sample(last_, level_filter_, s, t);
+    if (x >= last_) return {level_filter_, last_, last_, 0};
     const int d1 = floor_to_int(x);
-    const double w = x - d1;
-    if (level_filter_ == GL_LINEAR) // trilinear: the lerp between levels in float too
+    return {level_filter_, d1, d1 + 1, x - d1};
+}
+
+inline Color FastTexture2D::sample_inline(double s, double t, double lambda) const {
+    const LevelPick p = pick(lambda);
+    if (p.b == p.a) return level_sample(p.a, p.filter, s, t);
+    if (p.filter == GL_LINEAR) // trilinear: the lerp between levels in float too
         return to_color(
-            lerp(level_linear(d1, s, t), level_linear(d1 + 1, s, t), static_cast<float>(w)));
-    return (1 - w) * level_nearest(d1, s, t) + w * level_nearest(d1 + 1, s, t);
+            lerp(level_linear(p.a, s, t), level_linear(p.b, s, t), static_cast<float>(p.w)));
+    return (1 - p.w) * level_nearest(p.a, s, t) + p.w * level_nearest(p.b, s, t);
 }
 
 Color FastTexture2D::sample(double s, double t, double lambda) const {
     return sample_inline(s, t, lambda);
-}
-
-FastTexture2D::LinearLevels FastTexture2D::linear_levels(double lambda) const {
-    // sample_inline's choices for a LINEAR-only sampler, as (a, b, w).
-    if (lambda <= switch_ || !mipmapped_) return {base_, base_, 0.0f};
-    const double x = base_ + lambda;
-    if (!between_levels_) {
-        const int d = -floor_to_int(-(x + 0.5)) - 1;
-        const int level = d <= base_ ? base_ : d >= last_ ? last_ : d;
-        return {level, level, 0.0f};
-    }
-    if (x >= last_) return {last_, last_, 0.0f};
-    const int d1 = floor_to_int(x);
-    return {d1, d1 + 1, static_cast<float>(x - d1)};
 }
 
 namespace {
@@ -293,8 +284,8 @@ FastTexture2D::level_linear8(int level, const double *s, const double *t, Linear
     return true;
 }
 
-__attribute__((target("avx2"))) bool
-FastTexture2D::sample8(const double *s, const double *t, const LinearLevels *lv, Color *out) const {
+__attribute__((target("avx2"))) bool FastTexture2D::sample8(const double *s, const double *t,
+                                                            const LevelPick *lv, Color *out) const {
     Linear8 va, vb;
     if (!level_linear8(lv[0].a, s, t, va)) return false;
     if (lv[0].b != lv[0].a) {
@@ -317,7 +308,7 @@ FastTexture2D::sample8(const double *s, const double *t, const LinearLevels *lv,
 }
 #endif
 
-bool FastTexture2D::sample4(const double *s, const double *t, const LinearLevels *lv,
+bool FastTexture2D::sample4(const double *s, const double *t, const LevelPick *lv,
                             Color *out) const {
     Float4 va[4], vb[4];
     if (!level_linear4(lv[0].a, s, t, va)) return false;
@@ -328,7 +319,7 @@ bool FastTexture2D::sample4(const double *s, const double *t, const LinearLevels
     }
     if (!level_linear4(lv[0].b, s, t, vb)) return false;
     for (int m = 0; m < 4; ++m)
-        out[m] = to_color(lerp(va[m], vb[m], lv[m].w));
+        out[m] = to_color(lerp(va[m], vb[m], static_cast<float>(lv[m].w)));
     return true;
 }
 
@@ -344,13 +335,18 @@ int FastTexture2D::kernel_width_max() {
 void FastTexture2D::sample_n(const double *s, const double *t, const double *lambda, int n,
                              Color *out) const {
     int k = 0;
+    if (!needs_lambda_ && smp_.mag_filter == GL_NEAREST) { // one level, a copy per point
+        for (; k < n; ++k)
+            out[k] = level_nearest(base_, s[k], t[k]);
+        return;
+    }
     if (kernel_applies_) {
         const int group = kernel_width_;
         for (; k + group <= n; k += group) {
-            LinearLevels lv[8];
+            LevelPick lv[8];
             bool same = true;
             for (int m = 0; m < group; ++m) {
-                lv[m] = linear_levels(lambda[k + m]);
+                lv[m] = pick(lambda[k + m]);
                 same = same && lv[m].a == lv[0].a && lv[m].b == lv[0].b;
             }
 #if GT_REF_AVX2_KERNEL

@@ -15,8 +15,8 @@
 // - Every LINEAR result's bounds carry kLinearArithmetic (0.5) or kMipLerpArithmetic (0.5) of
 //   latitude, far beyond 2^-13, so a byte within 0.5 of this ideal is still inside the bounds:
 //   the verifier's fast path stays sound.
-// ref_stress_tests checks both against sample_lod (to kFastIdealError) and against each other
-// (sample_n's four-pixel kernel must equal sample exactly).
+// ref_stress_tests checks sample against sample_lod (to kFastIdealError) and sample_n's
+// kernels against sample (bit for bit).
 #pragma once
 
 #include "filter.hpp"
@@ -58,26 +58,27 @@ class FastTexture2D {
         int width, height;
         bool repeat_mask; // GL_REPEAT on both axes and power-of-two sizes: wrap by a mask
     };
-    // The levels (a, b) a LINEAR-only sampler reads at lambda, blended by w (b == a, w == 0 on
-    // one level).
-    struct LinearLevels {
+    // What is read at lambda: level a with filter, blended with level b by w (b == a: one
+    // level, w == 0). choose_levels' choices (filter.cpp).
+    struct LevelPick {
+        int filter;
         int a, b;
-        float w;
+        double w;
     };
+    LevelPick pick(double lambda) const;
     Color sample_inline(double s, double t, double lambda) const;
     Color level_nearest(int level, double s, double t) const;
     Float4 level_linear(int level, double s, double t) const;
     Color level_sample(int level, int filter, double s, double t) const;
-    LinearLevels linear_levels(double lambda) const;
     // Four points on one level: their LINEAR results. False (nothing written) when a
     // coordinate is out of floor_to_int's range, so the caller takes the path that reports it.
     bool level_linear4(int level, const double *s, const double *t, Float4 out[4]) const;
     // Four (or, where the CPU has AVX2, eight) points whose levels lv[0] gives: their results,
     // or false as level_linear4.
-    bool sample4(const double *s, const double *t, const LinearLevels *lv, Color *out) const;
+    bool sample4(const double *s, const double *t, const LevelPick *lv, Color *out) const;
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
     struct Linear8; // eight points' channels, one AVX register each
-    bool sample8(const double *s, const double *t, const LinearLevels *lv, Color *out) const;
+    bool sample8(const double *s, const double *t, const LevelPick *lv, Color *out) const;
     bool level_linear8(int level, const double *s, const double *t, Linear8 &out) const;
 #endif
 
