@@ -25,7 +25,7 @@ gtest_discover_tests(ref_c_api_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
 
 # stress: the reference far from the origin and at every size, fixed seeds.
 add_executable(ref_stress_tests ref_stress_test.cpp)
-target_link_libraries(ref_stress_tests PRIVATE gltexlab_ref GTest::gtest_main)
+target_link_libraries(ref_stress_tests PRIVATE gltexlab_ref gltexlab_random_tiles GTest::gtest_main)
 target_compile_options(ref_stress_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(ref_stress_tests TEST_PREFIX stress. PROPERTIES LABELS stress)
 

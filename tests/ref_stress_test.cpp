@@ -1,6 +1,7 @@
 // Numerical stress of the reference: huge and tiny coordinates, every wrap mode and filter,
 // fixed seeds. Wrapping must stay periodic far from the origin, and the conforming interval
 // must always contain the ideal value and stay within the representable range plus slack.
+#include "random_tiles.hpp"
 #include "ref/fast_sampler.hpp"
 #include "ref/gl_tokens.hpp"
 #include "ref/precision.hpp"
@@ -96,14 +97,8 @@ TEST(Stress, FastIdealEqualsTheGenericSampler) {
     const int formats[] = {GL_RGBA, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY};
     int format_index = 0;
     for (int size : {1, 3, 8, 37}) {
-        Texture tex;
-        tex.base_format = formats[format_index++];
-        tex.faces.resize(1);
-        for (int w = size, h = std::max(1, size / 2);;
-             w = std::max(1, w / 2), h = std::max(1, h / 2)) {
-            tex.faces[0].push_back(random_texture(rng, w, h));
-            if (w == 1 && h == 1) break;
-        }
+        const Texture tex = *gt::random_tiles::random_mip_texture(rng, formats[format_index++],
+                                                                  size, std::max(1, size / 2));
         for (int wrap : kWraps)
             for (int min_filter : min_filters)
                 for (int mag_filter : kFilters) {
@@ -142,14 +137,8 @@ TEST(Stress, FastIdealOfManyPointsEqualsOnePointAtATime) {
                                GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST_MIPMAP_LINEAR};
     long kernel_cases = 0;
     for (int size : {1, 8, 16, 37}) {
-        Texture tex;
-        tex.base_format = size == 16 ? GL_LUMINANCE_ALPHA : GL_RGBA;
-        tex.faces.resize(1);
-        for (int w = size, h = std::max(1, size / 4);;
-             w = std::max(1, w / 2), h = std::max(1, h / 2)) {
-            tex.faces[0].push_back(random_texture(rng, w, h));
-            if (w == 1 && h == 1) break;
-        }
+        const Texture tex = *gt::random_tiles::random_mip_texture(
+            rng, size == 16 ? GL_LUMINANCE_ALPHA : GL_RGBA, size, std::max(1, size / 4));
         for (int wrap_s : kWraps)
             for (int wrap_t : kWraps)
                 for (int min_filter : min_filters)
