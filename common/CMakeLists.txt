@@ -8,6 +8,10 @@ add_library(gltexlab_ref STATIC
 target_include_directories(gltexlab_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gltexlab_ref PUBLIC glm::glm Threads::Threads)
 target_compile_options(gltexlab_ref PRIVATE ${GLTEXLAB_WARNINGS})
+# No fused multiply-adds, for the reference and everything inlining its headers: the fast
+# ideal's SIMD kernels are bit-identical to its one-pixel path only if neither contracts
+# (a -march with FMA would otherwise let the compiler fuse one side).
+target_compile_options(gltexlab_ref PUBLIC -ffp-contract=off)
 
 # Image files and verification against the reference: no GL either.
 add_library(gltexlab_verify STATIC image.cpp verify.cpp)
