@@ -48,6 +48,7 @@ constexpr int kDefaultFrames = 6; // 6 x 1024 tiles
 const int kWraps[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER};
 using gt::random_tiles::kMagFilters;
 using gt::random_tiles::kMinFilters;
+using gt::random_tiles::pick;
 const auto &kFormats = gt::random_tiles::kReplaceFormats;
 
 struct Tile {
@@ -56,10 +57,6 @@ struct Tile {
     Sampler sampler;
     gt::ref::llvmpipe::QuadPrimitive quad;
 };
-
-template <class T, size_t N> T pick(std::mt19937 &rng, const T (&values)[N]) {
-    return values[rng() % N];
-}
 
 // The parts of a tile's state that select llvmpipe's shader variant (lp_state_fs.c: the
 // sampler's wrap modes, filters and which LOD adjustments apply; the texture's format and

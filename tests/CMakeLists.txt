@@ -41,7 +41,7 @@ foreach(driver IN LISTS drivers)
   set_tests_properties(snapshot.backends.${driver} PROPERTIES
     ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
 endforeach()
-# Random textured tiles, shared by the differential test and the profile benchmark.
+# Random textures, samplers and tiles, shared by the GL and stress tests and the profile bench.
 add_library(gltexlab_random_tiles STATIC random_tiles.cpp)
 target_include_directories(gltexlab_random_tiles PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gltexlab_random_tiles PUBLIC gltexlab_ref)

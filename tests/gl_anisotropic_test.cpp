@@ -16,6 +16,7 @@
 // The error against the EWA ideal is printed.
 #include "backend.hpp"
 #include "gl_state.hpp"
+#include "random_tiles.hpp"
 #include "ref/anisotropic.hpp"
 #include "ref/filter.hpp"
 #include "ref/gl_tokens.hpp"
@@ -313,12 +314,8 @@ std::vector<Tile> grazing_tiles() {
 
 // ---- random tiles -----------------------------------------------------------------------
 
-double uniform(std::mt19937 &rng, double lo, double hi) {
-    return std::uniform_real_distribution<double>(lo, hi)(rng);
-}
-template <class T, size_t N> T pick(std::mt19937 &rng, const T (&values)[N]) {
-    return values[rng() % N];
-}
+using gt::random_tiles::pick;
+using gt::random_tiles::uniform;
 
 // Smooth and periodic: per channel 127.5 + 127.5 sin(2 pi (a i / w + b j / h) + phase) with
 // small integer frequencies, so the hull over a footprint says something (noise would fill

@@ -42,6 +42,7 @@ const int kWrapsLlvmpipe[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE, G
 bool on_llvmpipe = false;
 using gt::random_tiles::kMagFilters;
 using gt::random_tiles::kMinFilters;
+using gt::random_tiles::pick;
 const auto &kFormats = gt::random_tiles::kReplaceFormats;
 
 struct Case {
@@ -54,9 +55,6 @@ struct Case {
     Sampler wrong;
 };
 
-template <class T, size_t N> T pick(std::mt19937 &rng, const T (&values)[N]) {
-    return values[rng() % N];
-}
 // Values that are k / 255, so GL's float state and the reference's agree exactly.
 double unorm8(std::mt19937 &rng) {
     return static_cast<double>(rng() % 256);

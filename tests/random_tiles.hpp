@@ -1,5 +1,6 @@
-// Random state shared by the tests and benchmarks that draw random textured tiles (the
-// differential test, the llvmpipe profile bench): fixed-seed generators, one definition each.
+// Random state shared by the tests and benchmarks that draw random textures and samplers (the
+// differential, anisotropic and stress tests, the llvmpipe profile bench): fixed-seed
+// generators, one definition each.
 #pragma once
 
 #include "ref/projective.hpp"
@@ -17,6 +18,10 @@ extern const int kMagFilters[2];
 extern const int kReplaceFormats[4];
 
 double uniform(std::mt19937 &rng, double lo, double hi);
+// One of values, uniformly.
+template <class T, size_t N> T pick(std::mt19937 &rng, const T (&values)[N]) {
+    return values[rng() % N];
+}
 
 // A 2D texture in format (GL_RGB, ...) with independent random texels on every level down to
 // 1x1, floor-halving sizes, so a wrong level choice shows.

@@ -279,7 +279,7 @@ TEST(MipRange, ContainsTheIdealAndRejectsAnotherMinFilter) {
 TEST(MipRange, SpansLevelsWhenLambdaDoes) {
     const Texture tex = uniform_levels(8, 8, {0, 100, 200, 250});
     const Sampler tri = with_min(GL_LINEAR_MIPMAP_LINEAR);
-    // lambda in [0.75, 2.5]: from 0.25 * 100 = 25 (tau 0.75 on levels 0, 1) to
+    // lambda in [0.75, 2.5]: from 0.75 * 100 = 75 (tau 0.75 on levels 0, 1) to
     // 0.5 * 200 + 0.5 * 250 = 225 (tau 0.5 on levels 2, 3).
     const ColorRange r = sample_lod_range(tex, tri, 0, {0.5, 0.5, 0}, 0.75, 2.5);
     const double slack = kLinearArithmetic + kMipLerpArithmetic + kFramebufferRounding;

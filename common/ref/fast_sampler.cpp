@@ -1,5 +1,6 @@
 #include "fast_sampler.hpp"
 
+#include "cpu.hpp"
 #include "gl_tokens.hpp"
 #include "wrap.hpp"
 
@@ -11,9 +12,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+
+#if GT_REF_AVX2_KERNELS
 #include <immintrin.h>
-#define GT_REF_AVX2_KERNEL 1 // compiled for AVX2, taken where the CPU has it
 #endif
 
 namespace gt::ref {
@@ -218,7 +219,7 @@ bool FastTexture2D::level_linear4(int level, const double *s, const double *t,
     return true;
 }
 
-#if GT_REF_AVX2_KERNEL
+#if GT_REF_AVX2_KERNELS
 // Eight points on one level, AVX2, channels in separate registers: level_linear4's math with
 // the same roundings in the same order (floor by roundpd instead of truncation: equal in
 // floor_to_int's range), so its results are bit-identical. The texel words come by gathers.
@@ -324,12 +325,7 @@ bool FastTexture2D::sample4(const double *s, const double *t, const LevelPick *l
 }
 
 int FastTexture2D::kernel_width_max() {
-#if GT_REF_AVX2_KERNEL
-    static const int width = __builtin_cpu_supports("avx2") ? 8 : 4;
-    return width;
-#else
-    return 4;
-#endif
+    return cpu_has_avx2() ? 8 : 4;
 }
 
 void FastTexture2D::sample_n(const double *s, const double *t, const double *lambda, int n,
@@ -349,7 +345,7 @@ void FastTexture2D::sample_n(const double *s, const double *t, const double *lam
                 lv[m] = pick(lambda[k + m]);
                 same = same && lv[m].a == lv[0].a && lv[m].b == lv[0].b;
             }
-#if GT_REF_AVX2_KERNEL
+#if GT_REF_AVX2_KERNELS
             if (same && (group == 8 ? sample8(s + k, t + k, lv, out + k)
                                     : sample4(s + k, t + k, lv, out + k)))
                 continue;

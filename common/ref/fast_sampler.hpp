@@ -19,6 +19,7 @@
 // kernels against sample (bit for bit).
 #pragma once
 
+#include "cpu.hpp"
 #include "filter.hpp"
 
 #include <vector>
@@ -76,7 +77,7 @@ class FastTexture2D {
     // Four (or, where the CPU has AVX2, eight) points whose levels lv[0] gives: their results,
     // or false as level_linear4.
     bool sample4(const double *s, const double *t, const LevelPick *lv, Color *out) const;
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#if GT_REF_AVX2_KERNELS
     struct Linear8; // eight points' channels, one AVX register each
     bool sample8(const double *s, const double *t, const LevelPick *lv, Color *out) const;
     bool level_linear8(int level, const double *s, const double *t, Linear8 &out) const;

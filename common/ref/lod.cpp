@@ -1,13 +1,14 @@
 #include "lod.hpp"
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-#include <immintrin.h>
-#endif
-
+#include "cpu.hpp"
 #include "precision.hpp"
 
 #include <algorithm>
 #include <cmath>
+
+#if GT_REF_AVX2_KERNELS
+#include <immintrin.h>
+#endif
 
 namespace gt::ref {
 
@@ -61,7 +62,7 @@ double lambda_from_rho(double rho, const Sampler &smp) {
     return bias_and_clamp(std::log2(rho), smp); // log2(0) = -inf: clamps to min_lod
 }
 
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#if GT_REF_AVX2_KERNELS
 namespace {
 // lambda_from_rho_squared on four lanes with the same operations in the same order (no FMA:
 // the target is AVX2 alone), so bit-identical; false if a lane needs std::log2 (see
@@ -107,9 +108,8 @@ __attribute__((target("avx2"))) bool lambda4(const double *x, const Sampler &smp
 
 void lambda_from_rho_squared_n(const double *rho2, int n, const Sampler &smp, double *lambda) {
     int k = 0;
-#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
-    static const bool avx2 = __builtin_cpu_supports("avx2");
-    if (avx2) {
+#if GT_REF_AVX2_KERNELS
+    if (cpu_has_avx2()) {
         for (; k + 4 <= n; k += 4) {
             if (lambda4(rho2 + k, smp, lambda + k)) continue;
             for (int m = 0; m < 4; ++m)
