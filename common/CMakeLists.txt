@@ -14,7 +14,7 @@ target_compile_options(gltexlab_ref PRIVATE ${GLTEXLAB_WARNINGS})
 target_compile_options(gltexlab_ref PUBLIC -ffp-contract=off)
 
 # Image files and verification against the reference: no GL either.
-add_library(gltexlab_verify STATIC image.cpp verify.cpp)
+add_library(gltexlab_verify STATIC image.cpp verify.cpp reference_views.cpp)
 target_include_directories(gltexlab_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gltexlab_verify PUBLIC gltexlab_ref OpenImageIO::OpenImageIO)
 target_compile_options(gltexlab_verify PRIVATE ${GLTEXLAB_WARNINGS})
@@ -29,7 +29,8 @@ target_link_libraries(gltexlab_backends PUBLIC
   PkgConfig::OSMesa gltexlab_glu OpenGL::EGL gltexlab_verify)
 
 # The harness: main(), command line, headless runs, the window. Linked into every demo.
-add_library(gltexlab_harness STATIC main.cpp cli.cpp variants.cpp headless.cpp window.cpp)
+add_library(gltexlab_harness STATIC main.cpp cli.cpp variants.cpp headless.cpp window.cpp
+  gl_checks.cpp overlay.cpp report_csv.cpp view.cpp)
 target_include_directories(gltexlab_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gltexlab_harness PRIVATE
   GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images")

@@ -33,10 +33,8 @@ std::string usage(const gt_demo &demo) {
         "options:\n";
     for (int k = 0; k < demo.option_count; ++k) {
         const gt_option &o = demo.options[k];
-        u += std::string("  ") + o.name + " (key " + static_cast<char>(o.key) + "):";
-        for (int c = 0; c < o.choice_count; ++c)
-            u += std::string(" ") + o.choices[c].label;
-        u += "\n";
+        u += std::string("  ") + o.name + " (key " + static_cast<char>(o.key) + ", " + o.param +
+             "): " + value_summary(o) + "\n";
     }
     return u;
 }

@@ -1,12 +1,14 @@
 /* The demo API: what one lecture topic declares so the harness can show, render and verify it.
  *
  * A demo is one C file that defines `gt_demo_main` with GT_DEMO(...). The harness owns main():
- * it opens a GLFW window (keys cycle the options) or renders headless (EGL or OSMesa), then
+ * it opens a GLFW window (keys change the options) or renders headless (EGL or OSMesa), then
  * hands the framebuffer and the demo's reference() to the verifier.
  *
- * Options are data: each is a name, a key and a list of choices, each choice a label and the GL
- * token it stands for. draw() and reference() receive the same array `opt`, indexed by the
- * demo's own option enum, holding the GL token of each option's current choice. */
+ * Options are data. A token option is a list of choices, each a label and the GL token it
+ * stands for (wrap mode, filter); a number option is a range with a step (LOD bias, an angle)
+ * and the few values verified headless. draw() and reference() receive the same array `opt`,
+ * indexed by the demo's own option enum: opt[WRAP].gl is the token, opt[BIAS].number the
+ * number. docs/authoring.md walks through writing a demo. */
 #ifndef GT_DEMO_H
 #define GT_DEMO_H
 
@@ -20,39 +22,70 @@ extern "C" {
 #define GT_MAX_CHOICES 16
 
 typedef struct gt_choice {
-    const char *label; /* what --set and the window title say: "repeat" */
+    const char *label; /* what --set and the overlay say: "repeat" */
     int gl;            /* the GL token (or plain value) the demo uses: GL_REPEAT */
 } gt_choice;
 
 typedef struct gt_option {
-    const char *name; /* --set NAME=label */
-    char key;         /* window key that cycles it (lower case; Shift cycles back) */
+    const char *name;  /* --set NAME=VALUE */
+    char key;          /* window key: next choice or one step up (Shift: back, down) */
+    const char *param; /* the GL parameter it sets, for the overlay: "GL_TEXTURE_WRAP_S" */
+    /* A token option: its choices (the first is the initial one). */
     const gt_choice *choices;
     int choice_count;
+    /* A number option (choices NULL): any min + k * step up to max in the window; the values
+     * listed (on that grid, the first is the initial one) are the headless variants. */
+    double min, max, step;
+    const double *values;
+    int value_count;
 } gt_option;
 
-#define GT_CHOICES(array) (array), (int)(sizeof(array) / sizeof((array)[0]))
+#define GT_COUNT(array) (int)(sizeof(array) / sizeof((array)[0]))
+/* {..., GT_TOKENS(wraps)} and {..., GT_NUMBER(-2, 4, 0.25, biases)} complete an option. */
+#define GT_TOKENS(choices) (choices), GT_COUNT(choices), 0, 0, 0, 0, 0
+#define GT_NUMBER(min, max, step, values) 0, 0, (min), (max), (step), (values), GT_COUNT(values)
+/* Inside GT_DEMO(...): the option array and its count, counted by the compiler. */
+#define GT_OPTIONS(array) .options = (array), .option_count = GT_COUNT(array)
+
+/* The current value of one option, as draw() and reference() receive it. */
+typedef struct gt_value {
+    int gl;        /* token options: the GL token; number options: the number rounded */
+    double number; /* number options: the value; token options: the token as a number */
+} gt_value;
 
 typedef struct gt_demo {
     const char *name;  /* file and executable name: wrap_modes */
     const char *title; /* the slide it shows */
     const gt_option *options;
     int option_count;
-    int width, height; /* default framebuffer size */
+    int width, height; /* default framebuffer size; the window keeps this aspect */
     int needs_depth;   /* 0 for 2D demos: no depth buffer is allocated */
+    int orbit;         /* 1: mouse drag turns the scene, the wheel zooms (gt_current_view) */
+    /* What the demo's GL calls need: "2.0" and "GL_ARB_multitexture GL_EXT_..." (NULL: 1.x). */
+    const char *gl_version;
+    const char *gl_extensions;
     /* Once per GL context: textures and other objects. */
     void (*init)(void);
     /* Every frame: all GL state the options control, then the geometry. */
-    void (*draw)(const int *opt, int width, int height);
-    /* Optional: advance an animation by dt seconds (window mode redraws continuously). */
+    void (*draw)(const gt_value *opt, int width, int height);
+    /* Optional: advance an animation by dt seconds (the window redraws continuously; headless
+     * frame N is N - 1 steps of 1/60 s). */
     void (*update)(double dt);
-    /* Optional: the expected image, per pixel, from common/ref (see gt_ref.h). */
-    void (*reference)(const int *opt, gt_expect *expect);
+    /* The expected image, per pixel, from common/ref (see gt_ref.h). */
+    void (*reference)(const gt_value *opt, gt_expect *expect);
 } gt_demo;
 
 #define GT_DEMO(...) const gt_demo gt_demo_main = {__VA_ARGS__};
 
 extern const gt_demo gt_demo_main;
+
+/* The window's orbit for demos with .orbit = 1: degrees about the y axis (yaw) and the x axis
+ * (pitch), and a zoom factor. Headless it is always {0, 0, 1}, so renders are reproducible;
+ * draw() and reference() read the same view. */
+typedef struct gt_view {
+    double yaw, pitch, zoom;
+} gt_view;
+gt_view gt_current_view(void);
 
 #ifdef __cplusplus
 }

@@ -1,7 +1,10 @@
 #include "headless.hpp"
 
 #include "backend.hpp"
+#include "gl_checks.hpp"
 #include "ref/c_api.hpp"
+#include "reference_views.hpp"
+#include "report_csv.hpp"
 #include "variants.hpp"
 #include "verify.hpp"
 
@@ -10,7 +13,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
 #include <stdexcept>
 
@@ -27,33 +29,29 @@ struct Renderer {
     std::unique_ptr<HeadlessContext> context;
     int width, height;
 
+    std::unique_ptr<GlErrorLog> errors;
+
     Renderer(const gt_demo &d, const Settings &s)
         : demo(d), width(s.width ? s.width : d.width), height(s.height ? s.height : d.height) {
         context = s.backend == "osmesa" ? make_osmesa_context(d.needs_depth)
                                         : make_egl_context(d.needs_depth);
         context->resize(width, height);
+        check_requirements(demo);
+        errors = std::make_unique<GlErrorLog>();
         if (demo.init) demo.init();
-        check_gl("init()");
-    }
-
-    void check_gl(const char *where) const {
-        const GLenum e = glGetError();
-        if (e != GL_NO_ERROR) {
-            char msg[96];
-            snprintf(msg, sizeof msg, "%s: GL error 0x%04x in %s", demo.name, e, where);
-            throw std::runtime_error(msg);
-        }
+        const std::string e = errors->take("init()");
+        if (!e.empty()) throw std::runtime_error(e); // no variant can be right after that
     }
 
     // Frame N of the demo: update(1/60 s) N-1 times, then one draw (frames in between are
-    // not drawn: nobody looks at them headless).
-    Image render(const std::vector<int> &values, int frames) {
+    // not drawn: nobody looks at them headless). *gl_error: the errors draw() raised.
+    Image render(const std::vector<gt_value> &values, int frames, std::string *gl_error) {
         if (demo.update)
             for (int f = 1; f < frames; ++f)
                 demo.update(1.0 / 60.0);
         glViewport(0, 0, width, height);
         demo.draw(values.data(), width, height);
-        check_gl("draw()");
+        *gl_error = errors->take("draw()");
         return context->read_pixels();
     }
 
@@ -63,30 +61,14 @@ struct Renderer {
     }
 };
 
-// The reference's expectation for one variant, or nullptr with the reason in *error.
-std::unique_ptr<gt_expect> expectation(const gt_demo &demo, const std::vector<int> &values,
-                                       int width, int height, const std::string &renderer,
-                                       std::string *error) {
-    if (!demo.reference) {
-        *error = std::string(demo.name) + " declares no reference()";
-        return nullptr;
-    }
-    auto e = std::make_unique<gt_expect>(gt_expect{ref::Expectation(width, height), {}, renderer});
-    demo.reference(values.data(), e.get());
-    if (!e->error.empty()) {
-        *error = e->error;
-        return nullptr;
-    }
-    return e;
-}
-
 struct VariantResult {
     std::string label, stem;
     bool reference_ok = false;
     std::string reason;
     Verdict verdict;
-    std::string golden; // "ok", "missing", "updated", "size", or a failure reason
+    std::string golden = "not compared"; // "ok", "updated", "missing ...", or a failure reason
     bool golden_ok = false;
+    bool has_diff = false; // diff and mask images were written
     double render_ms = 0, reference_ms = 0, verify_ms = 0;
     bool pass() const { return reference_ok && verdict.pass() && golden_ok; }
 };
@@ -131,26 +113,34 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     r.label = describe(demo, choices);
     r.stem = file_stem(demo, choices);
     auto t0 = Clock::now();
-    const Image image = renderer.render(option_values(demo, drawn), s.frames ? s.frames : 1);
+    std::string gl_error;
+    const Image image =
+        renderer.render(option_values(demo, drawn), s.frames ? s.frames : 1, &gl_error);
     r.render_ms = ms_since(t0);
     if (!out_png.empty()) write_png(out_png, image);
     if (!s.verify && !s.all_variants && !s.mutation_test) return r;
 
     t0 = Clock::now();
-    auto expect = expectation(demo, option_values(demo, choices), renderer.width, renderer.height,
-                              renderer.renderer_name(), &r.reason);
+    auto expect = make_expectation(demo, option_values(demo, choices), renderer.width,
+                                   renderer.height, renderer.renderer_name(), &r.reason);
     r.reference_ms = ms_since(t0);
     if (!expect) return r;
     t0 = Clock::now();
     r.verdict = verify(expect->impl, image);
-    r.reference_ok = true;
-    r.reason = r.verdict.reason();
-    if (!r.verdict.pass() && !s.out_dir.empty()) {
-        Image mask; // only failures pay for a second pass that paints the mask
-        verify(expect->impl, image, &mask);
-        write_png(s.out_dir + "/" + r.stem + ".diff.png",
-                  amplified_difference(expect->impl, image));
-        write_png(s.out_dir + "/" + r.stem + ".mask.png", mask);
+    // A GL error fails the variant even where the image happens to pass: the state it was
+    // meant to set was not set.
+    r.reference_ok = gl_error.empty();
+    r.reason = gl_error.empty() ? r.verdict.reason() : gl_error;
+    if (!s.out_dir.empty()) {
+        write_png(s.out_dir + "/" + r.stem + ".expected.png", ideal_image(expect->impl));
+        if (!r.verdict.pass()) {
+            Image mask; // only failures pay for a second pass that paints the mask
+            verify(expect->impl, image, &mask);
+            write_png(s.out_dir + "/" + r.stem + ".diff.png",
+                      amplified_difference(expect->impl, image));
+            write_png(s.out_dir + "/" + r.stem + ".mask.png", mask);
+            r.has_diff = true;
+        }
     }
     if (s.mutation_test) {
         r.golden_ok = true; // the mutation test asks only whether the reference notices
@@ -181,38 +171,55 @@ int run_single(Renderer &renderer, const Settings &s) {
     if (!s.verify) return 0;
     printf("%s %s [%s %s]: %s; max error %.2f/255, PSNR %.1f dB; golden: %s\n", demo.name,
            r.label.c_str(), s.backend.c_str(), renderer.renderer_name().c_str(),
-           r.pass() ? "pass" : "FAIL", r.verdict.max_error, r.verdict.psnr,
-           r.golden.empty() ? "-" : r.golden.c_str());
+           r.pass() ? "pass" : "FAIL", r.verdict.max_error, r.verdict.psnr, r.golden.c_str());
     if (!r.reference_ok || !r.verdict.pass()) printf("  reference: %s\n", r.reason.c_str());
     return r.pass() ? 0 : 1;
+}
+
+// The report's golden column: ok, updated, missing, not updated, not compared or FAIL.
+std::string golden_column(const VariantResult &r) {
+    if (r.golden == "ok" || r.golden == "updated" || r.golden == "not compared") return r.golden;
+    if (r.golden.rfind("missing", 0) == 0) return "missing";
+    if (r.golden.rfind("not updated", 0) == 0) return "not updated";
+    return "FAIL";
+}
+
+std::string number(double v) {
+    char text[32];
+    snprintf(text, sizeof text, "%.3f", v);
+    return text;
 }
 
 int run_all(Renderer &renderer, const Settings &s) {
     const gt_demo &demo = renderer.demo;
     make_directories(s.out_dir);
+    ReportCsv csv(s.out_dir + "/report.csv");
     std::vector<VariantResult> results;
     const auto t0 = Clock::now();
-    for (const Choices &c : all_variants(demo))
+    for (const Choices &c : all_variants(demo)) {
         results.push_back(run_variant(renderer, s, c, drawn_choices(demo, s, c),
                                       s.out_dir + "/" + file_stem(demo, c) + ".png"));
+        const VariantResult &r = results.back();
+        const std::string golden = golden_column(r);
+        std::string reason;
+        if (!r.reference_ok || !r.verdict.pass())
+            reason = r.reason;
+        else if (!r.golden_ok)
+            reason = "golden: " + r.golden;
+        csv.row({demo.name, r.label, s.backend, renderer.renderer_name(),
+                 r.pass() ? "pass" : "FAIL", number(r.verdict.max_error),
+                 number(r.verdict.mean_error), number(r.verdict.psnr),
+                 std::to_string(r.verdict.outside), golden, number(r.render_ms),
+                 number(r.reference_ms), number(r.verify_ms), r.stem, reason});
+    }
     const double total_ms = ms_since(t0);
 
-    const std::string csv_path = s.out_dir + "/report.csv";
-    std::ofstream csv(csv_path);
-    csv << "demo,variant,backend,renderer,pass,max_error,mean_error,psnr_db,outside,golden,"
-           "render_ms,reference_ms,verify_ms,file\n";
     int passed = 0;
     const VariantResult *worst = &results.front();
     for (const auto &r : results) {
         passed += r.pass();
         if (r.verdict.max_error > worst->verdict.max_error) worst = &r;
-        csv << demo.name << ',' << r.label << ',' << s.backend << ',' << renderer.renderer_name()
-            << ',' << (r.pass() ? "pass" : "FAIL") << ',' << r.verdict.max_error << ','
-            << r.verdict.mean_error << ',' << r.verdict.psnr << ',' << r.verdict.outside << ','
-            << (r.golden_ok ? (r.golden == "updated" ? "updated" : "ok") : "FAIL") << ','
-            << r.render_ms << ',' << r.reference_ms << ',' << r.verify_ms << ',' << r.stem << '\n';
     }
-    if (!csv) throw std::runtime_error(csv_path + ": cannot write the report");
     printf("%-16s %2d/%-2zu pass  worst %5.2f/255 (%s)  %s %s  %.0f ms\n", demo.name, passed,
            results.size(), worst->verdict.max_error, worst->label.c_str(), s.backend.c_str(),
            renderer.renderer_name().c_str(), total_ms);
@@ -220,8 +227,11 @@ int run_all(Renderer &renderer, const Settings &s) {
         if (r.pass()) continue;
         printf("  FAIL %s: ", r.label.c_str());
         if (!r.reference_ok || !r.verdict.pass())
-            printf("%s; see %s/%s.diff.png and .mask.png%s\n", r.reason.c_str(), s.out_dir.c_str(),
-                   r.stem.c_str(), s.update_references ? "; golden not updated" : "");
+            printf("%s%s%s\n", r.reason.c_str(),
+                   r.has_diff
+                       ? ("; see " + s.out_dir + "/" + r.stem + ".diff.png and .mask.png").c_str()
+                       : "",
+                   s.update_references ? "; golden not updated" : "");
         else
             printf("golden: %s\n", r.golden.c_str());
     }
@@ -235,7 +245,7 @@ int run_mutations(Renderer &renderer, const Settings &s) {
     int cases = 0, caught = 0;
     for (const Choices &c : all_variants(demo)) {
         for (int k = 0; k < demo.option_count; ++k) {
-            for (int alt = 0; alt < demo.options[k].choice_count; ++alt) {
+            for (int alt : verified_indices(demo.options[k])) {
                 if (alt == c[k]) continue;
                 Choices drawn = c;
                 drawn[k] = alt;
@@ -244,7 +254,8 @@ int run_mutations(Renderer &renderer, const Settings &s) {
                 const bool detected = r.reference_ok && !r.verdict.pass();
                 caught += detected;
                 printf("  %-8s %s, GL drew %s=%s: %s\n", detected ? "caught" : "MISSED",
-                       r.label.c_str(), demo.options[k].name, demo.options[k].choices[alt].label,
+                       r.label.c_str(), demo.options[k].name,
+                       value_label(demo.options[k], alt).c_str(),
                        detected ? (std::to_string(r.verdict.outside) + " pixels outside").c_str()
                                 : r.reason.c_str());
             }

@@ -12,10 +12,7 @@ static void describe_demo(const gt_demo &demo) {
     printf("%s\t%s\n", demo.name, demo.title);
     for (int k = 0; k < demo.option_count; ++k) {
         const gt_option &o = demo.options[k];
-        printf("\t%s [%c]:", o.name, std::toupper(o.key));
-        for (int c = 0; c < o.choice_count; ++c)
-            printf(" %s", o.choices[c].label);
-        printf("\n");
+        printf("\t%s [%c]: %s\n", o.name, std::toupper(o.key), gt::value_summary(o).c_str());
     }
 }
 

@@ -28,7 +28,7 @@ HTML
   for d in $demos; do
     echo "<h2>$d</h2>"
     [ -f "$out/$d/report.csv" ] || { echo "<p class=fail>no report: the demo did not run</p>"; continue; }
-    tail -n +2 "$out/$d/report.csv" | while IFS=, read -r _ variant _ _ result maxe _ _ outside golden _ _ _ stem; do
+    tail -n +2 "$out/$d/report.csv" | while IFS=, read -r _ variant _ _ result maxe _ _ outside golden _ _ _ stem _reason; do
       cls=pass; [ "$result" = pass ] || cls=fail
       echo "<figure><img src=\"$d/$stem.png\"><figcaption class=$cls>$variant: $result, max $maxe/255, golden $golden</figcaption></figure>"
       if [ -f "$out/$d/$stem.diff.png" ]; then

@@ -1,10 +1,20 @@
+#define GL_GLEXT_PROTOTYPES // before any header includes GL/gl.h
 #include "window.hpp"
 
 #include "backend.hpp"
+#include "gl_checks.hpp"
+#include "overlay.hpp"
+#include "ref/gl_tokens.hpp"
+#include "reference_views.hpp"
 #include "variants.hpp"
+#include "verify.hpp"
+#include "view.hpp"
 
+#include <GL/gl.h>
+#include <GL/glext.h>
 #include <GLFW/glfw3.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
@@ -14,33 +24,135 @@
 namespace gt {
 namespace {
 
+// What the window shows (key V): the GL render, or the reference beside it.
+enum class View { gl, ideal, difference, mask };
+constexpr int kViewCount = 4;
+const char *view_name(View v) {
+    switch (v) {
+    case View::gl:
+        return "GL render";
+    case View::ideal:
+        return "reference ideal";
+    case View::difference:
+        return "|GL - ideal| x16";
+    case View::mask:
+        return "red: outside the bound";
+    }
+    return "";
+}
+
 struct WindowState {
-    const gt_demo *demo;
+    const gt_demo *demo = nullptr;
     Choices choices;
+    int selected = 0; // the option the arrow keys and +/- change
     bool changed = true;
+    bool overlay = true;
+    bool paused = false;
+    bool screenshot = false;
+    View view = View::gl;
+    gt_view orbit = kInitialView;
+    bool dragging = false;
+    double drag_x = 0, drag_y = 0;
+    std::string status; // the last thing the window did: a screenshot written, a GL error
 };
 
 std::string title(const gt_demo &demo, const Choices &choices) {
     std::string t = std::string("gltexlab ") + demo.name + " - ";
     for (int k = 0; k < demo.option_count; ++k)
         t += std::string(k ? "  " : "") + demo.options[k].name + "=" +
-             demo.options[k].choices[choices[k]].label + " [" +
+             value_label(demo.options[k], choices[k]) + " [" +
              static_cast<char>(std::toupper(demo.options[k].key)) + "]";
     return t;
+}
+
+// "GL_TEXTURE_WRAP_S/T = GL_MIRRORED_REPEAT" or "GL_TEXTURE_LOD_BIAS = 0.25".
+std::string option_line(const gt_demo &demo, const Choices &choices, int k) {
+    const gt_option &o = demo.options[k];
+    const std::string value =
+        is_number(o) ? value_label(o, choices[k]) : ref::token_name(o.choices[choices[k]].gl);
+    std::string line = std::string("[") + static_cast<char>(std::toupper(o.key)) + "] " + o.param +
+                       " = " + (value.rfind("0x", 0) == 0 ? value_label(o, choices[k]) : value);
+    if (is_number(o)) line += "  (Up/Down)";
+    return line;
 }
 
 void on_key(GLFWwindow *window, int key, int, int action, int mods) {
     if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
     auto *st = static_cast<WindowState *>(glfwGetWindowUserPointer(window));
-    if (key == GLFW_KEY_ESCAPE || key == GLFW_KEY_Q) {
+    const gt_demo &demo = *st->demo;
+    const int back = (mods & GLFW_MOD_SHIFT) ? -1 : 1;
+    st->changed = true;
+    switch (key) {
+    case GLFW_KEY_ESCAPE:
+    case GLFW_KEY_Q:
         glfwSetWindowShouldClose(window, GLFW_TRUE);
         return;
+    case GLFW_KEY_H:
+        st->overlay = !st->overlay;
+        return;
+    case GLFW_KEY_V:
+        st->view = static_cast<View>((static_cast<int>(st->view) + back + kViewCount) % kViewCount);
+        return;
+    case GLFW_KEY_R:
+        st->choices = default_choices(demo);
+        st->orbit = kInitialView;
+        return;
+    case GLFW_KEY_P:
+        st->screenshot = true;
+        return;
+    case GLFW_KEY_SPACE:
+        st->paused = !st->paused;
+        return;
+    case GLFW_KEY_TAB:
+        if (demo.option_count)
+            st->selected = (st->selected + back + demo.option_count) % demo.option_count;
+        return;
+    case GLFW_KEY_UP:
+    case GLFW_KEY_RIGHT:
+    case GLFW_KEY_EQUAL:
+    case GLFW_KEY_KP_ADD:
+        if (demo.option_count) cycle(demo, st->choices, st->selected, 1);
+        return;
+    case GLFW_KEY_DOWN:
+    case GLFW_KEY_LEFT:
+    case GLFW_KEY_MINUS:
+    case GLFW_KEY_KP_SUBTRACT:
+        if (demo.option_count) cycle(demo, st->choices, st->selected, -1);
+        return;
+    default:
+        break;
     }
-    for (int k = 0; k < st->demo->option_count; ++k) {
-        if (std::toupper(st->demo->options[k].key) != key) continue; // GLFW letter keys: 'A'..'Z'
-        cycle(*st->demo, st->choices, k, (mods & GLFW_MOD_SHIFT) ? -1 : 1);
+    st->changed = false;
+    for (int k = 0; k < demo.option_count; ++k) {
+        if (std::toupper(demo.options[k].key) != key) continue; // GLFW letter keys: 'A'..'Z'
+        cycle(demo, st->choices, k, back);
+        st->selected = k;
         st->changed = true;
     }
+}
+
+void on_mouse_button(GLFWwindow *window, int button, int action, int) {
+    auto *st = static_cast<WindowState *>(glfwGetWindowUserPointer(window));
+    if (button != GLFW_MOUSE_BUTTON_LEFT || !st->demo->orbit) return;
+    st->dragging = action == GLFW_PRESS;
+    glfwGetCursorPos(window, &st->drag_x, &st->drag_y);
+}
+
+void on_cursor(GLFWwindow *window, double x, double y) {
+    auto *st = static_cast<WindowState *>(glfwGetWindowUserPointer(window));
+    if (!st->dragging) return;
+    st->orbit.yaw += 0.5 * (x - st->drag_x); // half a degree a pixel
+    st->orbit.pitch = std::clamp(st->orbit.pitch + 0.5 * (y - st->drag_y), -89.0, 89.0);
+    st->drag_x = x;
+    st->drag_y = y;
+    st->changed = true;
+}
+
+void on_scroll(GLFWwindow *window, double, double dy) {
+    auto *st = static_cast<WindowState *>(glfwGetWindowUserPointer(window));
+    if (!st->demo->orbit) return;
+    st->orbit.zoom = std::clamp(st->orbit.zoom * (dy > 0 ? 1.1 : 1.0 / 1.1), 0.25, 4.0);
+    st->changed = true;
 }
 
 void on_refresh(GLFWwindow *window) {
@@ -51,6 +163,77 @@ void on_glfw_error(int code, const char *text) {
     fprintf(stderr, "GLFW error 0x%x: %s\n", code, text);
 }
 
+// The largest width x height rectangle of the demo's aspect inside the framebuffer, centred:
+// resizing the window letterboxes instead of stretching.
+struct Frame {
+    int x, y, width, height;
+};
+Frame fit(int fw, int fh, int aspect_w, int aspect_h) {
+    int w = fw, h = static_cast<int>(static_cast<long>(fw) * aspect_h / aspect_w);
+    if (h > fh) {
+        h = fh;
+        w = static_cast<int>(static_cast<long>(fh) * aspect_w / aspect_h);
+    }
+    w = std::max(w, 1);
+    h = std::max(h, 1);
+    return {(fw - w) / 2, (fh - h) / 2, w, h};
+}
+
+// The reference's image for view v of the frame just rendered; *summary says how it compares.
+Image reference_view(const gt_demo &demo, const Choices &choices, View v, const Image &render,
+                     std::string *summary) {
+    std::string error;
+    auto expect = make_expectation(demo, option_values(demo, choices), render.width, render.height,
+                                   gl_renderer().substr(0, gl_renderer().find(' ')), &error);
+    if (!expect) {
+        *summary = error;
+        return render;
+    }
+    Image mask;
+    const Verdict verdict = verify(expect->impl, render, v == View::mask ? &mask : nullptr);
+    char text[160];
+    snprintf(text, sizeof text, "max error %.2f/255, %ld pixels outside the bound",
+             verdict.max_error, verdict.outside);
+    *summary = text;
+    if (v == View::ideal) return ideal_image(expect->impl);
+    if (v == View::difference) return amplified_difference(expect->impl, render);
+    return mask;
+}
+
+Image read_framebuffer_region(const Frame &f) {
+    Image image(f.width, f.height);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(f.x, f.y, f.width, f.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    return image;
+}
+
+void draw_image(const Image &image, const Frame &f) {
+    glPushAttrib(GL_ALL_ATTRIB_BITS);
+    glDisable(GL_TEXTURE_2D);
+    glDisable(GL_BLEND);
+    glDisable(GL_DEPTH_TEST);
+    glWindowPos2i(f.x, f.y);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glDrawPixels(image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    glPopAttrib();
+}
+
+std::vector<OverlayLine> overlay_lines(const gt_demo &demo, const WindowState &st,
+                                       const std::string &comparison) {
+    std::vector<OverlayLine> lines{{demo.title, false}};
+    for (int k = 0; k < demo.option_count; ++k)
+        lines.push_back({option_line(demo, st.choices, k), k == st.selected});
+    lines.push_back({std::string("[V] view: ") + view_name(st.view), false});
+    if (st.view != View::gl) lines.push_back({"  " + comparison, false});
+    if (st.paused) lines.push_back({"paused (Space)", true});
+    if (!st.status.empty()) lines.push_back({st.status, false});
+    lines.push_back({std::string("H overlay  R reset  P screenshot") +
+                         (demo.update ? "  Space pause" : "") + (demo.orbit ? "  drag/wheel" : "") +
+                         "  Q quit",
+                     false});
+    return lines;
+}
+
 } // namespace
 
 int run_window(const gt_demo &demo, const Settings &s) {
@@ -59,7 +242,9 @@ int run_window(const gt_demo &demo, const Settings &s) {
         throw std::runtime_error("cannot open a window (no display? DISPLAY is " +
                                  std::string(getenv("DISPLAY") ? getenv("DISPLAY") : "unset") +
                                  "); use --headless, or run under xvfb-run");
-    WindowState st{&demo, default_choices(demo)};
+    WindowState st;
+    st.demo = &demo;
+    st.choices = default_choices(demo);
     for (const auto &a : s.sets)
         apply_assignment(demo, st.choices, a, "--set");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
@@ -74,39 +259,92 @@ int run_window(const gt_demo &demo, const Settings &s) {
     }
     glfwSetWindowUserPointer(window, &st);
     glfwSetKeyCallback(window, on_key);
+    glfwSetMouseButtonCallback(window, on_mouse_button);
+    glfwSetCursorPosCallback(window, on_cursor);
+    glfwSetScrollCallback(window, on_scroll);
     glfwSetWindowRefreshCallback(window, on_refresh);
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
+    check_requirements(demo);
+    GlErrorLog errors;
     if (demo.init) demo.init();
+    st.status = errors.take("init()");
     printf("%s: %s\nkeys:", demo.name, demo.title);
     for (int k = 0; k < demo.option_count; ++k)
         printf(" %c %s,", std::toupper(demo.options[k].key), demo.options[k].name);
-    printf(" Shift+key back, Esc quit\n");
+    printf(" Shift+key back, Up/Down/Tab numbers, H overlay, V view, R reset, P screenshot, "
+           "Esc/Q quit\n");
 
     Image last;
+    std::string comparison, shown_overlay, shown_state;
     int frames = 0;
     double t_prev = glfwGetTime();
     while (!glfwWindowShouldClose(window)) {
-        if (st.changed || demo.update) {
-            if (st.changed) {
+        const bool animate = demo.update && !st.paused;
+        // --frames N counts drawn frames: a static demo is redrawn until it has N.
+        if (st.changed || animate || (s.frames && frames < s.frames)) {
+            const std::string state = describe(demo, st.choices);
+            if (state != shown_state) { // printed once per state: the window tests wait for it
                 glfwSetWindowTitle(window, title(demo, st.choices).c_str());
-                printf("state: %s\n", describe(demo, st.choices).c_str());
+                printf("state: %s\n", state.c_str());
                 fflush(stdout);
+                shown_state = state;
             }
             st.changed = false;
             const double t = glfwGetTime();
-            if (demo.update) demo.update(t - t_prev);
+            if (animate) demo.update(t - t_prev);
             t_prev = t;
+            set_current_view(demo.orbit ? st.orbit : kInitialView);
             int fw = 0, fh = 0;
             glfwGetFramebufferSize(window, &fw, &fh);
-            glViewport(0, 0, fw, fh);
-            demo.draw(option_values(demo, st.choices).data(), fw, fh);
-            if (!s.out.empty()) last = read_framebuffer(fw, fh); // the back buffer, as drawn
+            const Frame f = fit(fw, fh, w, h);
+            glDisable(GL_SCISSOR_TEST);
+            glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT); // the letterbox bars
+            glViewport(f.x, f.y, f.width, f.height);
+            glEnable(GL_SCISSOR_TEST); // the demo's glClear stays inside its frame
+            glScissor(f.x, f.y, f.width, f.height);
+            demo.draw(option_values(demo, st.choices).data(), f.width, f.height);
+            glDisable(GL_SCISSOR_TEST);
+            const std::string gl_error = errors.take("draw()");
+            if (!gl_error.empty()) {
+                st.status = gl_error;
+                fprintf(stderr, "%s: %s\n", demo.name, gl_error.c_str());
+            }
+            const bool need_frame = !s.out.empty() || st.screenshot || st.view != View::gl;
+            if (need_frame) last = read_framebuffer_region(f);
+            if (st.view != View::gl)
+                draw_image(reference_view(demo, st.choices, st.view, last, &comparison), f);
+            if (st.screenshot) {
+                st.screenshot = false;
+                const std::string dir = s.out_dir.empty() ? std::string(".") : s.out_dir;
+                const std::string path =
+                    dir + "/" + demo.name + "_" + file_stem(demo, st.choices) + ".png";
+                try {
+                    write_png(path, last);
+                    st.status = "wrote " + path;
+                } catch (const std::exception &e) {
+                    st.status = e.what();
+                }
+                printf("%s\n", st.status.c_str());
+                fflush(stdout);
+            }
+            if (st.overlay) {
+                const auto lines = overlay_lines(demo, st, comparison);
+                draw_overlay(lines, fw, fh);
+                std::string text; // on stdout too: what the student reads, for the window tests
+                for (const auto &l : lines)
+                    text += (text.empty() ? "" : " | ") + l.text;
+                if (text != shown_overlay) printf("overlay: %s\n", text.c_str());
+                fflush(stdout);
+                shown_overlay = text;
+            }
             glfwSwapBuffers(window);
-            if (s.frames && ++frames >= s.frames) break;
+            ++frames;
+            if (s.frames && frames >= s.frames) break;
         }
         // Nothing changes without input unless the demo animates: then don't redraw.
-        if (demo.update)
+        if (animate || (s.frames && frames < s.frames))
             glfwPollEvents();
         else
             glfwWaitEvents();

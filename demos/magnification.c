@@ -9,7 +9,8 @@
 
 enum { FILTER };
 static const gt_choice filters[] = {{"nearest", GL_NEAREST}, {"linear", GL_LINEAR}};
-static const gt_option options[] = {{"filter", 'f', GT_CHOICES(filters)}};
+static const gt_option options[] = {
+    {"filter", 'f', "GL_TEXTURE_MAG/MIN_FILTER", GT_TOKENS(filters)}};
 
 #define TEX_SIZE 4
 static unsigned char image[TEX_SIZE * TEX_SIZE * 3];
@@ -27,14 +28,14 @@ static void init(void) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
 }
 
-static void draw(const int *opt, int width, int height) {
+static void draw(const gt_value *opt, int width, int height) {
     (void)width, (void)height;
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glBindTexture(GL_TEXTURE_2D, tex_id);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, opt[FILTER]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, opt[FILTER].gl);
     /* Never used (a texel covers 64 pixels: lambda = -6), set alike so no mipmap is expected. */
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, opt[FILTER]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, opt[FILTER].gl);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     glEnable(GL_TEXTURE_2D);
 
@@ -49,17 +50,17 @@ static void draw(const int *opt, int width, int height) {
     glDisable(GL_TEXTURE_2D);
 }
 
-static void reference(const int *opt, gt_expect *expect) {
+static void reference(const gt_value *opt, gt_expect *expect) {
     static gt_ref_texture *tex;
     if (!tex) {
         gt_pattern_palette4(image);
         tex = gt_ref_texture_2d(TEX_SIZE, TEX_SIZE, 3, image);
     }
     gt_ref_sampler sampler = gt_ref_sampler_defaults();
-    sampler.min_filter = sampler.mag_filter = opt[FILTER]; /* GL_REPEAT is the default wrap */
+    sampler.min_filter = sampler.mag_filter = opt[FILTER].gl; /* GL_REPEAT is the default wrap */
     gt_expect_fullscreen_quad(expect, tex, &sampler, 0, 0, 1, 1);
 }
 
 GT_DEMO(.name = "magnification", .title = "Texture magnification: nearest vs bilinear",
-        .options = options, .option_count = 1, .width = 256, .height = 256, .init = init,
-        .draw = draw, .reference = reference)
+        GT_OPTIONS(options), .width = 256, .height = 256, .init = init, .draw = draw,
+        .reference = reference)

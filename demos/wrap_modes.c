@@ -15,8 +15,9 @@ static const gt_choice wraps[] = {{"repeat", GL_REPEAT},
                                   {"clamp_to_edge", GL_CLAMP_TO_EDGE},
                                   {"clamp_to_border", GL_CLAMP_TO_BORDER}};
 static const gt_choice filters[] = {{"nearest", GL_NEAREST}, {"linear", GL_LINEAR}};
-static const gt_option options[] = {{"wrap", 'w', GT_CHOICES(wraps)},
-                                    {"filter", 'f', GT_CHOICES(filters)}};
+static const gt_option options[] = {
+    {"wrap", 'w', "GL_TEXTURE_WRAP_S/T", GT_TOKENS(wraps)},
+    {"filter", 'f', "GL_TEXTURE_MAG/MIN_FILTER", GT_TOKENS(filters)}};
 
 #define TEX_SIZE 8
 static const float tc_lo = -1.5f, tc_hi = 2.5f;          /* well outside [0, 1] */
@@ -33,15 +34,15 @@ static void init(void) {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, TEX_SIZE, TEX_SIZE, 0, GL_RGB, GL_UNSIGNED_BYTE, image);
 }
 
-static void draw(const int *opt, int width, int height) {
+static void draw(const gt_value *opt, int width, int height) {
     (void)width, (void)height;
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     glBindTexture(GL_TEXTURE_2D, tex_id);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, opt[WRAP]);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, opt[WRAP]);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, opt[FILTER]);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, opt[FILTER]);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, opt[WRAP].gl);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, opt[WRAP].gl);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, opt[FILTER].gl);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, opt[FILTER].gl);
     glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     glEnable(GL_TEXTURE_2D);
@@ -59,19 +60,19 @@ static void draw(const int *opt, int width, int height) {
 
 /* Each pixel's texcoord is linear across the window; the wrap mode maps it into the texture
  * (5.3 -> 0.3 under repeat) and the filter picks or blends texels (common/ref). */
-static void reference(const int *opt, gt_expect *expect) {
+static void reference(const gt_value *opt, gt_expect *expect) {
     static gt_ref_texture *tex;
     if (!tex) {
         gt_pattern_ramps(image, TEX_SIZE);
         tex = gt_ref_texture_2d(TEX_SIZE, TEX_SIZE, 3, image);
     }
     gt_ref_sampler sampler = gt_ref_sampler_defaults();
-    sampler.wrap_s = sampler.wrap_t = opt[WRAP];
-    sampler.min_filter = sampler.mag_filter = opt[FILTER];
+    sampler.wrap_s = sampler.wrap_t = opt[WRAP].gl;
+    sampler.min_filter = sampler.mag_filter = opt[FILTER].gl;
     memcpy(sampler.border_color, border, sizeof border);
     gt_expect_fullscreen_quad(expect, tex, &sampler, tc_lo, tc_lo, tc_hi, tc_hi);
 }
 
 GT_DEMO(.name = "wrap_modes", .title = "Texture coordinates: repeat, mirror, clamp, border",
-        .options = options, .option_count = 2, .width = 256, .height = 256, .init = init,
+        GT_OPTIONS(options), .width = 256, .height = 256, .gl_version = "1.4", .init = init,
         .draw = draw, .reference = reference)
