@@ -329,13 +329,16 @@ int run_window(const gt_demo &demo, const Settings &s) {
                 printf("%s\n", st.status.c_str());
                 fflush(stdout);
             }
+            std::string text = "(hidden: H shows it)";
             if (st.overlay) {
                 const auto lines = overlay_lines(demo, st, comparison);
                 draw_overlay(lines, fw, fh);
-                std::string text; // on stdout too: what the student reads, for the window tests
+                text.clear();
                 for (const auto &l : lines)
                     text += (text.empty() ? "" : " | ") + l.text;
-                if (text != shown_overlay) printf("overlay: %s\n", text.c_str());
+            }
+            if (text != shown_overlay) { // on stdout too: what the student reads, for the tests
+                printf("overlay: %s\n", text.c_str());
                 fflush(stdout);
                 shown_overlay = text;
             }

@@ -90,19 +90,24 @@ foreach(demo IN LISTS GLTEXLAB_DEMOS)
   endforeach()
 endforeach()
 
-add_test(NAME unit.cli.wrap_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
-  $<TARGET_FILE:wrap_modes> ${out}/cli)
-set_tests_properties(unit.cli.wrap_modes PROPERTIES LABELS unit)
+# Every demo, whoever wrote it: bad command lines get one clear line (cli_test.sh), and a real
+# GLFW window under Xvfb reacts to every option's key exactly as the headless render says.
+foreach(demo IN LISTS GLTEXLAB_DEMOS)
+  add_test(NAME unit.cli.${demo} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
+    $<TARGET_FILE:${demo}> ${out}/cli-${demo})
+  set_tests_properties(unit.cli.${demo} PROPERTIES LABELS unit)
+  add_test(NAME window.${demo} COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
+    bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:${demo}> ${out}/window-${demo})
+  set_tests_properties(window.${demo} PROPERTIES LABELS window RESOURCE_LOCK xvfb)
+endforeach()
 
-# window: a real GLFW window under Xvfb; a key press must change what it shows.
-add_test(NAME window.wrap_modes.key_w COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
-  bash ${CMAKE_CURRENT_SOURCE_DIR}/window_key_test.sh $<TARGET_FILE:wrap_modes> w
-  "wrap=mirrored_repeat filter=nearest" "--set wrap=mirrored_repeat" ${out}/window-wrap_modes)
-add_test(NAME window.magnification.key_f COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
-  bash ${CMAKE_CURRENT_SOURCE_DIR}/window_key_test.sh $<TARGET_FILE:magnification> f
-  "filter=linear" "--set filter=linear" ${out}/window-magnification)
-set_tests_properties(window.wrap_modes.key_w window.magnification.key_f PROPERTIES
-  LABELS window RESOURCE_LOCK xvfb)
+# unit: the harness's option model (tokens, numbers, reserved keys), no GL.
+add_executable(harness_tests harness_test.cpp harness_decl.c
+  ${PROJECT_SOURCE_DIR}/common/variants.cpp)
+target_include_directories(harness_tests PRIVATE ${PROJECT_SOURCE_DIR}/common)
+target_link_libraries(harness_tests PRIVATE GTest::gtest_main)
+target_compile_options(harness_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(harness_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
 
 # snapshot: one token changed in the demo's own GL calls (through an LD_PRELOAD shim), not in
 # its reference, must fail its test.
@@ -114,3 +119,11 @@ foreach(demo IN LISTS GLTEXLAB_DEMOS)
     $<TARGET_FILE:token_swap_shim> $<TARGET_FILE:${demo}> ${out}/token-swaps-${demo})
   set_tests_properties(snapshot.${demo}.token_swaps PROPERTIES LABELS snapshot)
 endforeach()
+
+# unit: a demo that declares no reference() is reported as such, not as pixel failures.
+add_executable(no_reference_demo no_reference_demo.c)
+target_compile_options(no_reference_demo PRIVATE ${GLTEXLAB_WARNINGS})
+target_link_libraries(no_reference_demo PRIVATE gltexlab_harness)
+add_test(NAME unit.no_reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_reference_test.sh
+  $<TARGET_FILE:no_reference_demo> ${out}/no-reference)
+set_tests_properties(unit.no_reference PROPERTIES LABELS unit)

@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# A demo in a real GLFW window (run under xvfb-run), used as a student would: press every
+# option's key in turn; after each press the window must show the new state in its title and
+# overlay, its frame must change, and the frame (written with P) must equal, byte for byte, the
+# headless render of that state. Also: --frames N makes even a static demo exit, and H, V, R
+# do what the overlay says.
+# usage: window_test.sh DEMO_EXE WORKDIR
+set -euo pipefail
+exe=$1 work=$2
+name=$(basename "$exe")
+rm -rf "$work" && mkdir -p "$work"
+size=128x96
+fail() { echo "window test ($name): $*" >&2; [ -f "$work/log" ] && sed 's/^/  | /' "$work/log" >&2; exit 1; }
+
+# --frames N counts drawn frames: a static demo must not wait for input forever.
+timeout 20 "$exe" --size 64x48 --frames 3 >/dev/null 2>&1 || fail "--frames 3 did not exit by itself (rc $?)"
+
+"$exe" --size "$size" --out-dir "$work" >"$work/log" 2>&1 &
+pid=$!
+trap 'kill $pid 2>/dev/null || true' EXIT
+
+count() { grep -c -- "$1" "$work/log" || true; }
+wait_count() { # wait_count PATTERN N: until the log has N lines matching (10 s at most)
+  for _ in $(seq 100); do [ "$(count "$1")" -ge "$2" ] && return 0; sleep 0.1; done
+  fail "waited for $2 lines '$1'"
+}
+
+wait_count '^state: ' 1
+wid=$(xdotool search --sync --name "gltexlab $name" | head -1)
+[ -n "$wid" ] || fail "no window titled 'gltexlab $name'"
+press() { xdotool key --window "$wid" "$1"; }
+
+shots=1
+press p
+wait_count '^wrote ' $shots
+# Every option's key, as --describe lists them ("<tab>name [K]: ...").
+keys=$("$exe" --describe | sed -n 's/^\t[^ ]* \[\(.\)\]:.*/\1/p' | tr 'A-Z' 'a-z')
+for key in $keys; do
+  states=$(count '^state: ') overlays=$(count '^overlay: ')
+  press "$key"
+  wait_count '^state: ' $((states + 1))
+  wait_count '^overlay: ' $((overlays + 1))
+  shots=$((shots + 1))
+  press p
+  wait_count '^wrote ' $shots
+done
+title=$(xdotool getwindowname "$wid")
+
+# H hides the overlay and V shows the reference: both print what they did.
+overlays=$(count '^overlay: ')
+press v
+wait_count '^overlay: .*view: reference ideal' 1
+press h
+sleep 0.3
+press h
+wait_count '^overlay: ' $((overlays + 2))
+# R resets every option: the state printed first comes back.
+first=$(grep -m1 '^state: ' "$work/log")
+press r
+for _ in $(seq 100); do [ "$(tail -n 30 "$work/log" | grep '^state: ' | tail -1)" = "$first" ] && break; sleep 0.1; done
+[ "$(grep '^state: ' "$work/log" | tail -1)" = "$first" ] || fail "R did not reset to '$first'"
+# Escape closes the window before xdotool sends the key release: its BadWindow is expected.
+press Escape 2>/dev/null || true
+for _ in $(seq 100); do kill -0 $pid 2>/dev/null || break; sleep 0.1; done
+wait $pid || fail "the demo exited with status $?"
+trap - EXIT
+
+last_state=$(grep '^state: ' "$work/log" | sed -n "$((shots))p" | cut -c8-)
+case $title in *"$(echo "$last_state" | cut -d' ' -f1)"*) ;; *) fail "title '$title' does not show '$last_state'" ;; esac
+
+# Each screenshot: the state it shows, rendered headless, byte for byte; each differs from
+# the one before it (the key changed what the window shows).
+prev=
+k=0
+grep '^wrote ' "$work/log" | cut -c7- | while read -r shot; do
+  k=$((k + 1))
+  state=$(grep '^state: ' "$work/log" | sed -n "${k}p" | cut -c8-)
+  sets=()
+  for a in $state; do [ "$a" = default ] || sets+=(--set "$a"); done
+  "$exe" --headless --size "$size" "${sets[@]}" --out "$work/headless-$k.png"
+  cmp -s "$shot" "$work/headless-$k.png" || fail "the window's frame for '$state' differs from the headless render ($shot, $work/headless-$k.png)"
+  if [ -n "$prev" ] && cmp -s "$shot" "$prev"; then fail "pressing a key did not change the frame (now '$state')"; fi
+  prev=$shot
+done
+echo "window test ($name): $(echo "$keys" | wc -w) option keys, each changed title, overlay and frame; every frame equals its headless render; --frames, H, V, R work"
