@@ -13,4 +13,13 @@ foreach(line IN LISTS GLTEXLAB_DEMO_LINES)
   list(APPEND GLTEXLAB_DEMOS ${name})
 endforeach()
 set(GLTEXLAB_DEMOS ${GLTEXLAB_DEMOS} PARENT_SCOPE)
+
+# The template ./gltexlab new copies, built as it would be copied (tests/CMakeLists.txt tests it).
+set(NAME template_check)
+set(TITLE "Template check")
+configure_file(template.c.in ${CMAKE_CURRENT_BINARY_DIR}/template_check.c @ONLY)
+add_executable(template_check ${CMAKE_CURRENT_BINARY_DIR}/template_check.c)
+target_compile_definitions(template_check PRIVATE GL_GLEXT_PROTOTYPES)
+target_compile_options(template_check PRIVATE ${GLTEXLAB_WARNINGS})
+target_link_libraries(template_check PRIVATE gltexlab_harness gltexlab_textures)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS demos.txt)

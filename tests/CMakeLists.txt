@@ -64,42 +64,22 @@ add_test(NAME unit.link_order.gl_backend_tests
 set_tests_properties(unit.link_order.gl_backend_tests PROPERTIES LABELS unit)
 
 set(out ${CMAKE_BINARY_DIR}/test-out)
+add_library(token_swap_shim MODULE token_swap_shim.c)
+target_compile_options(token_swap_shim PRIVATE ${GLTEXLAB_WARNINGS})
+target_link_libraries(token_swap_shim PRIVATE ${CMAKE_DL_LIBS})
+include(demo_tests.cmake)
 foreach(demo IN LISTS GLTEXLAB_DEMOS)
-  add_test(NAME unit.link_order.${demo}
-    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${demo}> -P ${CMAKE_CURRENT_SOURCE_DIR}/link_order.cmake)
-  set_tests_properties(unit.link_order.${demo} PROPERTIES LABELS unit)
-  foreach(driver IN LISTS drivers)
-    # Every variant against the reference's bounds and its golden image, on each backend.
-    foreach(backend IN LISTS backends)
-      set(name snapshot.${demo}.${backend}.${driver})
-      add_test(NAME ${name} COMMAND ${demo} --headless --all-variants --backend ${backend}
-        --out-dir ${out}/${demo}/${backend}-${driver}
-        --references ${PROJECT_SOURCE_DIR}/reference_images/${demo})
-      set_tests_properties(${name} PROPERTIES ENVIRONMENT GALLIUM_DRIVER=${driver}
-        LABELS snapshot FIXTURES_SETUP renders.${demo}.${driver})
-    endforeach()
-    # EGL and OSMesa drive the same Mesa driver: their bytes must be identical.
-    set(name snapshot.${demo}.egl_equals_osmesa.${driver})
-    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DDIR_A=${out}/${demo}/egl-${driver}
-      -DDIR_B=${out}/${demo}/osmesa-${driver} -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_renders.cmake)
-    set_tests_properties(${name} PROPERTIES LABELS snapshot FIXTURES_REQUIRED renders.${demo}.${driver})
-    # Every one-token change of an option in the GL calls (not in the reference) must fail.
-    set(name snapshot.${demo}.mutations.${driver})
-    add_test(NAME ${name} COMMAND ${demo} --headless --mutation-test)
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
-  endforeach()
+  gltexlab_add_demo_tests(${demo} ${PROJECT_SOURCE_DIR}/reference_images/${demo} "")
 endforeach()
 
-# Every demo, whoever wrote it: bad command lines get one clear line (cli_test.sh), and a real
-# GLFW window under Xvfb reacts to every option's key exactly as the headless render says.
-foreach(demo IN LISTS GLTEXLAB_DEMOS)
-  add_test(NAME unit.cli.${demo} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
-    $<TARGET_FILE:${demo}> ${out}/cli-${demo})
-  set_tests_properties(unit.cli.${demo} PROPERTIES LABELS unit)
-  add_test(NAME window.${demo} COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
-    bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:${demo}> ${out}/window-${demo})
-  set_tests_properties(window.${demo} PROPERTIES LABELS window RESOURCE_LOCK xvfb)
-endforeach()
+# The template of ./gltexlab new, built as the demo template_check: a demo made from it must
+# pass every test untouched. Its golden images are its own verified renders, made first.
+set(template_golden ${out}/template_check-golden)
+add_test(NAME snapshot.template_check.goldens COMMAND template_check --headless --all-variants
+  --out-dir ${out}/template_check/goldens --references ${template_golden} --update-references)
+set_tests_properties(snapshot.template_check.goldens PROPERTIES LABELS snapshot
+  FIXTURES_SETUP template_goldens)
+gltexlab_add_demo_tests(template_check ${template_golden} template_goldens)
 
 # unit: the harness's option model (tokens, numbers, reserved keys), no GL.
 add_executable(harness_tests harness_test.cpp harness_decl.c
@@ -109,16 +89,6 @@ target_link_libraries(harness_tests PRIVATE GTest::gtest_main)
 target_compile_options(harness_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(harness_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
 
-# snapshot: one token changed in the demo's own GL calls (through an LD_PRELOAD shim), not in
-# its reference, must fail its test.
-add_library(token_swap_shim MODULE token_swap_shim.c)
-target_compile_options(token_swap_shim PRIVATE ${GLTEXLAB_WARNINGS})
-target_link_libraries(token_swap_shim PRIVATE ${CMAKE_DL_LIBS})
-foreach(demo IN LISTS GLTEXLAB_DEMOS)
-  add_test(NAME snapshot.${demo}.token_swaps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/token_swap_test.sh
-    $<TARGET_FILE:token_swap_shim> $<TARGET_FILE:${demo}> ${out}/token-swaps-${demo})
-  set_tests_properties(snapshot.${demo}.token_swaps PROPERTIES LABELS snapshot)
-endforeach()
 
 # unit: a demo that declares no reference() is reported as such, not as pixel failures.
 add_executable(no_reference_demo no_reference_demo.c)

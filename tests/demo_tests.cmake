@@ -1,0 +1,42 @@
+# Every test a demo gets, whoever wrote it: gltexlab_add_demo_tests(DEMO GOLDEN_DIR FIXTURE)
+#   unit.link_order.DEMO                OSMesa bound before any libGL/libOpenGL
+#   snapshot.DEMO.BACKEND.DRIVER        every variant inside the reference's bounds and its golden
+#   snapshot.DEMO.egl_equals_osmesa.*   both backends, same driver: byte-identical renders
+#   snapshot.DEMO.mutations.DRIVER      every one-option change drawn in GL must fail
+#   snapshot.DEMO.token_swaps           every one-token change in its GL calls must fail
+#   unit.cli.DEMO                       bad command lines get one clear line
+#   window.DEMO                         a real window reacts to every key as headless says
+# FIXTURE, if not empty, is a fixture the golden images come from.
+function(gltexlab_add_demo_tests demo golden fixture)
+  add_test(NAME unit.link_order.${demo}
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${demo}> -P ${CMAKE_CURRENT_SOURCE_DIR}/link_order.cmake)
+  set_tests_properties(unit.link_order.${demo} PROPERTIES LABELS unit)
+  foreach(driver IN LISTS drivers)
+    foreach(backend IN LISTS backends)
+      set(name snapshot.${demo}.${backend}.${driver})
+      add_test(NAME ${name} COMMAND ${demo} --headless --all-variants --backend ${backend}
+        --out-dir ${out}/${demo}/${backend}-${driver} --references ${golden})
+      set_tests_properties(${name} PROPERTIES ENVIRONMENT GALLIUM_DRIVER=${driver}
+        LABELS snapshot FIXTURES_SETUP renders.${demo}.${driver})
+      if(fixture)
+        set_tests_properties(${name} PROPERTIES FIXTURES_REQUIRED ${fixture})
+      endif()
+    endforeach()
+    set(name snapshot.${demo}.egl_equals_osmesa.${driver})
+    add_test(NAME ${name} COMMAND ${CMAKE_COMMAND} -DDIR_A=${out}/${demo}/egl-${driver}
+      -DDIR_B=${out}/${demo}/osmesa-${driver} -P ${CMAKE_CURRENT_SOURCE_DIR}/compare_renders.cmake)
+    set_tests_properties(${name} PROPERTIES LABELS snapshot FIXTURES_REQUIRED renders.${demo}.${driver})
+    set(name snapshot.${demo}.mutations.${driver})
+    add_test(NAME ${name} COMMAND ${demo} --headless --mutation-test)
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
+  endforeach()
+  add_test(NAME snapshot.${demo}.token_swaps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/token_swap_test.sh
+    $<TARGET_FILE:token_swap_shim> $<TARGET_FILE:${demo}> ${out}/token-swaps-${demo})
+  set_tests_properties(snapshot.${demo}.token_swaps PROPERTIES LABELS snapshot)
+  add_test(NAME unit.cli.${demo} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
+    $<TARGET_FILE:${demo}> ${out}/cli-${demo})
+  set_tests_properties(unit.cli.${demo} PROPERTIES LABELS unit)
+  add_test(NAME window.${demo} COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
+    bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:${demo}> ${out}/window-${demo})
+  set_tests_properties(window.${demo} PROPERTIES LABELS window RESOURCE_LOCK xvfb)
+endfunction()
