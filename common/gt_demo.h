@@ -73,6 +73,10 @@ typedef struct gt_demo {
     void (*update)(double dt);
     /* The expected image, per pixel, from common/ref (see gt_ref.h). */
     void (*reference)(const gt_value *opt, gt_expect *expect);
+    /* Optional, window only: drawn over the frame with the overlay (H hides both), never part
+     * of a verified frame: where the slide is about coordinates or footprints, show them (the
+     * [0, 1] square in texture space, the chosen mip level). The harness restores all state. */
+    void (*inset)(const gt_value *opt, int width, int height);
 } gt_demo;
 
 #define GT_DEMO(...) const gt_demo gt_demo_main = {__VA_ARGS__};

@@ -10,8 +10,36 @@
 
 namespace gt {
 
-void draw_overlay(const std::vector<OverlayLine> &lines, int width, int height) {
-    constexpr int kLineHeight = 12, kMargin = 4; // stb_easy_font's glyphs are 7 pixels tall
+namespace {
+constexpr int kLineHeight = 12, kMargin = 4; // stb_easy_font's glyphs are 7 pixels tall
+
+int text_width(const std::string &text) {
+    return stb_easy_font_width(const_cast<char *>(text.c_str()));
+}
+
+// Lines wider than the window break at spaces; continuations are indented.
+std::vector<OverlayLine> wrapped(const std::vector<OverlayLine> &lines, int width) {
+    std::vector<OverlayLine> out;
+    for (OverlayLine rest : lines) {
+        for (bool first = true;; first = false) {
+            if (!first) rest.text = "    " + rest.text;
+            size_t cut = rest.text.size();
+            while (text_width(rest.text.substr(0, cut)) > width - 2 * kMargin) {
+                const size_t space = rest.text.rfind(' ', cut - 1);
+                if (space == std::string::npos || space <= (first ? 0u : 4u)) break;
+                cut = space;
+            }
+            out.push_back({rest.text.substr(0, cut), rest.highlight});
+            if (cut >= rest.text.size()) break;
+            rest.text = rest.text.substr(cut + 1);
+        }
+    }
+    return out;
+}
+} // namespace
+
+void draw_overlay(const std::vector<OverlayLine> &unwrapped, int width, int height) {
+    const std::vector<OverlayLine> lines = wrapped(unwrapped, width);
     int panel_width = 0;
     for (const auto &l : lines)
         panel_width =

@@ -330,6 +330,12 @@ int run_window(const gt_demo &demo, const Settings &s) {
                 fflush(stdout);
             }
             std::string text = "(hidden: H shows it)";
+            if (st.overlay && demo.inset) {
+                glPushAttrib(GL_ALL_ATTRIB_BITS);
+                glViewport(f.x, f.y, f.width, f.height);
+                demo.inset(option_values(demo, st.choices).data(), f.width, f.height);
+                glPopAttrib();
+            }
             if (st.overlay) {
                 const auto lines = overlay_lines(demo, st, comparison);
                 draw_overlay(lines, fw, fh);

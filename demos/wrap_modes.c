@@ -58,6 +58,20 @@ static void draw(const gt_value *opt, int width, int height) {
     glDisable(GL_TEXTURE_2D);
 }
 
+/* Window only: the [0, 1] square in texture space, outlined, so a student sees which copy is
+ * the texture itself and what each wrap mode does outside it. */
+static void inset(const gt_value *opt, int width, int height) {
+    (void)opt, (void)width, (void)height;
+    const float lo = (0 - tc_lo) / (tc_hi - tc_lo) * 2 - 1,
+                hi = (1 - tc_lo) / (tc_hi - tc_lo) * 2 - 1;
+    glDisable(GL_TEXTURE_2D);
+    glColor3f(1, 1, 1);
+    glLineWidth(2);
+    glBegin(GL_LINE_LOOP);
+    glVertex2f(lo, lo), glVertex2f(hi, lo), glVertex2f(hi, hi), glVertex2f(lo, hi);
+    glEnd();
+}
+
 /* Each pixel's texcoord is linear across the window; the wrap mode maps it into the texture
  * (5.3 -> 0.3 under repeat) and the filter picks or blends texels (common/ref). */
 static void reference(const gt_value *opt, gt_expect *expect) {
@@ -75,4 +89,4 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 
 GT_DEMO(.name = "wrap_modes", .title = "Texture coordinates: repeat, mirror, clamp, border",
         GT_OPTIONS(options), .width = 256, .height = 256, .gl_version = "1.4", .init = init,
-        .draw = draw, .reference = reference)
+        .draw = draw, .reference = reference, .inset = inset)
