@@ -97,3 +97,9 @@ target_link_libraries(no_reference_demo PRIVATE gltexlab_harness)
 add_test(NAME unit.no_reference COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/no_reference_test.sh
   $<TARGET_FILE:no_reference_demo> ${out}/no-reference)
 set_tests_properties(unit.no_reference PROPERTIES LABELS unit)
+
+# unit: GL errors fail the variant naming the call; a too-old GL context is refused.
+add_test(NAME unit.gl_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gl_checks_test.sh
+  $<TARGET_FILE:token_swap_shim> $<TARGET_FILE:wrap_modes>
+  ${PROJECT_SOURCE_DIR}/reference_images/wrap_modes ${out}/gl-checks)
+set_tests_properties(unit.gl_checks PROPERTIES LABELS unit)

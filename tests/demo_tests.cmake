@@ -6,6 +6,7 @@
 #   snapshot.DEMO.token_swaps           every one-token change in its GL calls must fail
 #   unit.cli.DEMO                       bad command lines get one clear line
 #   window.DEMO                         a real window reacts to every key as headless says
+#   snapshot.DEMO.determinism           the same bytes over runs and thread counts
 # FIXTURE, if not empty, is a fixture the golden images come from.
 function(gltexlab_add_demo_tests demo golden fixture)
   add_test(NAME unit.link_order.${demo}
@@ -33,6 +34,9 @@ function(gltexlab_add_demo_tests demo golden fixture)
   add_test(NAME snapshot.${demo}.token_swaps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/token_swap_test.sh
     $<TARGET_FILE:token_swap_shim> $<TARGET_FILE:${demo}> ${out}/token-swaps-${demo})
   set_tests_properties(snapshot.${demo}.token_swaps PROPERTIES LABELS snapshot)
+  add_test(NAME snapshot.${demo}.determinism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/determinism_test.sh
+    $<TARGET_FILE:${demo}> ${out}/determinism-${demo})
+  set_tests_properties(snapshot.${demo}.determinism PROPERTIES LABELS snapshot)
   add_test(NAME unit.cli.${demo} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh
     $<TARGET_FILE:${demo}> ${out}/cli-${demo})
   set_tests_properties(unit.cli.${demo} PROPERTIES LABELS unit)
