@@ -1,19 +1,126 @@
+// What the backends share: the framebuffer object every path draws into, and read-back.
 #include "backend.hpp"
 
+#define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
+#include <GL/glext.h>
+
+#include <cstdio>
+#include <stdexcept>
 
 namespace gt {
+namespace {
+
+// One context is current at a time in a demo or test process, so one name suffices.
+GLuint g_target_framebuffer = 0;
+
+GLint get_integer(GLenum name) {
+    GLint value = 0;
+    glGetIntegerv(name, &value);
+    return value;
+}
+
+std::string hex(unsigned value) {
+    char s[16];
+    snprintf(s, sizeof s, "0x%04x", value);
+    return s;
+}
+
+} // namespace
+
+OffscreenFramebuffer::OffscreenFramebuffer(bool needs_depth) : needs_depth_(needs_depth) {
+    glGenFramebuffers(1, &framebuffer_);
+    glGenRenderbuffers(1, &colour_);
+    if (needs_depth_) glGenRenderbuffers(1, &depth_);
+}
+
+OffscreenFramebuffer::~OffscreenFramebuffer() {
+    if (g_target_framebuffer == framebuffer_) g_target_framebuffer = 0;
+    glDeleteFramebuffers(1, &framebuffer_);
+    glDeleteRenderbuffers(1, &colour_);
+    if (depth_) glDeleteRenderbuffers(1, &depth_);
+}
+
+void OffscreenFramebuffer::resize(int width, int height) {
+    if (width != width_ || height != height_) {
+        glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+        glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+        if (depth_) {
+            glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+            glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+            glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+        }
+        glBindRenderbuffer(GL_RENDERBUFFER, 0);
+        const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+        if (status != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error("framebuffer object " + std::to_string(width) + "x" +
+                                     std::to_string(height) + " incomplete (status " + hex(status) +
+                                     ")");
+        width_ = width;
+        height_ = height;
+    }
+    bind();
+}
+
+void OffscreenFramebuffer::bind() const {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    g_target_framebuffer = framebuffer_;
+}
+
+Image OffscreenFramebuffer::read_pixels() const {
+    // A demo may leave its own FBO bound for reading: the frame is ours whatever it did.
+    const GLint read = get_integer(GL_READ_FRAMEBUFFER_BINDING);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+    Image image = read_framebuffer(width_, height_);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
+    return image;
+}
+
+void OffscreenFramebuffer::blit_to(unsigned target_fbo, int width, int height) const {
+    const GLint read = get_integer(GL_READ_FRAMEBUFFER_BINDING);
+    const GLint draw = get_integer(GL_DRAW_FRAMEBUFFER_BINDING);
+    const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
+    const GLboolean srgb = glIsEnabled(GL_FRAMEBUFFER_SRGB);
+    glDisable(GL_SCISSOR_TEST);     // a demo's scissor box would clip the copy
+    glDisable(GL_FRAMEBUFFER_SRGB); // an sRGB window would re-encode the bytes
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target_fbo);
+    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw));
+    if (scissor) glEnable(GL_SCISSOR_TEST);
+    if (srgb) glEnable(GL_FRAMEBUFFER_SRGB);
+}
+
+unsigned target_framebuffer() {
+    return g_target_framebuffer;
+}
+
+void HeadlessContext::resize(int width, int height) {
+    const bool first = framebuffer_->width() == 0;
+    framebuffer_->resize(width, height);
+    if (first) {
+        // There is no window whose size GL would take for these: without it EGL starts at
+        // 0 x 0 and OSMesa at its placeholder buffer's size.
+        glViewport(0, 0, width, height);
+        glScissor(0, 0, width, height);
+    }
+}
+
+Image HeadlessContext::read_pixels() const {
+    return framebuffer_->read_pixels();
+}
 
 Image read_framebuffer(int width, int height) {
     Image image(width, height);
     glFinish();
+    const GLint alignment = get_integer(GL_PACK_ALIGNMENT);
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    glPixelStorei(GL_PACK_ALIGNMENT, alignment);
     return image;
-}
-
-Image HeadlessContext::read_pixels() const {
-    return read_framebuffer(width_, height_);
 }
 
 static std::string gl_string(GLenum name) {
@@ -29,3 +136,7 @@ std::string gl_version() {
 }
 
 } // namespace gt
+
+extern "C" unsigned gt_target_framebuffer(void) {
+    return gt::target_framebuffer();
+}

@@ -1,12 +1,12 @@
-// OSMesa: Mesa renders into a buffer we own. Gallium OSMesa, llvmpipe unless
-// GALLIUM_DRIVER=softpipe. It copies into the buffer only on glFinish/glFlush; we read back with
-// glReadPixels like the EGL path, so both return the same bytes the same way.
+// OSMesa: gallium OSMesa, llvmpipe unless GALLIUM_DRIVER=softpipe. The demo draws into an
+// OffscreenFramebuffer as under EGL, not into OSMesa's own buffer: that one is a window-system
+// framebuffer, which Mesa rasterizes upside down (see OffscreenFramebuffer), so renders would
+// differ from EGL's at texel edges and mip-level boundaries.
 #include "backend.hpp"
 
 #include <GL/osmesa.h>
 
 #include <stdexcept>
-#include <vector>
 
 namespace gt {
 namespace {
@@ -14,26 +14,27 @@ namespace {
 class OsmesaContext final : public HeadlessContext {
   public:
     explicit OsmesaContext(bool needs_depth) {
-        context_ = OSMesaCreateContextExt(OSMESA_RGBA, needs_depth ? 24 : 0, 0, 0, nullptr);
+        // No depth here: the framebuffer object has its own.
+        context_ = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
         if (!context_) throw std::runtime_error("OSMesa: OSMesaCreateContextExt failed");
+        // OSMesa makes nothing current without a buffer; one pixel, since nothing draws to it.
+        if (!OSMesaMakeCurrent(context_, placeholder_, GL_UNSIGNED_BYTE, 1, 1)) {
+            OSMesaDestroyContext(context_);
+            throw std::runtime_error("OSMesa: OSMesaMakeCurrent failed");
+        }
+        framebuffer_.emplace(needs_depth);
     }
-    ~OsmesaContext() override { OSMesaDestroyContext(context_); }
 
-    void resize(int width, int height) override {
-        if (width == width_ && height == height_) return;
-        buffer_.assign(static_cast<size_t>(width) * height * 4, 0);
-        if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height))
-            throw std::runtime_error("OSMesa: OSMesaMakeCurrent failed for " +
-                                     std::to_string(width) + "x" + std::to_string(height));
-        width_ = width;
-        height_ = height;
+    ~OsmesaContext() override {
+        framebuffer_.reset(); // its GL objects go while the context is current
+        OSMesaDestroyContext(context_);
     }
 
     const char *backend_name() const override { return "osmesa"; }
 
   private:
     OSMesaContext context_ = nullptr;
-    std::vector<unsigned char> buffer_;
+    unsigned char placeholder_[4] = {};
 };
 
 } // namespace
