@@ -70,8 +70,23 @@ class HeadlessContext {
 };
 
 // needs_depth: allocate a 24-bit depth buffer (3D demos only).
+// Both check GALLIUM_DRIVER first and GL_RENDERER after (check_gallium_driver,
+// check_renderer) and throw std::runtime_error with a one-line reason.
 std::unique_ptr<HeadlessContext> make_egl_context(bool needs_depth);
 std::unique_ptr<HeadlessContext> make_osmesa_context(bool needs_depth);
+
+// The software rasterizer GALLIUM_DRIVER selects: "llvmpipe" (also when unset or empty) or
+// "softpipe". Throws std::runtime_error naming GALLIUM_DRIVER for any other value: Mesa 22.3's
+// OSMesa crashes (SIGSEGV) on a driver it cannot load, EGL fails with EGL_NOT_INITIALIZED.
+std::string check_gallium_driver();
+// Throws std::runtime_error unless the current context's GL_RENDERER names `driver`.
+void check_renderer(const std::string &driver, const char *backend);
+
+// The reasons the two checks above give, or "" when all is well (pure, for tests).
+// value: GALLIUM_DRIVER's value, nullptr when unset.
+std::string gallium_driver_problem(const char *value);
+std::string renderer_problem(const std::string &driver, const std::string &renderer,
+                             const char *backend);
 
 // "llvmpipe (LLVM 15.0.6, 256 bits)" and "4.5 (Compatibility Profile) Mesa 22.3.6".
 std::string gl_renderer();

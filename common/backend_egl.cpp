@@ -7,21 +7,44 @@
 #include <EGL/eglext.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
 
 namespace gt {
 namespace {
 
+const char *egl_error_name(EGLint code) {
+    // clang-format off
+#define GT_EGL_ERROR(e) {e, #e}
+    // clang-format on
+    static const struct {
+        EGLint code;
+        const char *name;
+    } names[] = {GT_EGL_ERROR(EGL_SUCCESS),           GT_EGL_ERROR(EGL_NOT_INITIALIZED),
+                 GT_EGL_ERROR(EGL_BAD_ACCESS),        GT_EGL_ERROR(EGL_BAD_ALLOC),
+                 GT_EGL_ERROR(EGL_BAD_ATTRIBUTE),     GT_EGL_ERROR(EGL_BAD_CONFIG),
+                 GT_EGL_ERROR(EGL_BAD_CONTEXT),       GT_EGL_ERROR(EGL_BAD_CURRENT_SURFACE),
+                 GT_EGL_ERROR(EGL_BAD_DISPLAY),       GT_EGL_ERROR(EGL_BAD_MATCH),
+                 GT_EGL_ERROR(EGL_BAD_NATIVE_PIXMAP), GT_EGL_ERROR(EGL_BAD_NATIVE_WINDOW),
+                 GT_EGL_ERROR(EGL_BAD_PARAMETER),     GT_EGL_ERROR(EGL_BAD_SURFACE),
+                 GT_EGL_ERROR(EGL_CONTEXT_LOST)};
+#undef GT_EGL_ERROR
+    for (const auto &n : names)
+        if (n.code == code) return n.name;
+    return "an unknown EGL error";
+}
+
 std::string egl_error(const char *what) {
+    const EGLint code = eglGetError();
     char hex[16];
-    snprintf(hex, sizeof hex, "0x%04x", eglGetError());
-    return std::string("EGL: ") + what + " failed (error " + hex + ")";
+    snprintf(hex, sizeof hex, "0x%04x", static_cast<unsigned>(code));
+    return std::string("EGL: ") + what + " failed: " + egl_error_name(code) + " (" + hex + ")";
 }
 
 class EglContext final : public HeadlessContext {
   public:
-    explicit EglContext(bool needs_depth) {
+    EglContext(bool needs_depth, const std::string &driver) {
         auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
             eglGetProcAddress("eglGetPlatformDisplayEXT"));
         if (!get_platform_display)
@@ -29,9 +52,11 @@ class EglContext final : public HeadlessContext {
         display_ =
             get_platform_display(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
         EGLint major = 0, minor = 0;
+        // The driver check passed, so say which driver it was: it is what Mesa tried to load.
         if (display_ == EGL_NO_DISPLAY || !eglInitialize(display_, &major, &minor))
             throw std::runtime_error(
-                egl_error("surfaceless display (EGL_MESA_platform_surfaceless)"));
+                egl_error("surfaceless display (EGL_MESA_platform_surfaceless)") + " with " +
+                driver + (std::getenv("GALLIUM_DRIVER") ? "" : " (GALLIUM_DRIVER unset)"));
         if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(OpenGL)");
         const EGLint attribs[] = {EGL_CONTEXT_OPENGL_PROFILE_MASK,
                                   EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT, EGL_NONE};
@@ -39,6 +64,12 @@ class EglContext final : public HeadlessContext {
         if (context_ == EGL_NO_CONTEXT) fail("compatibility context");
         if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
             fail("eglMakeCurrent");
+        try {
+            check_renderer(driver, "EGL");
+        } catch (...) {
+            release();
+            throw;
+        }
         framebuffer_.emplace(needs_depth);
     }
 
@@ -72,7 +103,7 @@ class EglContext final : public HeadlessContext {
 } // namespace
 
 std::unique_ptr<HeadlessContext> make_egl_context(bool needs_depth) {
-    return std::make_unique<EglContext>(needs_depth);
+    return std::make_unique<EglContext>(needs_depth, check_gallium_driver());
 }
 
 } // namespace gt

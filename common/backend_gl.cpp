@@ -1,4 +1,5 @@
-// What the backends share: the framebuffer object every path draws into, and read-back.
+// What the backends share: the framebuffer object every path draws into, read-back, and the
+// driver checks.
 #include "backend.hpp"
 
 #define GL_GLEXT_PROTOTYPES
@@ -6,6 +7,7 @@
 #include <GL/glext.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace gt {
@@ -121,6 +123,45 @@ Image read_framebuffer(int width, int height) {
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
     glPixelStorei(GL_PACK_ALIGNMENT, alignment);
     return image;
+}
+
+std::string gallium_driver_problem(const char *value) {
+    // Mesa reads an empty GALLIUM_DRIVER as unset. Its software screen (sw_screen_create)
+    // compares the name exactly; of the others this Mesa knows, zink runs only under EGL with
+    // LIBGL_ALWAYS_SOFTWARE=1 on a Vulkan CPU driver, virpipe wants a virgl server, d3d12 a
+    // WSL GPU, and the reference models llvmpipe and softpipe only.
+    if (!value || !*value) return "";
+    const std::string v = value;
+    if (v == "llvmpipe" || v == "softpipe") return "";
+    return "GALLIUM_DRIVER=" + v +
+           ": this Mesa's software rasterizers are llvmpipe and softpipe; unset GALLIUM_DRIVER "
+           "or set it to one of them";
+}
+
+std::string check_gallium_driver() {
+    const char *value = std::getenv("GALLIUM_DRIVER");
+    const std::string problem = gallium_driver_problem(value);
+    if (!problem.empty()) throw std::runtime_error(problem);
+    return value && *value ? value : "llvmpipe";
+}
+
+std::string renderer_problem(const std::string &driver, const std::string &renderer,
+                             const char *backend) {
+    // "llvmpipe (LLVM 15.0.6, 256 bits)", "softpipe": the driver's name comes first.
+    if (renderer.compare(0, driver.size(), driver) == 0 &&
+        (renderer.size() == driver.size() || renderer[driver.size()] == ' '))
+        return "";
+    std::string s = std::string(backend) + " made its context on '" + renderer + "', not on " +
+                    driver + " as GALLIUM_DRIVER asks (unset: llvmpipe)";
+    // Mesa's surfaceless EGL takes a GPU's render node first, where GALLIUM_DRIVER does not
+    // apply; LIBGL_ALWAYS_SOFTWARE sends it to the software rasterizers.
+    if (std::string(backend) == "EGL") s += "; set LIBGL_ALWAYS_SOFTWARE=1 to render in software";
+    return s;
+}
+
+void check_renderer(const std::string &driver, const char *backend) {
+    const std::string problem = renderer_problem(driver, gl_renderer(), backend);
+    if (!problem.empty()) throw std::runtime_error(problem);
 }
 
 static std::string gl_string(GLenum name) {

@@ -13,7 +13,7 @@ namespace {
 
 class OsmesaContext final : public HeadlessContext {
   public:
-    explicit OsmesaContext(bool needs_depth) {
+    OsmesaContext(bool needs_depth, const std::string &driver) {
         // No depth here: the framebuffer object has its own.
         context_ = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
         if (!context_) throw std::runtime_error("OSMesa: OSMesaCreateContextExt failed");
@@ -21,6 +21,12 @@ class OsmesaContext final : public HeadlessContext {
         if (!OSMesaMakeCurrent(context_, placeholder_, GL_UNSIGNED_BYTE, 1, 1)) {
             OSMesaDestroyContext(context_);
             throw std::runtime_error("OSMesa: OSMesaMakeCurrent failed");
+        }
+        try {
+            check_renderer(driver, "OSMesa");
+        } catch (...) {
+            OSMesaDestroyContext(context_);
+            throw;
         }
         framebuffer_.emplace(needs_depth);
     }
@@ -40,7 +46,7 @@ class OsmesaContext final : public HeadlessContext {
 } // namespace
 
 std::unique_ptr<HeadlessContext> make_osmesa_context(bool needs_depth) {
-    return std::make_unique<OsmesaContext>(needs_depth);
+    return std::make_unique<OsmesaContext>(needs_depth, check_gallium_driver());
 }
 
 } // namespace gt

@@ -114,3 +114,10 @@ foreach(demo IN LISTS GLTEXLAB_DEMOS)
     $<TARGET_FILE:token_swap_shim> $<TARGET_FILE:${demo}> ${out}/token-swaps-${demo})
   set_tests_properties(snapshot.${demo}.token_swaps PROPERTIES LABELS snapshot)
 endforeach()
+
+# --- Backends (OffscreenFramebuffer, GALLIUM_DRIVER checks) -----------------------------------
+# unit: GALLIUM_DRIVER naming a driver the backends cannot use gives exit status 1 and one line
+# on stderr naming the variable, on both backends (OSMesa used to die of SIGSEGV).
+add_test(NAME unit.backend_env.wrap_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/backend_env_test.sh
+  $<TARGET_FILE:wrap_modes> ${out}/backend-env)
+set_tests_properties(unit.backend_env.wrap_modes PROPERTIES LABELS unit)

@@ -172,7 +172,69 @@ TEST_P(Backend, GluBuild2DMipmapsHalvesWithTheRoundedBoxFilter) {
     glDeleteTextures(1, &tex);
 }
 
+TEST_P(Backend, ChecksGlRendererAgainstTheDriver) {
+    auto ctx = make();
+    const char *driver = std::getenv("GALLIUM_DRIVER");
+    const std::string asked = driver && *driver ? driver : "llvmpipe";
+    EXPECT_NO_THROW(gt::check_renderer(asked, "EGL"));
+    EXPECT_THROW(gt::check_renderer(asked == "llvmpipe" ? "softpipe" : "llvmpipe", "EGL"),
+                 std::runtime_error);
+}
+
+// Before any context: OSMesa crashed (SIGSEGV) on a driver it cannot load.
+TEST_P(Backend, RefusesAnUnknownGalliumDriverNamingTheVariable) {
+    const char *saved = std::getenv("GALLIUM_DRIVER");
+    const std::string restore = saved ? saved : "";
+    setenv("GALLIUM_DRIVER", "nosuchdriver", 1);
+    std::string message;
+    try {
+        make();
+    } catch (const std::runtime_error &e) {
+        message = e.what();
+    }
+    if (saved)
+        setenv("GALLIUM_DRIVER", restore.c_str(), 1);
+    else
+        unsetenv("GALLIUM_DRIVER");
+    EXPECT_EQ(message, "GALLIUM_DRIVER=nosuchdriver: this Mesa's software rasterizers are "
+                       "llvmpipe and softpipe; unset GALLIUM_DRIVER or set it to one of them");
+    auto ctx = make(); // and the next context is fine
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 INSTANTIATE_TEST_SUITE_P(Headless, Backend, ::testing::Values("egl", "osmesa"));
+
+TEST(DriverChecks, GalliumDriverAcceptsTheSoftwareRasterizersAndUnset) {
+    EXPECT_EQ(gt::gallium_driver_problem(nullptr), "");
+    EXPECT_EQ(gt::gallium_driver_problem(""), ""); // Mesa reads empty as unset
+    EXPECT_EQ(gt::gallium_driver_problem("llvmpipe"), "");
+    EXPECT_EQ(gt::gallium_driver_problem("softpipe"), "");
+}
+
+TEST(DriverChecks, GalliumDriverRefusesEverythingElse) {
+    // zink works only under EGL with LIBGL_ALWAYS_SOFTWARE=1 (on lavapipe) and crashes OSMesa;
+    // the reference models llvmpipe and softpipe. Mesa compares names exactly.
+    for (const char *v :
+         {"nosuchdriver", "zink", "virpipe", "d3d12", "swr", "LLVMPIPE", " llvmpipe"}) {
+        const std::string p = gt::gallium_driver_problem(v);
+        EXPECT_EQ(p.rfind(std::string("GALLIUM_DRIVER=") + v + ": ", 0), 0u) << p;
+        EXPECT_NE(p.find("unset GALLIUM_DRIVER or set it to one of them"), std::string::npos);
+        EXPECT_EQ(p.find('\n'), std::string::npos);
+    }
+}
+
+TEST(DriverChecks, RendererMustNameTheDriver) {
+    EXPECT_EQ(gt::renderer_problem("llvmpipe", "llvmpipe (LLVM 15.0.6, 256 bits)", "EGL"), "");
+    EXPECT_EQ(gt::renderer_problem("softpipe", "softpipe", "OSMesa"), "");
+    // A GPU's render node under surfaceless EGL, zink on lavapipe, a longer name.
+    const std::string gpu = gt::renderer_problem("llvmpipe", "AMD Radeon RX 6600 (navi23)", "EGL");
+    EXPECT_NE(gpu.find("'AMD Radeon RX 6600 (navi23)', not on llvmpipe"), std::string::npos);
+    EXPECT_NE(gpu.find("LIBGL_ALWAYS_SOFTWARE=1"), std::string::npos) << gpu;
+    EXPECT_NE(gt::renderer_problem("llvmpipe", "zink (llvmpipe (LLVM 15.0.6))", "EGL"), "");
+    EXPECT_NE(gt::renderer_problem("softpipe", "softpipe2", "OSMesa"), "");
+    EXPECT_EQ(gt::renderer_problem("softpipe", "llvmpipe", "OSMesa").find("LIBGL_ALWAYS_SOFTWARE"),
+              std::string::npos); // OSMesa has no GPU path to leave
+}
 
 // A receding checkerboard (glFrustum, gluBuild2DMipmaps): lines of pixel centres lie exactly
 // on texel edges (s = 1 and s = 7 run through the vanishing point at slopes of 1/3), where the
