@@ -103,3 +103,10 @@ add_test(NAME unit.gl_checks COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gl_checks_
   $<TARGET_FILE:token_swap_shim> $<TARGET_FILE:wrap_modes>
   ${PROJECT_SOURCE_DIR}/reference_images/wrap_modes ${out}/gl-checks)
 set_tests_properties(unit.gl_checks PROPERTIES LABELS unit)
+
+# --- Backends (OffscreenFramebuffer, GALLIUM_DRIVER checks) -----------------------------------
+# unit: GALLIUM_DRIVER naming a driver the backends cannot use gives exit status 1 and one line
+# on stderr naming the variable, on both backends (OSMesa used to die of SIGSEGV).
+add_test(NAME unit.backend_env.wrap_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/backend_env_test.sh
+  $<TARGET_FILE:wrap_modes> ${out}/backend-env)
+set_tests_properties(unit.backend_env.wrap_modes PROPERTIES LABELS unit)
