@@ -32,11 +32,11 @@ class OffscreenFramebuffer {
     // glFinish, then its pixels, rows bottom-up, whatever framebuffer is bound (the read
     // binding and pack alignment are restored).
     Image read_pixels() const;
-    // Copies its colour pixels to (0, 0, width, height) of target_fbo (0: the window), pixel
+    // Copies its colour pixels to (x, y, width, height) of target_fbo (0: the window), pixel
     // for pixel if width x height is its own size (GL_NEAREST scaling otherwise). The scissor
     // test and sRGB conversion, which apply to blits, are off for the copy; the bindings are
     // restored.
-    void blit_to(unsigned target_fbo, int width, int height) const;
+    void blit_to(unsigned target_fbo, int x, int y, int width, int height) const;
 
     unsigned name() const { return framebuffer_; }
     int width() const { return width_; }
@@ -98,4 +98,4 @@ Image read_framebuffer(int width, int height);
 } // namespace gt
 
 // For the C demos: gt::target_framebuffer().
-extern "C" unsigned gt_target_framebuffer(void);
+// gt_target_framebuffer() of gt_demo.h, for the C demos, is target_framebuffer().

@@ -1,6 +1,7 @@
 // What the backends share: the framebuffer object every path draws into, read-back, and the
 // driver checks.
 #include "backend.hpp"
+#include "gt_demo.h"
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
@@ -80,7 +81,7 @@ Image OffscreenFramebuffer::read_pixels() const {
     return image;
 }
 
-void OffscreenFramebuffer::blit_to(unsigned target_fbo, int width, int height) const {
+void OffscreenFramebuffer::blit_to(unsigned target_fbo, int x, int y, int width, int height) const {
     const GLint read = get_integer(GL_READ_FRAMEBUFFER_BINDING);
     const GLint draw = get_integer(GL_DRAW_FRAMEBUFFER_BINDING);
     const GLboolean scissor = glIsEnabled(GL_SCISSOR_TEST);
@@ -89,7 +90,8 @@ void OffscreenFramebuffer::blit_to(unsigned target_fbo, int width, int height) c
     glDisable(GL_FRAMEBUFFER_SRGB); // an sRGB window would re-encode the bytes
     glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, target_fbo);
-    glBlitFramebuffer(0, 0, width_, height_, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(0, 0, width_, height_, x, y, x + width, y + height, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, static_cast<GLuint>(read));
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(draw));
     if (scissor) glEnable(GL_SCISSOR_TEST);

@@ -91,6 +91,11 @@ typedef struct gt_view {
 } gt_view;
 gt_view gt_current_view(void);
 
+/* The framebuffer object the harness renders every frame into (headless and in the window,
+ * which then copies it to the screen): a demo that renders to a texture through its own FBO
+ * binds this one back, not 0. */
+unsigned gt_target_framebuffer(void);
+
 #ifdef __cplusplus
 }
 #endif

@@ -18,6 +18,7 @@
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <stdexcept>
 #include <string>
 
@@ -200,13 +201,6 @@ Image reference_view(const gt_demo &demo, const Choices &choices, View v, const 
     return mask;
 }
 
-Image read_framebuffer_region(const Frame &f) {
-    Image image(f.width, f.height);
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(f.x, f.y, f.width, f.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
-    return image;
-}
-
 void draw_image(const Image &image, const Frame &f) {
     glPushAttrib(GL_ALL_ATTRIB_BITS);
     glDisable(GL_TEXTURE_2D);
@@ -237,6 +231,10 @@ std::vector<OverlayLine> overlay_lines(const gt_demo &demo, const WindowState &s
 } // namespace
 
 int run_window(const gt_demo &demo, const Settings &s) {
+    // Under xvfb-run a bad GALLIUM_DRIVER reaches the X server too, which then only says "GLX
+    // extension not found": name the variable first. (The renderer is not checked: a student's
+    // GPU is welcome.)
+    check_gallium_driver();
     glfwSetErrorCallback(on_glfw_error);
     if (!glfwInit())
         throw std::runtime_error("cannot open a window (no display? DISPLAY is " +
@@ -249,7 +247,7 @@ int run_window(const gt_demo &demo, const Settings &s) {
         apply_assignment(demo, st.choices, a, "--set");
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
     glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
-    glfwWindowHint(GLFW_DEPTH_BITS, demo.needs_depth ? 24 : 0);
+    glfwWindowHint(GLFW_DEPTH_BITS, 0); // the frame's FBO has the depth buffer, if any
     glfwWindowHint(GLFW_STENCIL_BITS, 0);
     const int w = s.width ? s.width : demo.width, h = s.height ? s.height : demo.height;
     GLFWwindow *window = glfwCreateWindow(w, h, title(demo, st.choices).c_str(), nullptr, nullptr);
@@ -266,6 +264,17 @@ int run_window(const gt_demo &demo, const Settings &s) {
     glfwMakeContextCurrent(window);
     glfwSwapInterval(1);
     check_requirements(demo);
+    // Every frame is drawn into an FBO like the headless ones (so it rasterizes exactly as they
+    // do: Mesa draws window-system framebuffers upside down, with other rounding), then copied
+    // to the window; the reference views and the overlay go on top of the copy.
+    auto frame = std::make_unique<OffscreenFramebuffer>(demo.needs_depth != 0);
+    {
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(window, &fw, &fh);
+        const Frame f = fit(fw, fh, w, h);
+        frame->resize(f.width,
+                      f.height); // bound before init(): a render-to-texture demo binds it back
+    }
     GlErrorLog errors;
     if (demo.init) demo.init();
     st.status = errors.take("init()");
@@ -298,21 +307,21 @@ int run_window(const gt_demo &demo, const Settings &s) {
             int fw = 0, fh = 0;
             glfwGetFramebufferSize(window, &fw, &fh);
             const Frame f = fit(fw, fh, w, h);
-            glDisable(GL_SCISSOR_TEST);
-            glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
-            glClear(GL_COLOR_BUFFER_BIT); // the letterbox bars
-            glViewport(f.x, f.y, f.width, f.height);
-            glEnable(GL_SCISSOR_TEST); // the demo's glClear stays inside its frame
-            glScissor(f.x, f.y, f.width, f.height);
+            frame->resize(f.width, f.height);
+            glViewport(0, 0, f.width, f.height);
             demo.draw(option_values(demo, st.choices).data(), f.width, f.height);
-            glDisable(GL_SCISSOR_TEST);
             const std::string gl_error = errors.take("draw()");
             if (!gl_error.empty()) {
                 st.status = gl_error;
                 fprintf(stderr, "%s: %s\n", demo.name, gl_error.c_str());
             }
             const bool need_frame = !s.out.empty() || st.screenshot || st.view != View::gl;
-            if (need_frame) last = read_framebuffer_region(f);
+            if (need_frame) last = frame->read_pixels();
+            glBindFramebuffer(GL_FRAMEBUFFER, 0);
+            glDisable(GL_SCISSOR_TEST);
+            glClearColor(0.1f, 0.1f, 0.1f, 1.0f);
+            glClear(GL_COLOR_BUFFER_BIT); // the letterbox bars
+            frame->blit_to(0, f.x, f.y, f.width, f.height);
             if (st.view != View::gl)
                 draw_image(reference_view(demo, st.choices, st.view, last, &comparison), f);
             if (st.screenshot) {
@@ -349,6 +358,7 @@ int run_window(const gt_demo &demo, const Settings &s) {
                 shown_overlay = text;
             }
             glfwSwapBuffers(window);
+            frame->bind(); // the demo's next draw() finds its framebuffer bound, as headless
             ++frames;
             if (s.frames && frames >= s.frames) break;
         }
@@ -358,6 +368,7 @@ int run_window(const gt_demo &demo, const Settings &s) {
         else
             glfwWaitEvents();
     }
+    frame.reset(); // its GL objects go before the context does
     glfwDestroyWindow(window);
     glfwTerminate();
     if (!s.out.empty() && last.width) write_png(s.out, last);

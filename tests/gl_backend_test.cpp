@@ -3,6 +3,7 @@
 // producing the box filter (a + b + c + d + 2) / 4 that GLU documents for a 2x2 halving.
 // Both draw into the same kind of framebuffer object and so rasterize byte for byte alike.
 #include "backend.hpp"
+#include "gt_demo.h"
 
 #define GL_GLEXT_PROTOTYPES
 #include <GL/gl.h>
@@ -353,7 +354,7 @@ TEST(OffscreenFramebuffer, BlitCopiesPixelForPixelAndRestoresState) {
     ctx->framebuffer().bind();
     glEnable(GL_SCISSOR_TEST);
     glScissor(10, 10, 4, 4);
-    ctx->framebuffer().blit_to(window.name(), 96, 64);
+    ctx->framebuffer().blit_to(window.name(), 0, 0, 96, 64);
     EXPECT_EQ(get_integer(GL_DRAW_FRAMEBUFFER_BINDING),
               static_cast<GLint>(ctx->framebuffer().name()));
     EXPECT_EQ(get_integer(GL_READ_FRAMEBUFFER_BINDING),
