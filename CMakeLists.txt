@@ -36,7 +36,7 @@ set_target_properties(OpenImageIO::OpenImageIO PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${_oiio_existing}")
 find_package(GTest REQUIRED)
 
-# Linking trap (DESIGN.md): libOSMesa exports every gl* entry point and dispatches through
+# Linking trap (README.md, "Linking"): libOSMesa exports every gl* entry point and dispatches through
 # Mesa's shared libglapi, which Mesa's EGL and GLX drivers use too. Bound first, its symbols
 # serve OSMesa, EGL and GLFW contexts alike. libGL/libOpenGL must never come before it (GLU's
 # calls would bind to glvnd, which has no context under OSMesa), so GLU is imported bare here:

@@ -1,4 +1,4 @@
-# The linking trap (DESIGN.md): libOSMesa must come before any libGL/libOpenGL in an
+# The linking trap (README.md, "Linking"): libOSMesa must come before any libGL/libOpenGL in an
 # executable's DT_NEEDED list, or GLU binds to glvnd and crashes under OSMesa.
 # cmake -DEXE=... -P link_order.cmake
 execute_process(COMMAND readelf -d "${EXE}" OUTPUT_VARIABLE dyn RESULT_VARIABLE rc)
