@@ -2,6 +2,7 @@ include(GoogleTest)
 find_program(XVFB_RUN xvfb-run REQUIRED)
 find_program(XDOTOOL xdotool REQUIRED)
 find_program(READELF readelf REQUIRED)
+find_program(OIIOTOOL oiiotool REQUIRED) # the window test reads image sizes
 
 # unit: the reference's formulas and the verifier, no GL.
 add_executable(ref_tests ref_wrap_test.cpp ref_sampling_test.cpp verify_test.cpp)

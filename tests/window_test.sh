@@ -82,4 +82,23 @@ grep '^wrote ' "$work/log" | cut -c7- | while read -r shot; do
   if [ -n "$prev" ] && cmp -s "$shot" "$prev"; then fail "pressing a key did not change the frame (now '$state')"; fi
   prev=$shot
 done
-echo "window test ($name): $(echo "$keys" | wc -w) option keys, each changed title, overlay and frame; every frame equals its headless render; --frames, H, V, R work"
+# Resizing keeps the demo's aspect (letterboxed): a 2:1 window shows a 96x96 frame of a 1:1
+# demo, 128x96 of a 4:3 one. The frame written with P is the frame, not the window.
+"$exe" --size "$size" --out-dir "$work/resized" >"$work/log" 2>&1 &
+pid=$!
+trap 'kill $pid 2>/dev/null || true' EXIT
+mkdir -p "$work/resized"
+wait_count '^state: ' 1
+wid=$(xdotool search --sync --name "gltexlab $name" | head -1)
+xdotool windowsize --sync "$wid" 256 96 || fail "xdotool could not resize the window"
+sleep 0.5
+press p
+wait_count '^wrote ' 1
+press Escape 2>/dev/null || true
+wait $pid || fail "the demo exited with status $? after a resize"
+trap - EXIT
+dims=$(oiiotool --info "$(grep -m1 '^wrote ' "$work/log" | cut -c7-)" | sed -n 's/.* : *\([0-9]*\) x *\([0-9]*\),.*/\1 \2/p')
+read -r fw fh <<<"$dims"
+[ "$fw" -eq 128 ] && [ "$fh" -eq 96 ] || fail "after resizing to 256x96 the frame is ${fw}x${fh}, not 128x96 (the aspect of $size)"
+
+echo "window test ($name): $(echo "$keys" | wc -w) option keys, each changed title, overlay and frame; every frame equals its headless render; --frames, H, V, R and resizing work"
