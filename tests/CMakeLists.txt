@@ -114,3 +114,14 @@ foreach(demo IN LISTS GLTEXLAB_DEMOS)
     $<TARGET_FILE:token_swap_shim> $<TARGET_FILE:${demo}> ${out}/token-swaps-${demo})
   set_tests_properties(snapshot.${demo}.token_swaps PROPERTIES LABELS snapshot)
 endforeach()
+
+# snapshot: float colours becoming bytes (clear colour, glColor, texture environment colour,
+# border colour) inside the bounds and a colour one step off outside them, on both drivers.
+add_executable(gl_float_color_tests gl_float_color_test.cpp)
+target_link_libraries(gl_float_color_tests PRIVATE gltexlab_backends GTest::gtest_main)
+target_compile_options(gl_float_color_tests PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME snapshot.gl_float_color.${driver} COMMAND gl_float_color_tests)
+  set_tests_properties(snapshot.gl_float_color.${driver} PROPERTIES
+    ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
+endforeach()
