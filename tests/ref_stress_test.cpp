@@ -49,7 +49,8 @@ TEST(Stress, RepeatIsPeriodicFarFromTheOrigin) {
 TEST(Stress, IntervalAlwaysContainsTheIdealAndStaysInRange) {
     std::mt19937 rng(2);
     std::uniform_real_distribution<double> coord(-1e4, 1e4), small(-1e-7, 1e-7);
-    const double slack = kFramebufferRounding + kLinearArithmetic + 1e-9;
+    // The border colour is a float colour: float_color_latitude of at most 255 on top.
+    const double slack = kFramebufferRounding + kLinearArithmetic + kFloatColorLatitudeMax + 1e-9;
     long cases = 0;
     for (int size : {1, 2, 3, 16, 1024}) {
         const Level tex = random_texture(rng, size, std::max(1, size / 2));

@@ -1,6 +1,7 @@
 #include "expectation.hpp"
 
 #include "filter.hpp"
+#include "precision.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -123,7 +124,13 @@ void Expectation::byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) co
     if (src.kind == Kind::model) {
         r = models_[src.model]->bounds(x, y);
     } else if (src.kind == Kind::color) {
-        r = {ideal_[index(x, y)] - 0.5, ideal_[index(x, y)] + 0.5}; // framebuffer rounding
+        // A float colour: the framebuffer's rounding of the float GL computes for it.
+        const Color &c = ideal_[index(x, y)];
+        for (int k = 0; k < 4; ++k) {
+            const double slack = kFramebufferRounding + float_color_latitude(c[k]);
+            r.lo[k] = c[k] - slack;
+            r.hi[k] = c[k] + slack;
+        }
     } else {
         lo = glm::u8vec4(255); // an unset pixel accepts nothing
         hi = glm::u8vec4(0);

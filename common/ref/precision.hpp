@@ -1,6 +1,8 @@
 // The latitude the reference grants an implementation, each number with its reason.
 #pragma once
 
+#include <cmath>
+
 namespace gt::ref {
 
 // Sub-texel precision of texture coordinates and filter weights, in texels. GL leaves it to the
@@ -13,6 +15,25 @@ constexpr double kSubTexel = 1.0 / 256.0;
 // Framebuffer conversion: an exact value v may become any byte within 0.5 of it (GL 2.1
 // section 2.14.9, conversion to fixed point rounds to nearest).
 constexpr double kFramebufferRounding = 0.5;
+
+// A float colour becoming a byte (glClearColor, glColor4f, GL_TEXTURE_ENV_COLOR,
+// GL_TEXTURE_BORDER_COLOR): GL keeps it as a float (GL 2.1 section 2.1.1) and rounds the float
+// it computes for x * 255 to the nearest byte (2.14.9). Both Mesa drivers form fl32(x * 255)
+// and round that half to even: util's float_to_ubyte (fl32(x * 255/256) + 2^15, whose low
+// mantissa bits are the byte: the same float scaled by 2^-8) for clears, and llvmpipe's
+// lp_build_conv (x * 255, cvtps2dq) / softpipe's tile packing for fragments; measured equal
+// to lrintf(x * 255.0f) for every value gl_float_color_tests sweeps. fl32(v) lies within half
+// a float32 ulp of the exact v = 255 x, 2^(e - 24) for v in [2^e, 2^(e+1)), at most 2^-17
+// below 256: so the byte lies within kFramebufferRounding + float_color_latitude(v) of v. That
+// lets only values within 2^-17 of a tie round either way (0.3f: v = 76.500003, fl32 = 76.5,
+// written 76); a colour one step (1/255) off still misses.
+inline double float_color_latitude(double v) {
+    if (v == 0.0) return 0.0; // exact
+    int e = 0;
+    std::frexp(std::abs(v), &e); // |v| in [2^(e-1), 2^e)
+    return std::ldexp(1.0, e - 25);
+}
+constexpr double kFloatColorLatitudeMax = 1.0 / (1 << 17); // float_color_latitude below 256
 
 // Filter arithmetic beyond that, in 8-bit units. NEAREST copies a texel: nothing. LINEAR may
 // round once more between the row lerps and the column lerp (llvmpipe's 8.8 lerp rounds each

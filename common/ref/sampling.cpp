@@ -109,8 +109,40 @@ ColorRange hull_of_level(const Level &level, const Sampler &smp) {
 }
 } // namespace
 
+namespace {
+ColorRange filter_level_range_at(const Level &level, const Sampler &smp, int dims, int filter,
+                                 glm::dvec3 str, glm::dvec3 coord_error);
+
+// Whether the filter may read the border colour on some axis (GL 2.1 section 3.8.8).
+bool reads_border(const Sampler &smp, int dims, bool linear) {
+    for (int a = 0; a < dims; ++a) {
+        const int wrap = wrap_of(smp, a);
+        if (wrap == GL_CLAMP_TO_BORDER || (wrap == GL_CLAMP && linear)) return true;
+    }
+    return false;
+}
+} // namespace
+
 ColorRange filter_level_range(const Level &level, const Sampler &smp, int dims, int filter,
                               glm::dvec3 str, glm::dvec3 coord_error) {
+    if (!reads_border(smp, dims, filter == GL_LINEAR))
+        return filter_level_range_at(level, smp, dims, filter, str, coord_error);
+    // GL_TEXTURE_BORDER_COLOR is a float colour (precision.hpp, float_color_latitude). Every
+    // filter weighs the border non-negatively, per channel: its extremes over the border's
+    // interval lie at the ends.
+    Sampler lo = smp, hi = smp;
+    for (int k = 0; k < 4; ++k) {
+        lo.border[k] -= float_color_latitude(smp.border[k]);
+        hi.border[k] += float_color_latitude(smp.border[k]);
+    }
+    ColorRange r = filter_level_range_at(level, lo, dims, filter, str, coord_error);
+    include(r, filter_level_range_at(level, hi, dims, filter, str, coord_error));
+    return r;
+}
+
+namespace {
+ColorRange filter_level_range_at(const Level &level, const Sampler &smp, int dims, int filter,
+                                 glm::dvec3 str, glm::dvec3 coord_error) {
     const bool linear = filter == GL_LINEAR;
     const glm::dvec3 u = texel_space(level, smp, dims, str) - (linear ? 0.5 : 0.0);
     Candidates axis[3];
@@ -137,6 +169,7 @@ ColorRange filter_level_range(const Level &level, const Sampler &smp, int dims, 
     }
     return r;
 }
+} // namespace
 
 double filter_arithmetic(int filter) {
     return filter == GL_LINEAR ? kLinearArithmetic : kNearestArithmetic;

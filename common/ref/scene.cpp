@@ -253,13 +253,30 @@ Color Scene::primitive_color(int primitive, int x, int y) const {
     return color;
 }
 
+namespace {
+// A float colour's latitude as it becomes a byte (precision.hpp), as an interval around it.
+ColorRange float_color_range(const Color &c) {
+    ColorRange r{c, c};
+    for (int k = 0; k < 4; ++k) {
+        r.lo[k] -= float_color_latitude(c[k]);
+        r.hi[k] += float_color_latitude(c[k]);
+    }
+    return r;
+}
+} // namespace
+
 ColorRange Scene::primitive_range(int primitive, int x, int y) const {
-    if (primitive < 0) return {clear_, clear_};
+    if (primitive < 0) return float_color_range(clear_); // glClearColor's floats
     const Primitive &p = primitives_[primitive];
     const Fragment f = p.triangle.fragment(x, y);
     const SceneState &state = states_[p.state];
     const Color primary(f.value[0], f.value[1], f.value[2], f.value[3]);
-    const Color primary_slack(f.slack[0], f.slack[1], f.slack[2], f.slack[3]);
+    Color primary_slack(f.slack[0], f.slack[1], f.slack[2], f.slack[3]);
+    // glColor's double becomes a float at the vertex (half a float32 ulp of v / 255, in bytes),
+    // and the float colour a byte at the end (float_color_latitude of v).
+    for (int k = 0; k < 4; ++k)
+        primary_slack[k] += float_color_latitude(primary[k]) +
+                            255.0 * float_color_latitude(primary[k] / 255.0);
     // Colors are clamped to [0, 255] before texturing (GL 2.1 section 2.14.6).
     const ColorRange primary_range{glm::clamp(primary - primary_slack, 0.0, 255.0),
                                    glm::clamp(primary + primary_slack, 0.0, 255.0)};

@@ -85,13 +85,15 @@ ColorRange as_range(const IColor &c) {
     return {{c[0].lo, c[1].lo, c[2].lo, c[3].lo}, {c[0].hi, c[1].hi, c[2].hi, c[3].hi}};
 }
 
-// The arithmetic latitude of one unit: zero for the ideal value.
+// The arithmetic latitude of one unit: zero for the ideal value. float_colors: the
+// GL_TEXTURE_ENV_COLOR is a float colour, with float_color_latitude (precision.hpp).
 struct Latitude {
     double product = 0.0;
     double unit = 0.0;
+    bool float_colors = false;
 };
 constexpr Latitude kIdeal{};
-constexpr Latitude kConforming{kTexEnvProductRounding, kTexEnvFloatArithmetic};
+constexpr Latitude kConforming{kTexEnvProductRounding, kTexEnvFloatArithmetic, true};
 
 std::string hex(int token) {
     char s[16];
@@ -340,7 +342,10 @@ IColor unit_function(const TexEnv &env, int base_format, const Sources &in, cons
 IColor apply_one(const TexEnv &env, int base_format, const IColor &previous, const IColor &texel,
                  const IColor &primary, const IColor *units, const char *enabled, int count,
                  const Latitude &lat) {
-    const IColor constant = as_interval(env.env_color);
+    IColor constant = as_interval(env.env_color);
+    if (lat.float_colors)
+        for (Interval &v : constant)
+            v = widened(v, float_color_latitude(v.lo));
     const Sources in{previous, texel, constant, primary, units, enabled, count};
     return unit_function(env, base_format, in, lat);
 }
