@@ -69,8 +69,13 @@ void gt_expect_fullscreen_quad(gt_expect *expect, const gt_ref_texture *texture,
                                const gt_ref_sampler *sampler, double s0, double t0, double s1,
                                double t1);
 
-/* Pixel (x, y) is a plain color (clear color, untextured geometry): exact. */
+/* Pixel (x, y) is a plain color (clear color, untextured geometry): the float color GL writes
+ * as the nearest byte (within half a float's precision of a tie either way). */
 void gt_expect_color(gt_expect *expect, int x, int y, const float rgba[4]);
+/* The same, naming where the color comes from ("clear color", "glColor"): a failing pixel's
+ * message says "value from: clear color (0.3, 0.3, 0.3, 1)". */
+void gt_expect_color_from(gt_expect *expect, int x, int y, const float rgba[4],
+                          const char *source);
 
 /* glTexEnv state of a unit. Start from gt_ref_texenv_defaults() (GL_MODULATE, and GL's
  * initial GL_COMBINE state). */

@@ -13,7 +13,8 @@ std::string Verdict::reason() const {
     return std::to_string(outside) + " pixels outside the bound, worst " + channel[worst_channel] +
            " at (" + std::to_string(worst_x) + ", " + std::to_string(worst_y) +
            "): " + std::to_string(worst_value) + " not in [" + std::to_string(worst_lo) + ", " +
-           std::to_string(worst_hi) + "] (by " + std::to_string(worst_excess) + ")";
+           std::to_string(worst_hi) + "] (by " + std::to_string(worst_excess) + ")" +
+           (worst_source.empty() ? "" : "; value from: " + worst_source);
 }
 
 Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask) {
@@ -71,6 +72,7 @@ Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask) 
             }
         }
     }
+    if (v.worst_x >= 0) v.worst_source = expect.describe(v.worst_x, v.worst_y);
     const double channels = 4.0 * std::max<long>(1, v.pixels - v.unset);
     v.mean_error = sum / channels;
     const double mse = sum_sq / channels;

@@ -20,9 +20,13 @@ struct Verdict {
     int worst_excess = 0;  // how far the worst outside channel lies beyond its interval
     int worst_x = -1, worst_y = -1, worst_channel = -1;
     int worst_value = 0, worst_lo = 0, worst_hi = 0;
+    // What the worst pixel's value came from (Expectation::describe): "clear colour (0.3, 0.3,
+    // 0.3, 1)", "texture unit 0 (...)", ...; empty when nothing is outside.
+    std::string worst_source;
 
     bool pass() const { return outside == 0 && unset == 0; }
-    // "ok" or "1234 pixels outside the bound, worst R at (3, 4): 200 not in [10, 12] (by 188)"
+    // "ok" or "1234 pixels outside the bound, worst R at (3, 4): 200 not in [10, 12] (by 188);
+    // value from: clear colour (0.3, 0.3, 0.3, 1)"
     std::string reason() const;
 };
 

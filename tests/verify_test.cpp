@@ -1,9 +1,10 @@
 // The verifier: exact pass, a one-byte miss under NEAREST, LINEAR tolerance, unset pixels,
-// float colours' latitude (ties only, a step off rejected), and PNG round trips that replace
-// files atomically.
+// float colours' latitude (ties only, a step off rejected), failure messages that name what
+// the worst pixel's value came from, and PNG round trips that replace files atomically.
 #include "image.hpp"
 #include "ref/gl_tokens.hpp"
 #include "ref/precision.hpp"
+#include "ref/scene.hpp"
 #include "verify.hpp"
 
 #include <gtest/gtest.h>
@@ -179,6 +180,85 @@ TEST(FloatColor, BorderColorHasTheSameLatitude) {
         e.set_texture_sample(0, 0, tex, smp, {3.0, 3.0, 0}, &d, 1); // outside: the border
         EXPECT_EQ(accepted(e, 0), accepted(plain(x), 0)) << x;
     }
+}
+
+TEST(VerifyMessage, NamesTheClearColour) {
+    ref::Expectation e(8, 8);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+            e.set_color(x, y, ref::Color(0.3f, 0.3f, 0.3f, 1.0f) * 255.0, "clear colour");
+    Image img(8, 8);
+    for (int y = 0; y < 8; ++y)
+        for (int x = 0; x < 8; ++x)
+            *reinterpret_cast<glm::u8vec4 *>(img.pixel(x, y)) = {76, 76, 76, 255};
+    EXPECT_TRUE(verify(e, img).pass());
+    img.pixel(3, 4)[0] = 75;
+    const Verdict v = verify(e, img);
+    EXPECT_EQ(v.worst_source, "clear colour (0.3, 0.3, 0.3, 1)");
+    EXPECT_EQ(v.reason(), "1 pixels outside the bound, worst R at (3, 4): 75 not in [76, 77] "
+                          "(by 1); value from: clear colour (0.3, 0.3, 0.3, 1)");
+}
+
+TEST(VerifyMessage, NamesAPlainColourAndATexture) {
+    ref::Expectation plain_colours(2, 1);
+    plain_colours.set_color(0, 0, ref::Color(0, 51, 255, 255));
+    plain_colours.set_color(1, 0, ref::Color(0, 51, 255, 255), "glColor");
+    Image img(2, 1);
+    *reinterpret_cast<glm::u8vec4 *>(img.pixel(0, 0)) = {0, 53, 255, 255};
+    *reinterpret_cast<glm::u8vec4 *>(img.pixel(1, 0)) = {0, 52, 255, 255};
+    EXPECT_EQ(verify(plain_colours, img).worst_source, "plain colour (0, 0.2, 1, 1)");
+    EXPECT_EQ(plain_colours.describe(1, 0), "glColor (0, 0.2, 1, 1)");
+
+    const auto e = quad(GL_NEAREST);
+    Image t = ideal_image(e);
+    t.pixel(3, 5)[1] += 9;
+    EXPECT_EQ(verify(e, t).worst_source,
+              "texture (GL_TEXTURE_2D 2x2 GL_RGB, min GL_NEAREST, mag GL_NEAREST, wrap GL_REPEAT "
+              "GL_REPEAT) at (0.21875, 0.34375, 0), GL_REPLACE");
+}
+
+TEST(VerifyMessage, NamesTheSceneSourceOfTheWorstPixel) {
+    // A 16x16 scene: clear colour 0.3, and a quad over [4.5, 12) x [4, 12) textured by a
+    // white texel under GL_BLEND with an environment colour; its left edge runs through the
+    // centres of column 4.
+    const std::uint8_t white[4] = {255, 255, 255, 255};
+    ref::SceneState state;
+    ref::SceneUnit &u = state.units[0];
+    u.enabled = true;
+    u.texture = std::make_shared<const ref::Texture>(ref::make_texture_2d(1, 1, 4, white));
+    u.sampler.min_filter = u.sampler.mag_filter = GL_NEAREST;
+    u.env.mode = GL_BLEND;
+    u.env.env_color = ref::Color(0.5f, 0.25f, 1.0f, 1.0f) * 255.0;
+    auto scene = std::make_shared<ref::Scene>(ref::Viewport{0, 0, 16, 16},
+                                              ref::Color(0.3f, 0.3f, 0.3f, 1.0f) * 255.0);
+    ref::RasterVertex v[4];
+    const double xs[4] = {4.5, 12, 12, 4.5}, ys[4] = {4, 4, 12, 12};
+    for (int k = 0; k < 4; ++k) {
+        v[k].clip = {xs[k] / 8.0 - 1, ys[k] / 8.0 - 1, 0, 1};
+        for (int a = 0; a < 4; ++a) {
+            v[k].attr[ref::kColorAttribute + a] = 255;
+            v[k].attr[ref::texcoord_attribute(0) + a] = a == 3 ? 1.0 : 0.5;
+        }
+    }
+    scene->add_quad(v, state);
+    ref::Expectation e(16, 16);
+    e.set_model(0, 0, 16, 16, scene);
+    Image img = ideal_image(e);
+    img.pixel(1, 2)[2] = 0; // the clear colour's pixel
+    EXPECT_EQ(verify(e, img).worst_source, "clear colour (0.3, 0.3, 0.3, 1)");
+    img = ideal_image(e);
+    img.pixel(6, 7)[1] = 200; // inside the quad
+    const Verdict in_quad = verify(e, img);
+    EXPECT_EQ(in_quad.worst_x, 6);
+    EXPECT_EQ(in_quad.worst_source,
+              "quad 0: glColor (1, 1, 1, 1), texture unit 0 (GL_TEXTURE_2D 1x1 GL_RGBA, min "
+              "GL_NEAREST, mag GL_NEAREST, wrap GL_REPEAT GL_REPEAT), texture environment "
+              "GL_BLEND with GL_TEXTURE_ENV_COLOR (0.5, 0.25, 1, 1)");
+    EXPECT_NE(in_quad.reason().find("; value from: quad 0: glColor"), std::string::npos);
+    // On the quad's edge either the quad or the clear colour may show: both are named.
+    const std::string edge = e.describe(4, 8);
+    EXPECT_NE(edge.find("quad 0: "), std::string::npos) << edge;
+    EXPECT_NE(edge.find("clear colour (0.3, 0.3, 0.3, 1)"), std::string::npos) << edge;
 }
 
 TEST(ImageFiles, PngRoundTripKeepsRowsAndLeavesNoTemporaryFile) {

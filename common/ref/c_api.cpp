@@ -164,8 +164,14 @@ void gt_expect_fullscreen_quad(gt_expect *expect, const gt_ref_texture *texture,
 }
 
 void gt_expect_color(gt_expect *expect, int x, int y, const float rgba[4]) {
+    gt_expect_color_from(expect, x, y, rgba, nullptr);
+}
+
+void gt_expect_color_from(gt_expect *expect, int x, int y, const float rgba[4],
+                          const char *source) {
     record_errors(expect, [&] {
-        expect->impl.set_color(x, y, gt::ref::Color(rgba[0], rgba[1], rgba[2], rgba[3]) * 255.0);
+        expect->impl.set_color(x, y, gt::ref::Color(rgba[0], rgba[1], rgba[2], rgba[3]) * 255.0,
+                               source ? source : "");
     });
 }
 

@@ -1,11 +1,13 @@
 #include "expectation.hpp"
 
 #include "filter.hpp"
+#include "gl_tokens.hpp"
 #include "precision.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <exception>
 #include <mutex>
 #include <stdexcept>
@@ -25,10 +27,62 @@ void Expectation::check(int x, int y) const {
                                 std::to_string(y) + ") is outside the image");
 }
 
-void Expectation::set_color(int x, int y, const Color &c) {
+void Expectation::set_color(int x, int y, const Color &c, const std::string &source) {
     check(x, y);
     ideal_[index(x, y)] = c;
-    source_[index(x, y)] = Source{Kind::color};
+    // Callers give one source for many pixels in a row: compare with the newest first.
+    std::uint32_t label = 0;
+    if (!source.empty()) {
+        auto it = std::find(labels_.rbegin(), labels_.rend(), source);
+        if (it == labels_.rend()) {
+            if (labels_.size() == UINT32_MAX)
+                throw std::length_error("reference: too many colour sources in one image");
+            labels_.push_back(source);
+            label = static_cast<std::uint32_t>(labels_.size() - 1);
+        } else {
+            label = static_cast<std::uint32_t>(labels_.rend() - it - 1);
+        }
+    }
+    source_[index(x, y)] = Source{Kind::color, label};
+}
+
+std::string describe_color(const Color &c) {
+    char s[96];
+    std::snprintf(s, sizeof s, "(%.6g, %.6g, %.6g, %.6g)", c.r / 255, c.g / 255, c.b / 255,
+                  c.a / 255);
+    return s;
+}
+
+std::string describe_texture(const Texture &tex, const Sampler &smp) {
+    std::string d = token_name(tex.target);
+    if (tex.level_count() > 0) {
+        const Level &l = tex.level(std::min(smp.base_level, tex.level_count() - 1));
+        const int dims = tex.dimensions();
+        d += " " + std::to_string(l.width);
+        if (dims >= 2) d += "x" + std::to_string(l.height);
+        if (dims == 3) d += "x" + std::to_string(l.depth);
+        if (tex.level_count() > 1) d += ", " + std::to_string(tex.level_count()) + " levels";
+    }
+    d += " " + token_name(tex.base_format) + ", min " + token_name(smp.min_filter) + ", mag " +
+         token_name(smp.mag_filter) + ", wrap";
+    const int wraps[3] = {smp.wrap_s, smp.wrap_t, smp.wrap_r};
+    bool border = false;
+    for (int a = 0; a < std::max(1, tex.dimensions()); ++a) {
+        d += " " + token_name(wraps[a]);
+        border = border || wraps[a] == GL_CLAMP_TO_BORDER || wraps[a] == GL_CLAMP;
+    }
+    if (border) d += ", border " + describe_color(smp.border);
+    if (smp.max_anisotropy > 1) {
+        char a[32];
+        std::snprintf(a, sizeof a, ", anisotropy %g", smp.max_anisotropy);
+        d += a;
+    }
+    if (smp.lod_bias != 0) {
+        char b[32];
+        std::snprintf(b, sizeof b, ", LOD bias %g", smp.lod_bias);
+        d += b;
+    }
+    return d;
 }
 
 namespace {
@@ -38,6 +92,12 @@ class TextureLookupModel : public PixelModel {
     explicit TextureLookupModel(const TextureLookup &l) : l_(l) {}
     Color ideal(int, int) const override {
         return sample_lod(*l_.texture, l_.sampler, l_.face, l_.str, l_.lambda);
+    }
+    std::string describe(int, int) const override {
+        char at[96];
+        std::snprintf(at, sizeof at, " at (%.6g, %.6g, %.6g)", l_.str.x, l_.str.y, l_.str.z);
+        return "texture (" + describe_texture(*l_.texture, l_.sampler) + ")" + at +
+               ", GL_REPLACE";
     }
     ColorRange bounds(int, int) const override {
         return sample_lod_range(*l_.texture, l_.sampler, l_.face, l_.str, l_.lambda_range.lo,
@@ -116,6 +176,22 @@ void Expectation::set_model(int x0, int y0, int w, int h, std::shared_ptr<const 
     for (auto &th : pool)
         th.join();
     if (failure) std::rethrow_exception(failure);
+}
+
+std::string Expectation::describe(int x, int y) const {
+    check(x, y);
+    const Source &src = source_[index(x, y)];
+    switch (src.kind) {
+    case Kind::color: {
+        const std::string &label = labels_[src.model];
+        return (label.empty() ? std::string("plain colour") : label) + " " +
+               describe_color(ideal_[index(x, y)]);
+    }
+    case Kind::model:
+        return models_[src.model]->describe(x, y);
+    default:
+        return "nothing (the reference does not describe this pixel)";
+    }
 }
 
 void Expectation::byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) const {

@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace gt::ref {
@@ -37,7 +38,19 @@ class PixelModel {
             out[x - x0] = ideal(x, y);
     }
     virtual ColorRange bounds(int x, int y) const = 0;
+    // What the value at (x, y) comes from, for failure messages ("clear colour (0.3, 0.3,
+    // 0.3, 1)", "texture unit 0 (...)"); empty if the model does not say.
+    virtual std::string describe(int x, int y) const {
+        (void)x, (void)y;
+        return {};
+    }
 };
+
+// "(0.3, 0.3, 0.3, 1)": a colour in 8-bit units as the floats GL was given.
+std::string describe_color(const Color &c);
+// "GL_TEXTURE_2D 8x8 GL_RGB, min GL_NEAREST, mag GL_LINEAR, wrap GL_CLAMP_TO_BORDER
+// GL_REPEAT, border (1, 0, 1, 1)": a texture and the sampler state that decides its values.
+std::string describe_texture(const Texture &tex, const Sampler &smp);
 
 class Expectation {
   public:
@@ -46,7 +59,9 @@ class Expectation {
     int width() const { return width_; }
     int height() const { return height_; }
 
-    void set_color(int x, int y, const Color &c);
+    // Pixel (x, y) is the float colour c (8-bit units), from source ("clear colour", "glColor";
+    // empty: "plain colour"), which failure messages name with the colour.
+    void set_color(int x, int y, const Color &c, const std::string &source = {});
     // Pixel (x, y) shows one texture lookup (GL_REPLACE on an RGBA texture): a one-pixel model.
     void set_texture_lookup(int x, int y, const TextureLookup &lookup);
     // As above, lambda from the exact derivatives candidates[0] and its range from all of them.
@@ -62,12 +77,15 @@ class Expectation {
     const Color &ideal(int x, int y) const { return ideal_[index(x, y)]; }
     // The bytes a conforming implementation may write at (x, y), per channel, inclusive.
     void byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) const;
+    // What (x, y)'s value comes from ("clear colour (0.3, 0.3, 0.3, 1)", a texture unit and
+    // its environment, ...), for failure messages; computed on demand.
+    std::string describe(int x, int y) const;
 
   private:
     enum class Kind : std::uint8_t { unset, color, model };
     struct Source {
         Kind kind = Kind::unset;
-        std::uint32_t model = 0; // index into models_
+        std::uint32_t model = 0; // index into models_, or for a colour into labels_
     };
     size_t index(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
     void check(int x, int y) const;
@@ -76,6 +94,7 @@ class Expectation {
     std::vector<Color> ideal_;
     std::vector<Source> source_;
     std::vector<std::shared_ptr<const PixelModel>> models_;
+    std::vector<std::string> labels_{std::string()}; // colour sources; 0: none given
 };
 
 } // namespace gt::ref

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <utility>
 
@@ -140,6 +141,14 @@ ColorRange ProjectiveTexture::bounds(int x, int y) const {
     const LodRange lod = lambda_range(d, n, smp_);
     return sample_lod_range(*tex_, smp_, 0, map_.at(x + 0.5, y + 0.5), lod.lo, lod.hi,
                             map_.coordinate_error(x + 0.5, y + 0.5));
+}
+
+std::string ProjectiveTexture::describe(int x, int y) const {
+    const glm::dvec3 str = map_.at(x + 0.5, y + 0.5);
+    char at[96];
+    std::snprintf(at, sizeof at, " at (%.6g, %.6g, %.6g)", str.x, str.y, str.z);
+    return "texture (" + describe_texture(*tex_, smp_) + ") through a projective map" + at +
+           ", GL_REPLACE";
 }
 
 void expect_projective(Expectation &expect, const std::shared_ptr<const Texture> &tex,

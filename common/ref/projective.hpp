@@ -38,6 +38,7 @@ class ProjectiveTexture : public PixelModel {
     Color ideal(int x, int y) const override;
     void ideal_row(int y, int x0, int x1, Color *out) const override;
     ColorRange bounds(int x, int y) const override;
+    std::string describe(int x, int y) const override;
 
   private:
     std::shared_ptr<const Texture> tex_;

@@ -200,7 +200,9 @@ void Scene::add(const std::vector<Hit> &hits, int decompositions) {
 void Scene::add_triangle(const RasterVertex v[3], const SceneState &state) {
     const int s = state_slot(state);
     const int attributes = texcoord_attribute(kSceneUnits);
-    primitives_.push_back({RasterTriangle(v, attributes, viewport_, state.interpolation), s});
+    const int shape = static_cast<int>(shape_is_quad_.size());
+    shape_is_quad_.push_back(false);
+    primitives_.push_back({RasterTriangle(v, attributes, viewport_, state.interpolation), s, shape});
     const int id = static_cast<int>(primitives_.size() - 1);
     std::vector<Hit> hits;
     rasterize_triangle(v, attributes, viewport_, state.interpolation, [&](const Fragment &f) {
@@ -216,9 +218,12 @@ void Scene::add_quad(const RasterVertex v[4], const SceneState &state) {
     // Both conforming splits (raster.hpp: llvmpipe v0-v2, softpipe v1-v3), as four triangles.
     const int corners[4][3] = {{0, 1, 2}, {0, 2, 3}, {0, 1, 3}, {1, 2, 3}};
     const int first = static_cast<int>(primitives_.size());
+    const int shape = static_cast<int>(shape_is_quad_.size());
+    shape_is_quad_.push_back(true);
     for (const auto &k : corners) {
         const RasterVertex t[3] = {v[k[0]], v[k[1]], v[k[2]]};
-        primitives_.push_back({RasterTriangle(t, attributes, viewport_, state.interpolation), s});
+        primitives_.push_back(
+            {RasterTriangle(t, attributes, viewport_, state.interpolation), s, shape});
     }
     std::vector<Hit> hits;
     for (int d = 0; d < 2; ++d) {
@@ -300,6 +305,40 @@ Color Scene::ideal(int x, int y) const {
     const Cover &c =
         cover_[static_cast<size_t>(y - viewport_.y) * viewport_.width + (x - viewport_.x)];
     return primitive_color(c.ideal, x, y);
+}
+
+std::string Scene::describe_primitive(int primitive, int x, int y) const {
+    if (primitive < 0) return "clear colour " + describe_color(clear_);
+    const Primitive &p = primitives_[primitive];
+    const Fragment f = p.triangle.fragment(x, y);
+    const SceneState &state = states_[p.state];
+    std::string d = (shape_is_quad_[p.shape] ? "quad " : "triangle ") + std::to_string(p.shape) +
+                    ": glColor " + describe_color(Color(f.value[0], f.value[1], f.value[2],
+                                                        f.value[3]));
+    for (int k = 0; k < kSceneUnits; ++k) {
+        const SceneUnit &u = state.units[k];
+        if (!u.enabled) continue;
+        d += ", texture unit " + std::to_string(k) + " (" + describe_texture(*u.texture, u.sampler) +
+             "), texture environment " + describe_texenv(u.env);
+    }
+    return d;
+}
+
+std::string Scene::describe(int x, int y) const {
+    const Cover &c =
+        cover_[static_cast<size_t>(y - viewport_.y) * viewport_.width + (x - viewport_.x)];
+    if (c.overflow) return "more primitives than the reference follows (any value)";
+    // The ideal's source first, then each other shape that may cover the pixel once.
+    std::string d = describe_primitive(c.ideal, x, y);
+    std::vector<int> shapes{c.ideal < 0 ? -1 : primitives_[c.ideal].shape};
+    for (int k = 0; k < c.count; ++k) {
+        const int p = c.sources[k];
+        const int shape = p < 0 ? -1 : primitives_[p].shape;
+        if (std::find(shapes.begin(), shapes.end(), shape) != shapes.end()) continue;
+        shapes.push_back(shape);
+        d += "; or " + describe_primitive(p, x, y);
+    }
+    return d;
 }
 
 ColorRange Scene::bounds(int x, int y) const {

@@ -46,11 +46,15 @@ class Scene : public PixelModel {
 
     Color ideal(int x, int y) const override;
     ColorRange bounds(int x, int y) const override;
+    // The clear colour, or each primitive that may show at (x, y): its vertex colour there
+    // and every enabled unit's texture and environment.
+    std::string describe(int x, int y) const override;
 
   private:
     struct Primitive {
         RasterTriangle triangle;
         int state;
+        int shape; // which add_triangle / add_quad call made it
     };
     // Which primitives (or -1, the clear color) may show at a pixel. ideal follows GL's exact
     // point-sampling rule and llvmpipe's v0-v2 quad diagonal; the others are conforming too.
@@ -71,8 +75,11 @@ class Scene : public PixelModel {
     ColorRange primitive_range(int primitive, int x, int y) const;
     int state_slot(const SceneState &state);
 
+    std::string describe_primitive(int primitive, int x, int y) const;
+
     Viewport viewport_;
     Color clear_;
+    std::vector<bool> shape_is_quad_; // per add_triangle / add_quad call
     std::vector<Primitive> primitives_;
     std::vector<SceneState> states_;
     std::vector<Cover> cover_; // viewport pixels, row-major from the bottom-left

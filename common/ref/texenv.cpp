@@ -368,6 +368,26 @@ IColor chain(const std::vector<TexUnit> &units, const Color &primary, const Lati
 
 } // namespace
 
+std::string describe_texenv(const TexEnv &env) {
+    std::string d = token_name(env.mode);
+    bool constant = env.mode == GL_BLEND;
+    if (env.mode == GL_COMBINE) {
+        d += " (RGB " + token_name(env.combine_rgb) + ", alpha " + token_name(env.combine_alpha) +
+             ")";
+        for (int k = 0; k < 3; ++k)
+            constant = constant || env.source_rgb[k] == GL_CONSTANT ||
+                       env.source_alpha[k] == GL_CONSTANT;
+    }
+    if (constant) {
+        char c[96];
+        std::snprintf(c, sizeof c, " with GL_TEXTURE_ENV_COLOR (%.6g, %.6g, %.6g, %.6g)",
+                      env.env_color.r / 255, env.env_color.g / 255, env.env_color.b / 255,
+                      env.env_color.a / 255);
+        d += c;
+    }
+    return d;
+}
+
 bool texenv_defined(int mode, int base_format) {
     return mode != GL_DECAL || base_format == GL_RGB || base_format == GL_RGBA;
 }

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace gt::ref {
@@ -29,6 +30,10 @@ struct TexEnv {
     double rgb_scale = 1.0;                          // GL_RGB_SCALE: 1, 2 or 4
     double alpha_scale = 1.0;                        // GL_ALPHA_SCALE
 };
+
+// "GL_BLEND with GL_TEXTURE_ENV_COLOR (0.3, 0.3, 0.3, 1)", "GL_COMBINE (RGB GL_INTERPOLATE,
+// alpha GL_REPLACE)": the environment as a failure message names it.
+std::string describe_texenv(const TexEnv &env);
 
 // False where table 3.22 leaves the result undefined: DECAL on ALPHA, LUMINANCE,
 // LUMINANCE_ALPHA and INTENSITY textures. COMBINE is defined for every base format.
