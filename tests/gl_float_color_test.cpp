@@ -191,8 +191,14 @@ TEST_F(GlFloatColor, ClearColorThreeTenths) {
     gt_expect f = make_expect(w, h);
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x)
-            gt_expect_color(&f, x, y, above);
-    EXPECT_EQ(gt::verify(f.impl, image).outside, w * h);
+            gt_expect_color_from(&f, x, y, above, "clear colour");
+    const gt::Verdict off = gt::verify(f.impl, image);
+    EXPECT_EQ(off.outside, w * h);
+    // The message names the colour the reference expected there.
+    EXPECT_NE(off.reason().find(": 76 not in [77, 78] (by 1); value from: clear colour "
+                                "(0.303922, 0.303922, 0.303922, 1)"),
+              std::string::npos)
+        << off.reason();
 }
 
 TEST_F(GlFloatColor, ClearColorSweep) {
