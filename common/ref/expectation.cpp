@@ -61,10 +61,10 @@ std::string describe_texture(const Texture &tex, const Sampler &smp) {
         d += " " + std::to_string(l.width);
         if (dims >= 2) d += "x" + std::to_string(l.height);
         if (dims == 3) d += "x" + std::to_string(l.depth);
-        if (tex.level_count() > 1) d += ", " + std::to_string(tex.level_count()) + " levels";
     }
-    d += " " + token_name(tex.base_format) + ", min " + token_name(smp.min_filter) + ", mag " +
-         token_name(smp.mag_filter) + ", wrap";
+    d += " " + token_name(tex.base_format);
+    if (tex.level_count() > 1) d += " (" + std::to_string(tex.level_count()) + " levels)";
+    d += ", min " + token_name(smp.min_filter) + ", mag " + token_name(smp.mag_filter) + ", wrap";
     const int wraps[3] = {smp.wrap_s, smp.wrap_t, smp.wrap_r};
     bool border = false;
     for (int a = 0; a < std::max(1, tex.dimensions()); ++a) {
