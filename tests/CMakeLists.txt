@@ -111,3 +111,14 @@ set_tests_properties(unit.gl_checks PROPERTIES LABELS unit)
 add_test(NAME unit.backend_env.wrap_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/backend_env_test.sh
   $<TARGET_FILE:wrap_modes> ${out}/backend-env)
 set_tests_properties(unit.backend_env.wrap_modes PROPERTIES LABELS unit)
+
+# snapshot: float colours becoming bytes (clear colour, glColor, texture environment colour,
+# border colour) inside the bounds and a colour one step off outside them, on both drivers.
+add_executable(gl_float_color_tests gl_float_color_test.cpp)
+target_link_libraries(gl_float_color_tests PRIVATE gltexlab_backends GTest::gtest_main)
+target_compile_options(gl_float_color_tests PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME snapshot.gl_float_color.${driver} COMMAND gl_float_color_tests)
+  set_tests_properties(snapshot.gl_float_color.${driver} PROPERTIES
+    ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
+endforeach()

@@ -85,13 +85,15 @@ ColorRange as_range(const IColor &c) {
     return {{c[0].lo, c[1].lo, c[2].lo, c[3].lo}, {c[0].hi, c[1].hi, c[2].hi, c[3].hi}};
 }
 
-// The arithmetic latitude of one unit: zero for the ideal value.
+// The arithmetic latitude of one unit: zero for the ideal value. float_colors: the
+// GL_TEXTURE_ENV_COLOR is a float colour, with float_color_latitude (precision.hpp).
 struct Latitude {
     double product = 0.0;
     double unit = 0.0;
+    bool float_colors = false;
 };
 constexpr Latitude kIdeal{};
-constexpr Latitude kConforming{kTexEnvProductRounding, kTexEnvFloatArithmetic};
+constexpr Latitude kConforming{kTexEnvProductRounding, kTexEnvFloatArithmetic, true};
 
 std::string hex(int token) {
     char s[16];
@@ -340,7 +342,10 @@ IColor unit_function(const TexEnv &env, int base_format, const Sources &in, cons
 IColor apply_one(const TexEnv &env, int base_format, const IColor &previous, const IColor &texel,
                  const IColor &primary, const IColor *units, const char *enabled, int count,
                  const Latitude &lat) {
-    const IColor constant = as_interval(env.env_color);
+    IColor constant = as_interval(env.env_color);
+    if (lat.float_colors)
+        for (Interval &v : constant)
+            v = widened(v, float_color_latitude(v.lo));
     const Sources in{previous, texel, constant, primary, units, enabled, count};
     return unit_function(env, base_format, in, lat);
 }
@@ -362,6 +367,26 @@ IColor chain(const std::vector<TexUnit> &units, const Color &primary, const Lati
 }
 
 } // namespace
+
+std::string describe_texenv(const TexEnv &env) {
+    std::string d = token_name(env.mode);
+    bool constant = env.mode == GL_BLEND;
+    if (env.mode == GL_COMBINE) {
+        d += " (RGB " + token_name(env.combine_rgb) + ", alpha " + token_name(env.combine_alpha) +
+             ")";
+        for (int k = 0; k < 3; ++k)
+            constant = constant || env.source_rgb[k] == GL_CONSTANT ||
+                       env.source_alpha[k] == GL_CONSTANT;
+    }
+    if (constant) {
+        char c[96];
+        std::snprintf(c, sizeof c, " with GL_TEXTURE_ENV_COLOR (%.6g, %.6g, %.6g, %.6g)",
+                      env.env_color.r / 255, env.env_color.g / 255, env.env_color.b / 255,
+                      env.env_color.a / 255);
+        d += c;
+    }
+    return d;
+}
 
 bool texenv_defined(int mode, int base_format) {
     return mode != GL_DECAL || base_format == GL_RGB || base_format == GL_RGBA;
