@@ -2,7 +2,7 @@
 // writes for a 2D RGBA8 (RGB, LUMINANCE, LUMINANCE_ALPHA) texture under GL_REPLACE, predicted
 // from its arithmetic as read in gallivm (lp_bld_sample.c, lp_bld_sample_aos.c,
 // lp_bld_sample_soa.c, lp_bld_arit.c) and llvmpipe's setup and interpolation (lp_state_setup.c,
-// lp_bld_interp.c). DESIGN.md "Implementation profiles": it measures how exact the reference's
+// lp_bld_interp.c). An implementation profile (docs/reference.md): it measures how exact the reference's
 // understanding is (bench/profile_exactness.cpp); it never replaces the bounds of GL 2.1
 // section 3.8.8-3.8.9 (filter.hpp), which are what the tests check.
 #pragma once

@@ -34,7 +34,7 @@ struct Viewport {
 enum class Interpolation { perspective, affine };
 
 // Snapping latitude. GL lets the implementation snap window coordinates to a sub-pixel grid
-// (GL_SUBPIXEL_BITS); Mesa reports 8 bits on llvmpipe and 4 on softpipe (DESIGN.md), and we take
+// (GL_SUBPIXEL_BITS); Mesa reports 8 bits on llvmpipe and 4 on softpipe (glGetIntegerv), and we take
 // the coarser, 2^-4 pixel. llvmpipe rounds to nearest (subpixel_snap = util_iround(256 * x),
 // moving a coordinate at most 2^-9); softpipe scans in float and moves nothing. The spec does not
 // say round or truncate, so we allow a whole grid step per axis, 2^-4, which also absorbs the
@@ -76,7 +76,7 @@ struct Fragment {
     Attributes value{}, ddx{}, ddy{}, slack{};
     // The same plane equations at the four centres of the pixel's 2x2 quad (x & ~1, y & ~1),
     // (+1, 0), (0, +1), (+1, +1), also where they lie outside the primitive: implementations
-    // take finite differences across a quad for LOD (DESIGN.md: llvmpipe per-quad LOD).
+    // take finite differences across a quad for LOD (llvmpipe does: docs/reference.md).
     std::array<Attributes, 4> quad{};
 };
 
