@@ -122,3 +122,14 @@ foreach(driver IN LISTS drivers)
   set_tests_properties(snapshot.gl_float_color.${driver} PROPERTIES
     ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
 endforeach()
+
+# --- The driver (./gltexlab), its report and gallery, the README's demo table ------------------
+# gt_report (common/report) writes out/report.md and out/index.html for ./gltexlab run and the
+# README's demo table for ./gltexlab readme.
+add_subdirectory(${PROJECT_SOURCE_DIR}/common/report ${CMAKE_BINARY_DIR}/common/report)
+set(_driver_out ${CMAKE_BINARY_DIR}/test-out)
+# unit: the gallery of a fixture run in headless Chromium: every image loads, placeholders
+# where one is missing, rows never wrap, text escaped, failures first.
+add_test(NAME unit.gallery COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test.sh
+  $<TARGET_FILE:gt_report> ${_driver_out}/gallery)
+set_tests_properties(unit.gallery PROPERTIES LABELS unit)
