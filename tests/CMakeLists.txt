@@ -132,4 +132,8 @@ set(_driver_out ${CMAKE_BINARY_DIR}/test-out)
 # where one is missing, rows never wrap, text escaped, failures first.
 add_test(NAME unit.gallery COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test.sh
   $<TARGET_FILE:gt_report> ${_driver_out}/gallery)
-set_tests_properties(unit.gallery PROPERTIES LABELS unit)
+# unit: the driver on a scratch project of stand-in demos: build diagnostics, a copied build/,
+# crashed and silent demos, the lock, arguments, progress, new and readme.
+add_test(NAME unit.driver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/driver_test.sh
+  ${PROJECT_SOURCE_DIR} ${_driver_out}/driver $<TARGET_FILE:gt_report>)
+set_tests_properties(unit.gallery unit.driver PROPERTIES LABELS unit)
