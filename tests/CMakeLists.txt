@@ -136,4 +136,19 @@ add_test(NAME unit.gallery COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test
 # crashed and silent demos, the lock, arguments, progress, new and readme.
 add_test(NAME unit.driver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/driver_test.sh
   ${PROJECT_SOURCE_DIR} ${_driver_out}/driver $<TARGET_FILE:gt_report>)
-set_tests_properties(unit.gallery unit.driver PROPERTIES LABELS unit)
+# unit: the README's demo table is what the demos declare (./gltexlab readme rewrites it).
+set(_describe_exes "")
+foreach(demo IN LISTS GLTEXLAB_DEMOS)
+  list(APPEND _describe_exes $<TARGET_FILE:${demo}>)
+endforeach()
+add_test(NAME unit.readme_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh
+  $<TARGET_FILE:gt_report> ${PROJECT_SOURCE_DIR}/README.md ${_describe_exes})
+set_tests_properties(unit.gallery unit.driver unit.readme_table PROPERTIES LABELS unit)
+# unit: shellcheck on the driver's scripts where shellcheck is installed (not a dependency).
+find_program(SHELLCHECK shellcheck)
+if(SHELLCHECK)
+  add_test(NAME unit.shellcheck.driver COMMAND ${SHELLCHECK} ${PROJECT_SOURCE_DIR}/gltexlab
+    ${PROJECT_SOURCE_DIR}/.ci/run ${CMAKE_CURRENT_SOURCE_DIR}/driver_test.sh
+    ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh)
+  set_tests_properties(unit.shellcheck.driver PROPERTIES LABELS unit)
+endif()

@@ -308,6 +308,14 @@ fi
 drive "$tree" readme-fresh readme --check
 expect readme-fresh 0 'README.md: the demo table is up to date' "readme --check passes on a fresh table"
 
+# contact-sheet: one labelled tile a demo (the first variant), in docs/images.
+drive "$tree" contact contact-sheet
+if [ "$rc" -eq 0 ] && oiiotool --info "$tree/docs/images/contact_sheet.png" 2>/dev/null | grep -q '520 x  300'; then
+  ok "contact-sheet writes docs/images/contact_sheet.png, two 256x300 tiles"
+else
+  bad "contact-sheet (rc $rc)"; show_output contact; oiiotool --info "$tree/docs/images/contact_sheet.png"
+fi
+
 # new: in a scratch copy of the source tree (its tracked files, no build).
 copy=$work/source-copy
 mkdir -p "$copy"

@@ -766,12 +766,20 @@ std::string readme_table(std::istream &in) {
             if (colon == std::string::npos)
                 throw std::runtime_error("describe output line " + std::to_string(lineno) +
                                          ": expected OPTION [K]: VALUES: " + o);
-            std::istringstream values(o.substr(colon + 1));
-            std::string v, list;
-            while (values >> v)
-                list += (list.empty() ? "" : ", ") +
-                        (v.find_first_of("`|") == std::string::npos ? "`" + v + "`" : md(v));
-            options += (options.empty() ? "" : "; ") + md(trim(o.substr(0, colon))) + ": " + list;
+            // Token values as code, one a word; a number's range ("-1 .. 2 step 0.5;
+            // verified 0 1") as the phrase it is.
+            const std::string text = trim(o.substr(colon + 1));
+            std::string list;
+            if (text.find("..") != std::string::npos || text.find(';') != std::string::npos) {
+                list = md(text);
+            } else {
+                std::istringstream values(text);
+                std::string v;
+                while (values >> v)
+                    list += (list.empty() ? "" : ", ") +
+                            (v.find_first_of("`|") == std::string::npos ? "`" + v + "`" : md(v));
+            }
+            options += (options.empty() ? "" : "<br>") + md(trim(o.substr(0, colon))) + ": " + list;
         }
     }
     flush();
