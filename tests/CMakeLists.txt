@@ -122,3 +122,33 @@ foreach(driver IN LISTS drivers)
   set_tests_properties(snapshot.gl_float_color.${driver} PROPERTIES
     ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
 endforeach()
+
+# --- The driver (./gltexlab), its report and gallery, the README's demo table ------------------
+# gt_report (common/report) writes out/report.md and out/index.html for ./gltexlab run and the
+# README's demo table for ./gltexlab readme.
+add_subdirectory(${PROJECT_SOURCE_DIR}/common/report ${CMAKE_BINARY_DIR}/common/report)
+set(_driver_out ${CMAKE_BINARY_DIR}/test-out)
+# unit: the gallery of a fixture run in headless Chromium: every image loads, placeholders
+# where one is missing, rows never wrap, text escaped, failures first.
+add_test(NAME unit.gallery COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test.sh
+  $<TARGET_FILE:gt_report> ${_driver_out}/gallery)
+# unit: the driver on a scratch project of stand-in demos: build diagnostics, a copied build/,
+# crashed and silent demos, the lock, arguments, progress, new and readme.
+add_test(NAME unit.driver COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/driver_test.sh
+  ${PROJECT_SOURCE_DIR} ${_driver_out}/driver $<TARGET_FILE:gt_report>)
+# unit: the README's demo table is what the demos declare (./gltexlab readme rewrites it).
+set(_describe_exes "")
+foreach(demo IN LISTS GLTEXLAB_DEMOS)
+  list(APPEND _describe_exes $<TARGET_FILE:${demo}>)
+endforeach()
+add_test(NAME unit.readme_table COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh
+  $<TARGET_FILE:gt_report> ${PROJECT_SOURCE_DIR}/README.md ${_describe_exes})
+set_tests_properties(unit.gallery unit.driver unit.readme_table PROPERTIES LABELS unit)
+# unit: shellcheck on the driver's scripts where shellcheck is installed (not a dependency).
+find_program(SHELLCHECK shellcheck)
+if(SHELLCHECK)
+  add_test(NAME unit.shellcheck.driver COMMAND ${SHELLCHECK} ${PROJECT_SOURCE_DIR}/gltexlab
+    ${PROJECT_SOURCE_DIR}/.ci/run ${CMAKE_CURRENT_SOURCE_DIR}/driver_test.sh
+    ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh)
+  set_tests_properties(unit.shellcheck.driver PROPERTIES LABELS unit)
+endif()
