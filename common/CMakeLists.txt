@@ -36,3 +36,7 @@ target_compile_definitions(gltexlab_harness PRIVATE
   GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images")
 target_compile_options(gltexlab_harness PRIVATE ${GLTEXLAB_WARNINGS})
 target_link_libraries(gltexlab_harness PUBLIC gltexlab_backends glfw)
+
+# gt_report: out/report.md and the gallery out/index.html from each demo's report.csv, and the
+# README's demo table.
+add_subdirectory(report)

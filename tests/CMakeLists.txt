@@ -124,9 +124,6 @@ foreach(driver IN LISTS drivers)
 endforeach()
 
 # --- The driver (./gltexlab), its report and gallery, the README's demo table ------------------
-# gt_report (common/report) writes out/report.md and out/index.html for ./gltexlab run and the
-# README's demo table for ./gltexlab readme.
-add_subdirectory(${PROJECT_SOURCE_DIR}/common/report ${CMAKE_BINARY_DIR}/common/report)
 set(_driver_out ${CMAKE_BINARY_DIR}/test-out)
 # unit: the gallery of a fixture run in headless Chromium: every image loads, placeholders
 # where one is missing, rows never wrap, text escaped, failures first.

@@ -329,7 +329,7 @@ if [ ! -f "$copy/demos/template.c.in" ]; then # a stand-in until the real templa
   printf '/* @NAME@: @TITLE@ */\nstatic const char *name = "@NAME@", *title = "@TITLE@";\n' >"$copy/demos/template.c.in"
 fi
 cp "$copy/demos/demos.txt" "$work/demos.txt.before"
-drive "$copy" new-ok new mipmaps --title 'Mipmaps: "pyramids" & \ levels'
+drive "$copy" new-ok new --no-build mipmaps --title 'Mipmaps: "pyramids" & \ levels'
 if [ "$rc" -eq 0 ] && [ -f "$copy/demos/mipmaps.c" ] && grep -q '"mipmaps"' "$copy/demos/mipmaps.c" &&
   grep -qF 'Mipmaps: \"pyramids\" & \\ levels' "$copy/demos/mipmaps.c" && ! grep -qE '@(NAME|TITLE)@' "$copy/demos/mipmaps.c" &&
   [ "$(tail -n 1 "$copy/demos/demos.txt")" = mipmaps ] &&
@@ -338,7 +338,7 @@ if [ "$rc" -eq 0 ] && [ -f "$copy/demos/mipmaps.c" ] && grep -q '"mipmaps"' "$co
 else
   bad "new mipmaps (rc $rc)"; show_output new-ok; cat "$copy/demos/mipmaps.c" 2>/dev/null; cat "$copy/demos/demos.txt"
 fi
-drive "$copy" new-default new texture_objects
+drive "$copy" new-default new --no-build texture_objects
 if [ "$rc" -eq 0 ] && grep -q '"Texture objects"' "$copy/demos/texture_objects.c"; then
   ok "new without --title: the title from the name"
 else
