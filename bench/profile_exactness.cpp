@@ -5,11 +5,13 @@
 // with GL_QUADS under GL_REPLACE (as tests/gl_differential_test.cpp draws them); every channel
 // predicted by the profile. Reports per min filter (and, for tiles every conforming
 // implementation magnifies, per mag filter) the fraction predicted exactly, within 1, and the
-// worst miss; writes bench/results/profile.csv and profile.svg.
+// worst miss; writes profile.csv and profile_chart.csv (bench/results/, or the directory
+// GT_BENCH_OUT names); bench/plot.py profile draws the chart.
 // Each modelled detail is also put back to the spec's ideal in turn (ablations), to show which
 // channels it decides.
 //   GALLIUM_DRIVER=llvmpipe ./bench_profile [frames of 1024 tiles]   (GT_PROFILE_DUMP=n prints
-//   the first n pixels the profile misses)
+//   the first n pixels the profile misses; --quick: one frame of 16 tiles, for the test that
+//   the outputs are well formed)
 #include "backend.hpp"
 #include "bench_args.hpp"
 #include "gl_state.hpp"
@@ -19,7 +21,6 @@
 #include "ref/llvmpipe_profile.hpp"
 #include "ref/lod.hpp"
 #include "ref/projective.hpp"
-#include "svg_chart.hpp"
 
 #include <GL/gl.h>
 
@@ -42,7 +43,9 @@ namespace {
 using gt::ref::Color;
 using gt::ref::Sampler;
 
-constexpr int kTile = 16, kTilesPerSide = 32, kSize = kTile * kTilesPerSide;
+constexpr int kTile = 16;
+int g_tiles_per_side = 32; // --quick: 4 (16 tiles a frame, for the test of the outputs)
+int frame_size() { return kTile * g_tiles_per_side; }
 constexpr int kDefaultFrames = 6; // 6 x 1024 tiles
 
 const int kWraps[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER};
@@ -114,11 +117,11 @@ void random_map(std::mt19937 &rng, Tile &c) {
 }
 
 std::vector<Tile> random_tiles(std::mt19937 &rng, const std::vector<VariantChoice> &variants) {
-    std::vector<Tile> tiles(kTilesPerSide * kTilesPerSide);
+    std::vector<Tile> tiles(static_cast<size_t>(g_tiles_per_side) * g_tiles_per_side);
     for (size_t k = 0; k < tiles.size(); ++k) {
         Tile &c = tiles[k];
-        c.quad.x0 = static_cast<int>(k % kTilesPerSide) * kTile;
-        c.quad.y0 = static_cast<int>(k / kTilesPerSide) * kTile;
+        c.quad.x0 = static_cast<int>(k % g_tiles_per_side) * kTile;
+        c.quad.y0 = static_cast<int>(k / g_tiles_per_side) * kTile;
         c.quad.width = c.quad.height = kTile;
         random_texture(rng, variants[k], c);
         random_sampler(rng, variants[k], c, static_cast<int>(k));
@@ -132,7 +135,7 @@ gt::Image render(const std::vector<Tile> &tiles, gt::HeadlessContext &ctx) {
     for (const Tile &c : tiles)
         gl_tiles.push_back({c.texture.get(), &c.sampler, &c.quad.map, c.quad.x0, c.quad.y0,
                             c.quad.width, c.quad.height});
-    return gt::gl_render_tiles(gl_tiles, kSize, kSize, ctx);
+    return gt::gl_render_tiles(gl_tiles, frame_size(), frame_size(), ctx);
 }
 
 // Whether every conforming implementation magnifies the whole tile: the largest lambda any of
@@ -296,9 +299,9 @@ bool write_csv(const std::vector<Row> &rows, const std::string &path) {
 }
 
 // The exact fraction per min filter and, for magnified tiles, per mag filter: the profile's,
-// and beside it those of the ablations that decide the most channels.
-void write_chart(const std::vector<Row> &rows, Results &r, const std::string &renderer,
-                 const std::string &path) {
+// and beside it those of the ablations that decide the most channels (the chart's data).
+bool write_chart_csv(const std::vector<Row> &rows, Results &r, const std::string &renderer,
+                     const std::string &path) {
     auto index_of = [](Ablation a) {
         size_t k = 0;
         while (kAblations[k].first != a)
@@ -308,22 +311,22 @@ void write_chart(const std::vector<Row> &rows, Results &r, const std::string &re
     const size_t shown[] = {index_of(Ablation::exact_derivatives), index_of(Ablation::exact_log2),
                             index_of(Ablation::float_filter)};
     const char *legend[] = {"exact derivatives", "log2 for fast_log2", "float, not 8.8"};
-    gt::bench::BarChart chart;
-    chart.title = "llvmpipe profile: channels predicted exactly (" + renderer + ")";
-    chart.unit = "fraction of channels exact";
-    chart.series = {"profile", legend[0], legend[1], legend[2]};
-    chart.values.resize(chart.series.size());
+    std::ofstream csv(path);
+    csv << "renderer,filter,series,exact_fraction\n";
+    csv.precision(8);
     for (const Row &row : rows) {
         const bool mag = row.group == "mag filter (magnified tiles)";
         if (row.group != "min filter" && !mag) continue;
-        chart.groups.push_back(mag ? row.name + " (mag)" : row.name);
-        chart.values[0].push_back(row.tally->exact_fraction());
+        const std::string filter = mag ? row.name + " (mag)" : row.name;
+        csv << "\"" << renderer << "\"," << filter << ",profile," << row.tally->exact_fraction()
+            << "\n";
         for (size_t k = 0; k < std::size(shown); ++k)
-            chart.values[k + 1].push_back(
-                r.ablation_by_filter[shown[k]][mag ? "mag " + row.name : row.name]
-                    .exact_fraction());
+            csv << "\"" << renderer << "\"," << filter << ",\"" << legend[k] << "\","
+                << r.ablation_by_filter[shown[k]][mag ? "mag " + row.name : row.name]
+                       .exact_fraction()
+                << "\n";
     }
-    gt::bench::write_svg(chart, path);
+    return static_cast<bool>(csv);
 }
 
 } // namespace
@@ -336,17 +339,20 @@ int main(int argc, char **argv) try {
         return 1;
     }
     if (argc > 2) {
-        std::fprintf(stderr, "bench_profile: usage: bench_profile [FRAMES]\n");
+        std::fprintf(stderr, "bench_profile: usage: bench_profile [FRAMES | --quick]\n");
         return 2;
     }
-    const int frames =
-        argc > 1 ? gt::bench::parse_count(argv[1], "bench_profile", "FRAMES") : kDefaultFrames;
+    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    if (quick) g_tiles_per_side = 4;
+    const int frames = quick      ? 1
+                       : argc > 1 ? gt::bench::parse_count(argv[1], "bench_profile", "FRAMES")
+                                  : kDefaultFrames;
     Results results;
     if (const char *dump = std::getenv("GT_PROFILE_DUMP"))
         results.dumps_left = gt::bench::parse_count(dump, "bench_profile", "GT_PROFILE_DUMP");
 
     auto ctx = gt::make_egl_context(false);
-    ctx->resize(kSize, kSize);
+    ctx->resize(frame_size(), frame_size());
     const std::string renderer = gt::gl_renderer();
     if (renderer.find("llvmpipe") == std::string::npos) {
         std::fprintf(stderr, "bench_profile: the renderer is \"%s\", not llvmpipe\n",
@@ -357,7 +363,7 @@ int main(int argc, char **argv) try {
     const auto start = std::chrono::steady_clock::now();
     double render_seconds = 0;
     std::mt19937 rng(20261213);
-    std::vector<VariantChoice> variants(kTilesPerSide * kTilesPerSide);
+    std::vector<VariantChoice> variants(static_cast<size_t>(g_tiles_per_side) * g_tiles_per_side);
     for (auto &v : variants)
         v = random_variant(rng);
     for (int frame = 0; frame < frames; ++frame) {
@@ -378,14 +384,20 @@ int main(int argc, char **argv) try {
                 render_seconds);
     const std::vector<Row> rows = result_rows(results);
     print_table(rows);
-    std::filesystem::create_directories(GT_BENCH_RESULTS);
-    const std::string csv_path = std::string(GT_BENCH_RESULTS) + "/profile.csv";
+    const char *out_env = std::getenv("GT_BENCH_OUT");
+    const std::string out_dir = out_env && *out_env ? out_env : GT_BENCH_RESULTS;
+    std::filesystem::create_directories(out_dir);
+    const std::string csv_path = out_dir + "/profile.csv";
     if (!write_csv(rows, csv_path)) {
         std::fprintf(stderr, "bench_profile: cannot write %s\n", csv_path.c_str());
         return 1;
     }
-    write_chart(rows, results, renderer, std::string(GT_BENCH_RESULTS) + "/profile.svg");
-    std::printf("wrote %s and profile.svg\n", csv_path.c_str());
+    if (!write_chart_csv(rows, results, renderer, out_dir + "/profile_chart.csv")) {
+        std::fprintf(stderr, "bench_profile: cannot write %s/profile_chart.csv\n", out_dir.c_str());
+        return 1;
+    }
+    std::printf("wrote %s and profile_chart.csv (plot: bench/plot.py profile %s)\n",
+                csv_path.c_str(), out_dir.c_str());
     return 0;
 } catch (const std::exception &e) {
     std::fprintf(stderr, "bench_profile: %s\n", e.what());

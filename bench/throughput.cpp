@@ -4,12 +4,15 @@
 // (LINEAR_MIPMAP_LINEAR) and trilinear with 16x anisotropy. Reports Mpixel/s of the
 // reference's ideal image (what every verification computes), of its bounds (computed only
 // where a render misses the ideal), and of each driver's frame, all in the same run.
-// Writes bench/results/throughput.csv and throughput.svg.
+// Writes throughput.csv (bench/results/ or --out-dir); bench/plot.py throughput draws it.
 //
-//   bench_throughput [--frames N] [--rounds R]   all engines (drivers run as child processes),
+//   bench_throughput [--frames N] [--rounds R] [--out-dir DIR] [--quick]
+//                                        all engines (drivers run as child processes),
 //                                        R rounds of all of them (default 3), each engine's
 //                                        median over the rounds: a load that drifts during
-//                                        the run then weighs on every engine alike
+//                                        the run then weighs on every engine alike;
+//                                        --quick: a 64x64 frame, 2 frames, 1 round (for the
+//                                        test that the outputs are well formed)
 //   bench_throughput --reference-only    the reference alone (for a profiler)
 //   bench_throughput --gl DRIVER         one driver's numbers as CSV lines (internal)
 #include "backend.hpp"
@@ -20,7 +23,6 @@
 #include "ref/gl_tokens.hpp"
 #include "ref/mipmap.hpp"
 #include "ref/projective.hpp"
-#include "svg_chart.hpp"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
@@ -39,7 +41,8 @@
 
 namespace {
 
-constexpr int kSize = 512, kTexture = 256;
+constexpr int kTexture = 256;
+int g_size = 512; // the frame's side; --quick makes it 64
 
 struct FilterCase {
     const char *name;
@@ -55,9 +58,10 @@ const FilterCase kCases[] = {{"nearest", GL_NEAREST, GL_NEAREST, 1},
 // per pixel grow with it, four times faster along t than along s near the top.
 gt::ref::ProjectiveMap ground_plane() {
     gt::ref::ProjectiveMap m;
-    m.q = {0, 3.0 / kSize, 1};
-    m.s = {8.0 / kSize, 0, -4};
-    m.t = {0, 24.0 / kSize, 0};
+    const double size = g_size;
+    m.q = {0, 3.0 / size, 1};
+    m.s = {8.0 / size, 0, -4};
+    m.t = {0, 24.0 / size, 0};
     return m;
 }
 
@@ -93,13 +97,13 @@ double median(std::vector<double> v) {
 int run_gl(const std::string &driver, int frames) {
     setenv("GALLIUM_DRIVER", driver.c_str(), 1);
     auto ctx = gt::make_egl_context(false);
-    ctx->resize(kSize, kSize);
+    ctx->resize(g_size, g_size);
     if (gt::gl_renderer().find(driver) == std::string::npos) {
         std::fprintf(stderr, "bench_throughput: --gl %s: got renderer %s\n", driver.c_str(),
                      gt::gl_renderer().c_str());
         return 1;
     }
-    gt::gl_window_coordinates(kSize, kSize);
+    gt::gl_window_coordinates(g_size, g_size);
     glEnable(GL_TEXTURE_2D);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     GLuint name = 0;
@@ -113,7 +117,7 @@ int run_gl(const std::string &driver, int frames) {
         for (int k = 0; k < frames + 3; ++k) {
             const auto t0 = std::chrono::steady_clock::now();
             glClear(GL_COLOR_BUFFER_BIT);
-            gt::gl_draw_projective_quad(map, 0, 0, kSize, kSize);
+            gt::gl_draw_projective_quad(map, 0, 0, g_size, g_size);
             glFinish();
             if (k >= 3) times.push_back(seconds_since(t0));
         }
@@ -135,22 +139,22 @@ std::vector<Row> run_reference(int frames) {
         const gt::ref::Sampler smp = sampler(f);
         std::vector<double> ideal, bounds;
         for (int k = 0; k < frames; ++k) {
-            gt::ref::Expectation e(kSize, kSize);
+            gt::ref::Expectation e(g_size, g_size);
             auto t0 = std::chrono::steady_clock::now();
-            gt::ref::expect_projective(e, tex, smp, map, 0, 0, kSize, kSize);
+            gt::ref::expect_projective(e, tex, smp, map, 0, 0, g_size, g_size);
             ideal.push_back(seconds_since(t0));
             if (k > 0) continue; // the bounds are slow and stable: once is enough
             t0 = std::chrono::steady_clock::now();
             glm::u8vec4 lo, hi;
             long width = 0;
-            for (int y = 0; y < kSize; ++y)
-                for (int x = 0; x < kSize; ++x) {
+            for (int y = 0; y < g_size; ++y)
+                for (int x = 0; x < g_size; ++x) {
                     e.byte_bounds(x, y, lo, hi);
                     width += hi.r - lo.r;
                 }
             bounds.push_back(seconds_since(t0));
             std::fprintf(stderr, "  %s: mean bound width %.1f/255\n", f.name,
-                         static_cast<double>(width) / (kSize * kSize));
+                         static_cast<double>(width) / (g_size * g_size));
         }
         rows.push_back({f.name, "reference ideal", median(ideal)});
         rows.push_back({f.name, "reference bounds (1 thread)", median(bounds)});
@@ -159,8 +163,8 @@ std::vector<Row> run_reference(int frames) {
 }
 
 std::vector<Row> run_driver(const char *self, const std::string &driver, int frames) {
-    const std::string command =
-        std::string("'") + self + "' --gl " + driver + " --frames " + std::to_string(frames);
+    const std::string command = std::string("'") + self + "' --gl " + driver + " --frames " +
+                                std::to_string(frames) + " --size " + std::to_string(g_size);
     std::vector<Row> rows;
     FILE *pipe = popen(command.c_str(), "r");
     if (!pipe) return rows;
@@ -183,7 +187,7 @@ std::vector<Row> run_driver(const char *self, const std::string &driver, int fra
 int main(int argc, char **argv) try {
     int frames = 20, rounds = 3;
     bool reference_only = false;
-    std::string gl_driver;
+    std::string gl_driver, out_dir = GT_BENCH_RESULTS;
     for (int k = 1; k < argc; ++k) {
         const std::string a = argv[k];
         if (a == "--frames") {
@@ -198,6 +202,14 @@ int main(int argc, char **argv) try {
                 return 2;
             }
             rounds = gt::bench::parse_count(argv[++k], "bench_throughput", "--rounds");
+        } else if (a == "--quick") {
+            g_size = 64;
+            frames = 2;
+            rounds = 1;
+        } else if (a == "--size" && k + 1 < argc) { // internal: the parent's --quick
+            g_size = gt::bench::parse_count(argv[++k], "bench_throughput", "--size");
+        } else if (a == "--out-dir" && k + 1 < argc) {
+            out_dir = argv[++k];
         } else if (a == "--reference-only") {
             reference_only = true; // for profiling the reference
         } else if (a == "--gl" && k + 1 < argc) {
@@ -205,7 +217,7 @@ int main(int argc, char **argv) try {
         } else {
             std::fprintf(stderr,
                          "bench_throughput: unknown option %s (use --frames N, --rounds R, "
-                         "--reference-only)\n",
+                         "--reference-only, --out-dir DIR, --quick)\n",
                          a.c_str());
             return 2;
         }
@@ -235,34 +247,20 @@ int main(int argc, char **argv) try {
         r.seconds = median(per_round[{r.filter, r.engine}]);
         rows.push_back(r);
     }
-    const std::filesystem::path dir = GT_BENCH_RESULTS;
+    const std::filesystem::path dir = out_dir;
     std::filesystem::create_directories(dir);
     const std::string csv = (dir / "throughput.csv").string();
     std::ofstream out(csv);
-    out << "filter,engine,ms_per_frame,mpixel_per_s\n";
-    gt::bench::BarChart chart;
-    chart.title = "512x512 perspective plane, 256x256 RGBA texture: Mpixel/s (higher is faster)";
-    chart.unit = "Mpixel/s";
-    std::map<std::string, size_t> series;
-    for (const FilterCase &f : kCases)
-        chart.groups.push_back(f.name);
+    out << "filter,engine,size,ms_per_frame,mpixel_per_s\n";
     std::printf("%-10s %-28s %10s %10s\n", "filter", "engine", "ms/frame", "Mpixel/s");
     for (const Row &r : rows) {
-        const double mpix = kSize * kSize / r.seconds / 1e6;
-        out << r.filter << "," << r.engine << "," << r.seconds * 1e3 << "," << mpix << "\n";
+        const double mpix = double(g_size) * g_size / r.seconds / 1e6;
+        out << r.filter << "," << r.engine << "," << g_size << "," << r.seconds * 1e3 << ","
+            << mpix << "\n";
         std::printf("%-10s %-28s %10.2f %10.1f\n", r.filter.c_str(), r.engine.c_str(),
                     r.seconds * 1e3, mpix);
-        if (!series.count(r.engine)) {
-            series[r.engine] = chart.series.size();
-            chart.series.push_back(r.engine);
-            chart.values.emplace_back(chart.groups.size(), 0.0);
-        }
-        const auto g = std::find(chart.groups.begin(), chart.groups.end(), r.filter);
-        chart.values[series[r.engine]][static_cast<size_t>(g - chart.groups.begin())] = mpix;
     }
-    const std::string svg = (dir / "throughput.svg").string();
-    gt::bench::write_svg(chart, svg);
-    std::printf("wrote %s and %s\n", csv.c_str(), svg.c_str());
+    std::printf("wrote %s (plot: bench/plot.py throughput %s)\n", csv.c_str(), csv.c_str());
     return out ? 0 : 1;
 } catch (const std::exception &e) {
     std::fprintf(stderr, "bench_throughput: %s\n", e.what());
