@@ -111,3 +111,13 @@ set_tests_properties(unit.gl_checks PROPERTIES LABELS unit)
 add_test(NAME unit.backend_env.wrap_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/backend_env_test.sh
   $<TARGET_FILE:wrap_modes> ${out}/backend-env)
 set_tests_properties(unit.backend_env.wrap_modes PROPERTIES LABELS unit)
+
+# --- Benchmarks (bench/) ------------------------------------------------------------------------
+# unit: `bench/run.sh --quick` runs every benchmark on tiny frames (one round, a crop of the
+# scenes, one demo) and bench/check_outputs.py checks what it wrote: every CSV's columns, the
+# machine, driver and Mesa version on every filters.csv row, every plot a valid PNG and SVG.
+# No timing is asserted; the benchmarks proper are run by hand (bench/run.sh), never by ctest.
+# Needs Python 3 with matplotlib and scikit-image (Debian: python3-matplotlib python3-skimage).
+add_test(NAME unit.bench_quick COMMAND bash ${PROJECT_SOURCE_DIR}/bench/run.sh --quick
+  --out ${out}/bench-quick --build ${CMAKE_BINARY_DIR})
+set_tests_properties(unit.bench_quick PROPERTIES LABELS unit TIMEOUT 600)
