@@ -8,6 +8,7 @@ writes them) and writes
   DIR/filters.csv       every measured row plus ssim and flip (machine, driver, Mesa on each)
   DIR/filters.md        per scene: time, error and fetches of every method on every engine,
                         the ground truth's convergence, and the lecture's claims in numbers
+  DIR/filters_summary.md  per scene: every engine's time, llvmpipe's errors (docs/benchmark.md)
   DIR/filters.{png,svg} RMSE against time per frame (log axis), one panel per scene, the
                         Pareto front of each engine marked (box pixel filter truth)
   DIR/filters_gauss.{png,svg}  the same against the Gaussian pixel filter truth
@@ -125,7 +126,10 @@ def plot(directory, rows, scenes, key="rmse", stem="filters",
     size = rows[0]["size"]
     fig.suptitle(f"Every way of filtering a texture: error against time ({size}x{size}, "
                  f"{rows[0]['cpu']}, {rows[0]['cores']} cores, {rows[0]['mesa']})", fontsize=11)
-    fig.tight_layout()
+    fig.text(0.5, 0.003, "N NEAREST, L LINEAR, NMN/LMN/NML/LML the MIPMAP filters (LML: trilinear), "
+             "A2-A16 trilinear + anisotropy, SS2-SS8 supersampling N x N, avg the texel average; "
+             "labelled: the Pareto-front points", ha="center", fontsize=8)
+    fig.tight_layout(rect=(0, 0.02, 1, 1))
     paths = [os.path.join(directory, stem + ".png"), os.path.join(directory, stem + ".svg")]
     fig.savefig(paths[0], dpi=80)
     fig.savefig(paths[1], metadata={"Date": None})
@@ -177,11 +181,36 @@ def table(rows, truth_rows, scenes):
             out.append("| " + " | ".join(cells) + " |")
         t = next(r for r in rows if r["scene"] == scene and r["method"] == "truth")
         out.append(f"\nGround truth: {fmt(t['ms_median'], 0)} ms, mean footprint "
-                   f"{float(t['texel_fetches_per_pixel']):.1f} texels per pixel.")
+                   f"{float(t['texel_fetches_per_pixel']):.2g} texels per pixel.")
         for c in truth_rows:
             if c["scene"] == scene:
                 out.append(f"{c['truth']} against {c['check']}: RMS difference "
                            f"{float(c['rms_difference']):.2g}, max {float(c['max_difference']):.2g}.")
+    return "\n".join(out) + "\n"
+
+
+def summary(rows, scenes):
+    """A compact table per scene: time on every engine, llvmpipe's errors."""
+    by = {(r["scene"], r["engine"], r["method"]): r for r in rows}
+    methods = list(OrderedDict.fromkeys(r["method"] for r in rows if r["method"] != "truth"))
+    out = []
+    for scene in scenes:
+        out.append(f"\n**{scene}**\n")
+        out.append("| method | fetches/px | llvmpipe ms | softpipe ms | reference ms | RMSE box | "
+                   "max box | RMSE Gauss | SSIM | FLIP |")
+        out.append("|---|--:|--:|--:|--:|--:|--:|--:|--:|--:|")
+        for m in methods:
+            def ms(e):
+                r = by.get((scene, e, m))
+                return f"{float(r['ms_median']):.3g}" if r else ""
+            err = by.get((scene, "llvmpipe", m)) or by.get((scene, "reference", m))
+            if err is None:
+                continue
+            note = "" if err["engine"] == "llvmpipe" else " (reference)"
+            fetches = float(err["texel_fetches_per_pixel"])
+            out.append(f"| {m}{note} | {fetches:.3g} | {ms('llvmpipe')} | {ms('softpipe')} | "
+                       f"{ms('reference')} | {fmt(err['rmse'])} | {fmt(err['max_error'], 0)} | "
+                       f"{fmt(err['rmse_gauss'])} | {fmt(err['ssim'], 3)} | {fmt(err['flip'], 3)} |")
     return "\n".join(out) + "\n"
 
 
@@ -265,10 +294,12 @@ def main(argv):
         f.write(table(rows, truth_rows, scenes))
         f.write(claims(rows, truth_rows, scenes))
         f.write(claims(rows, truth_rows, scenes, gauss=True))
+    with open(os.path.join(directory, "filters_summary.md"), "w") as f:
+        f.write(summary(rows, scenes))
     paths = plot(directory, rows, scenes)
     paths += plot(directory, rows, scenes, "rmse_gauss", "filters_gauss",
                   "RMSE against the Gaussian-filter truth (sigma 1/2 px), /255")
-    for p in ["filters.csv", "filters.md"] + [os.path.basename(p) for p in paths]:
+    for p in ["filters.csv", "filters.md", "filters_summary.md"] + [os.path.basename(p) for p in paths]:
         print("wrote", os.path.join(directory, p))
     return 0
 

@@ -122,7 +122,7 @@ def suite(directory):
             med = statistics.median(ms)
             ax.barh(k, med, color=COLORS[k % len(COLORS)],
                     xerr=[[med - min(ms)], [max(ms) - med]], capsize=4)
-            ax.text(med, k, f"  {med:.0f} ms", va="center", fontsize=8)
+            ax.text(max(ms), k - 0.3, f" median {med:.0f} ms", va="center", fontsize=8)
         ax.set_yticks(range(len(ways)))
         ax.set_yticklabels(ways, fontsize=8)
         ax.invert_yaxis()
