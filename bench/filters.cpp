@@ -56,12 +56,10 @@
 #include <GL/glext.h>
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -278,7 +276,7 @@ struct Options {
     int frames = 9, rounds = 3, warmup = 2;
     double budget = 1.5; // seconds of timed frames per method and round, beyond the first 3
     std::vector<std::string> drivers{"llvmpipe", "softpipe"};
-    bool reference = true, write_images = true, quick = false;
+    bool reference = true, write_images = true;
     std::string out_dir, gl_driver;
 };
 
@@ -1051,7 +1049,6 @@ int main(int argc, char **argv) try {
             return argv[++k];
         };
         if (a == "--quick") {
-            o.quick = true;
             o.v = {512, 224, 224, 64}; // the middle of the view
             o.frames = 3;
             o.rounds = 1;

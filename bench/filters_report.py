@@ -148,7 +148,9 @@ def table(rows, truth_rows, scenes):
                f"{first['size']}x{first['size']} pixels; times are ms per frame, median "
                f"[min-max] over {first['rounds']} round(s); errors in 8-bit units (/255) "
                f"against the ground truth under a box pixel filter (RMSE, max) and a Gaussian "
-               f"one (RMSE G, sigma 1/2 pixel); SSIM (against the box truth) 1 = identical"
+               f"one (RMSE G, sigma 1/2 pixel)"
+               + ("; SSIM (against the box truth) 1 = identical" if structural_similarity else
+                  "; SSIM not computed (scikit-image not installed)")
                + ("; FLIP 0 = identical" if flip_evaluator else
                   "; FLIP not computed (flip_evaluator not installed)") + ".\n")
     by = {(r["scene"], r["engine"], r["method"]): r for r in rows}
