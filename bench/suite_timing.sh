@@ -120,7 +120,7 @@ for r in rows: print(r["variant"] + "\t" + r["stem"])' "$tmp/list/$d/report.csv"
 done
 echo >&2
 "$python" bench/plot.py suite "$res" >/dev/null
-column -s, -t "$res/suite.csv"
+if command -v column >/dev/null; then column -s, -t "$res/suite.csv"; else cat "$res/suite.csv"; fi
 "$python" - "$naive" <<'PY'
 import csv, statistics, sys
 rows = list(csv.DictReader(open(sys.argv[1], newline="")))
