@@ -149,3 +149,13 @@ if(SHELLCHECK)
     ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh)
   set_tests_properties(unit.shellcheck.driver PROPERTIES LABELS unit)
 endif()
+
+# --- Benchmarks (bench/) ------------------------------------------------------------------------
+# unit: `bench/run.sh --quick` runs every benchmark on tiny frames (one round, a crop of the
+# scenes, one demo) and bench/check_outputs.py checks what it wrote: every CSV's columns, the
+# machine, driver and Mesa version on every filters.csv row, every plot a valid PNG and SVG.
+# No timing is asserted; the benchmarks proper are run by hand (bench/run.sh), never by ctest.
+# Needs Python 3 with matplotlib and scikit-image (Debian: python3-matplotlib python3-skimage).
+add_test(NAME unit.bench_quick COMMAND bash ${PROJECT_SOURCE_DIR}/bench/run.sh --quick
+  --out ${out}/bench-quick --build ${CMAKE_BINARY_DIR})
+set_tests_properties(unit.bench_quick PROPERTIES LABELS unit TIMEOUT 600)
