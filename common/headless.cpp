@@ -10,8 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 namespace gt {
@@ -87,8 +87,9 @@ struct VariantResult {
     Verdict verdict;
     std::string golden; // "ok", "missing", "updated", "size", or a failure reason
     bool golden_ok = false;
+    std::string write_error; // a render, diff or mask that could not be written, and why
     double render_ms = 0, reference_ms = 0, verify_ms = 0;
-    bool pass() const { return reference_ok && verdict.pass() && golden_ok; }
+    bool pass() const { return reference_ok && verdict.pass() && golden_ok && write_error.empty(); }
 };
 
 // The golden image passes if it is itself a conforming render of the current reference:
@@ -130,10 +131,18 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     VariantResult r;
     r.label = describe(demo, choices);
     r.stem = file_stem(demo, choices);
+    // A file that cannot be written fails this variant, named, and the others go on.
+    auto write = [&r](const std::string &path, const Image &img) {
+        try {
+            write_png(path, img);
+        } catch (const std::exception &e) {
+            r.write_error += (r.write_error.empty() ? "" : "; ") + std::string(e.what());
+        }
+    };
     auto t0 = Clock::now();
     const Image image = renderer.render(option_values(demo, drawn), s.frames ? s.frames : 1);
     r.render_ms = ms_since(t0);
-    if (!out_png.empty()) write_png(out_png, image);
+    if (!out_png.empty()) write(out_png, image);
     if (!s.verify && !s.all_variants && !s.mutation_test) return r;
 
     t0 = Clock::now();
@@ -148,19 +157,22 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     if (!r.verdict.pass() && !s.out_dir.empty()) {
         Image mask; // only failures pay for a second pass that paints the mask
         verify(expect->impl, image, &mask);
-        write_png(s.out_dir + "/" + r.stem + ".diff.png",
-                  amplified_difference(expect->impl, image));
-        write_png(s.out_dir + "/" + r.stem + ".mask.png", mask);
+        write(s.out_dir + "/" + r.stem + ".diff.png", amplified_difference(expect->impl, image));
+        write(s.out_dir + "/" + r.stem + ".mask.png", mask);
     }
     if (s.mutation_test) {
         r.golden_ok = true; // the mutation test asks only whether the reference notices
     } else {
         const std::string golden = s.references + "/" + r.stem + ".png";
         if (s.update_references && r.verdict.pass()) {
-            make_directories(s.references);
-            write_png(golden, image);
-            r.golden = "updated";
-            r.golden_ok = true;
+            try { // a failed write leaves the old golden image as it was
+                make_directories(s.references);
+                write_png(golden, image);
+                r.golden = "updated";
+                r.golden_ok = true;
+            } catch (const std::exception &e) {
+                r.golden = std::string("not updated: ") + e.what();
+            }
         } else if (s.update_references) {
             r.golden = "not updated: the render fails the reference";
         } else {
@@ -178,6 +190,7 @@ int run_single(Renderer &renderer, const Settings &s) {
         apply_assignment(demo, choices, a, "--set");
     const VariantResult r =
         run_variant(renderer, s, choices, drawn_choices(demo, s, choices), s.out);
+    if (!r.write_error.empty()) throw std::runtime_error(r.write_error);
     if (!s.verify) return 0;
     printf("%s %s [%s %s]: %s; max error %.2f/255, PSNR %.1f dB; golden: %s\n", demo.name,
            r.label.c_str(), s.backend.c_str(), renderer.renderer_name().c_str(),
@@ -198,7 +211,7 @@ int run_all(Renderer &renderer, const Settings &s) {
     const double total_ms = ms_since(t0);
 
     const std::string csv_path = s.out_dir + "/report.csv";
-    std::ofstream csv(csv_path);
+    std::ostringstream csv; // written whole by write_file below, or not at all
     csv << "demo,variant,backend,renderer,pass,max_error,mean_error,psnr_db,outside,golden,"
            "render_ms,reference_ms,verify_ms,file\n";
     int passed = 0;
@@ -212,20 +225,29 @@ int run_all(Renderer &renderer, const Settings &s) {
             << (r.golden_ok ? (r.golden == "updated" ? "updated" : "ok") : "FAIL") << ','
             << r.render_ms << ',' << r.reference_ms << ',' << r.verify_ms << ',' << r.stem << '\n';
     }
-    if (!csv) throw std::runtime_error(csv_path + ": cannot write the report");
+    bool csv_written = true;
+    try {
+        write_file(csv_path, csv.str());
+    } catch (const std::exception &e) {
+        fprintf(stderr, "%s: %s\n", demo.name, e.what());
+        csv_written = false;
+    }
     printf("%-16s %2d/%-2zu pass  worst %5.2f/255 (%s)  %s %s  %.0f ms\n", demo.name, passed,
            results.size(), worst->verdict.max_error, worst->label.c_str(), s.backend.c_str(),
            renderer.renderer_name().c_str(), total_ms);
     for (const auto &r : results) {
         if (r.pass()) continue;
         printf("  FAIL %s: ", r.label.c_str());
+        if (!r.write_error.empty())
+            printf("%s%s", r.write_error.c_str(),
+                   r.reference_ok && r.verdict.pass() && r.golden_ok ? "\n" : "; ");
         if (!r.reference_ok || !r.verdict.pass())
             printf("%s; see %s/%s.diff.png and .mask.png%s\n", r.reason.c_str(), s.out_dir.c_str(),
                    r.stem.c_str(), s.update_references ? "; golden not updated" : "");
-        else
+        else if (!r.golden_ok)
             printf("golden: %s\n", r.golden.c_str());
     }
-    return passed == static_cast<int>(results.size()) ? 0 : 1;
+    return passed == static_cast<int>(results.size()) && csv_written ? 0 : 1;
 }
 
 // For every variant and every option, each other value drawn in GL while the reference keeps

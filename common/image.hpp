@@ -1,6 +1,8 @@
-// An RGBA8 image as GL reads it back (rows bottom-up), and PNG files through OpenImageIO.
+// An RGBA8 image as GL reads it back (rows bottom-up), PNG files through OpenImageIO, files
+// replaced whole or not at all, and how much memory the process may still take.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,15 +22,47 @@ struct Image {
     }
 };
 
-// Writes a PNG (top row first, as image files are), through a temporary file and a rename, so
-// a crash or a full disk never leaves a half-written file where a good one stood.
-// Throws std::runtime_error naming the file and the reason.
+// The largest width or height a PNG may claim unless a caller expects a size: the largest
+// --size a demo renders.
+constexpr int kMaxPngDimension = 16384;
+
+// Replaces path with bytes, or leaves whatever was there untouched: the bytes go to a
+// temporary file in the same directory (.gt-PID-XXXXXX.tmp, short, so any legal name works),
+// every write, fsync and close is checked, then a rename puts it in place. Stale temporaries
+// of earlier processes of ours in that directory are removed first. Throws std::runtime_error
+// "PATH: <what failed>: <the system's reason>".
+void write_file(const std::string &path, const void *data, size_t size);
+inline void write_file(const std::string &path, const std::string &bytes) {
+    write_file(path, bytes.data(), bytes.size());
+}
+
+// The image as PNG bytes (top row first, as image files are; alpha stored as it is).
+std::vector<std::uint8_t> encode_png(const Image &image);
+
+// encode_png, then write_file.
 void write_png(const std::string &path, const Image &image);
 
-// Reads an RGBA8 PNG (any channel count is widened to RGBA). Throws on failure.
-Image read_png(const std::string &path);
+// Reads an 8-bit RGB or RGBA PNG (RGB gets alpha 255), bytes exactly as stored. Anything else
+// (another format, grayscale, palette, 16-bit, a size other than expect_width x expect_height
+// when those are given, over kMaxPngDimension otherwise, a header claiming more pixels than
+// the file can hold) is refused from its header, before any pixel memory is taken.
+// Throws std::runtime_error "PATH: <what the file is>".
+Image read_png(const std::string &path, int expect_width = 0, int expect_height = 0);
+
+// read_png on bytes in memory; name stands for the file in messages.
+Image decode_png(const std::string &name, const std::uint8_t *data, size_t size,
+                 int expect_width = 0, int expect_height = 0);
 
 bool file_exists(const std::string &path);
 void make_directories(const std::string &path);
+
+// The bytes this process may still allocate: the least of the kernel's MemAvailable, the
+// cgroup's memory.max, and the address-space and data limits (ulimit -v, -d), each less what
+// is in use. limit names the one that bounds it ("" and SIZE_MAX when none is known).
+struct MemoryAvailable {
+    std::uint64_t bytes;
+    std::string limit;
+};
+MemoryAvailable available_memory();
 
 } // namespace gt

@@ -114,3 +114,15 @@ foreach(demo IN LISTS GLTEXLAB_DEMOS)
     $<TARGET_FILE:token_swap_shim> $<TARGET_FILE:${demo}> ${out}/token-swaps-${demo})
   set_tests_properties(snapshot.${demo}.token_swaps PROPERTIES LABELS snapshot)
 endforeach()
+
+# --- Reliability (issue "no silent loss, no crash, every failure explained") ---------------
+# unit: image.cpp's write and read failure paths, without GL.
+add_executable(image_tests image_test.cpp)
+target_link_libraries(image_tests PRIVATE gltexlab_verify GTest::gtest_main)
+target_compile_options(image_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(image_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+# unit: what a demo does on a full disk, forged or foreign golden images, leftover temporaries,
+# a directory in the way, outputs aimed at golden images and sizes that do not fit in memory.
+add_test(NAME unit.reliability.wrap_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability_test.sh
+  $<TARGET_FILE:wrap_modes> ${out}/reliability)
+set_tests_properties(unit.reliability.wrap_modes PROPERTIES LABELS unit)
