@@ -4,6 +4,7 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 
 #ifndef GT_REFERENCE_DIR
 #define GT_REFERENCE_DIR "reference_images"
@@ -48,6 +49,37 @@ static int parse_int(const std::string &flag, const std::string &text, int lo, i
         throw UsageError(flag + " '" + text + "': expected a whole number from " +
                          std::to_string(lo) + " to " + std::to_string(hi));
     return static_cast<int>(v);
+}
+
+// Only --update-references may write among the golden images (and only renders that pass):
+// --out or --out-dir there would replace them with unverified, even --mutate-gl, renders.
+// Paths are compared resolved (symlinks, "..") as far as they exist.
+static void refuse_outputs_among_goldens(const Settings &s) {
+    namespace fs = std::filesystem;
+    auto resolved = [](const std::string &p) {
+        std::error_code ec;
+        fs::path r = fs::weakly_canonical(fs::absolute(p, ec), ec);
+        return ec ? fs::absolute(p, ec).lexically_normal() : r;
+    };
+    auto inside = [](const fs::path &p, const fs::path &root) {
+        auto q = p.begin();
+        for (const fs::path &part : root) {
+            if (part.empty()) break; // a trailing separator
+            if (q == p.end() || *q != part) return false;
+            ++q;
+        }
+        return true;
+    };
+    for (const std::string &root : {std::string(GT_REFERENCE_DIR), s.references}) {
+        if (root.empty()) continue;
+        const fs::path golden = resolved(root);
+        if (!s.out.empty() && inside(resolved(s.out), golden))
+            throw UsageError("--out " + s.out + ": lies among the golden images in " +
+                             golden.string() + "; only --update-references writes there");
+        if (!s.out_dir.empty() && inside(resolved(s.out_dir), golden))
+            throw UsageError("--out-dir " + s.out_dir + ": lies among the golden images in " +
+                             golden.string() + "; only --update-references writes there");
+    }
 }
 
 Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
@@ -118,6 +150,7 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
         throw UsageError("--update-references goes with --all-variants");
     if (batch && (!s.sets.empty() || !s.out.empty()))
         throw UsageError("--set and --out name one variant; --all-variants renders them all");
+    refuse_outputs_among_goldens(s);
     return s;
 }
 

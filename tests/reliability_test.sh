@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # No silent loss, no crash, every failure explained: a full disk, a forged or foreign golden
-# image and a directory in the way each get a non-zero exit and a line naming the file and the
-# reason, and leave every file already written as it was (compared with copies made before);
-# leftover temporaries are cleaned up and the longest legal file name works.
+# image, a directory in the way and outputs aimed at the golden images each get a non-zero exit
+# and a line naming the file or option and the reason, and leave every file already written as
+# it was (compared with copies made before); leftover temporaries are cleaned up and the
+# longest legal file name works.
 # usage: reliability_test.sh DEMO_EXE WORKDIR   (DEMO_EXE: wrap_modes)
 set -uo pipefail
 exe=$1 work=$2
@@ -99,6 +100,25 @@ long=$work/$(printf 'a%.0s' $(seq 251)).png
 run -- --headless --out "$long"
 if [ "$rc" -eq 0 ] && [ -s "$long" ] && no_temporaries "$work"; then ok "255-byte file name written"
 else fail "255-byte --out name (rc $rc)"; fi
+
+# 7. --out and --out-dir never point among golden images, however they are spelled; only
+# --update-references writes there. A neighbour whose name merely starts the same is fine.
+refdir=$("$exe" --help | sed -n 's/.*(default \(.*\)\/NAME).*/\1/p')
+ln -sfn "$work/golden" "$work/golden-link"
+for args in "--all-variants --out-dir $work/golden" "--all-variants --out-dir $work/golden/sub" \
+  "--all-variants --out-dir $work/golden-link" "--all-variants --out-dir $work/render/../golden" \
+  "--all-variants --out-dir $work/golden --update-references" "--out $work/golden/$stem.png" \
+  "--out $work/golden-link/new.png" "--out $refdir/wrap_modes/zz-reliability-test.png"; do
+  # shellcheck disable=SC2086 # the arguments are split on purpose
+  run -- --headless $args --references "$work/golden"
+  if [ "$rc" -eq 2 ] && one_err_line ': lies among the golden images in .*; only --update-references writes there' &&
+     diff -r "$work/golden" "$work/golden.before" >/dev/null && [ ! -e "$refdir/wrap_modes/zz-reliability-test.png" ]; then
+    ok "$args -> $(cat "$work/err")"
+  else fail "$args (rc $rc)"; rm -f "$refdir/wrap_modes/zz-reliability-test.png"; rm -rf "$work/golden/sub"; fi
+done
+run -- --headless --all-variants --out-dir "$work/golden2" --references "$work/golden"
+if [ "$rc" -eq 0 ]; then ok "--out-dir $work/golden2 beside the golden images accepted"
+else fail "--out-dir beside the golden images refused (rc $rc)"; fi
 
 no_temporaries "$work" || { echo "FAIL: temporary files left behind: $(find "$work" -name '.gt-*.tmp')"; failures=$((failures + 1)); }
 echo "$passes passed, $failures failed"
