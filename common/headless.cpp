@@ -277,9 +277,44 @@ int run_mutations(Renderer &renderer, const Settings &s) {
     return cases > 0 && caught == cases ? 0 : 1;
 }
 
+// Peak bytes a pixel of one variant takes, measured (maximum resident size at 2048x2048 and
+// 4096x4096, golden images of the same size, variants passing and failing): 8 to render (GL's
+// framebuffer and the image read back), 56 to verify as well (the reference's Expectation, a
+// dvec4 ideal and a source: 40; the golden image and OpenImageIO's decode buffer: 8; the mask
+// and difference images of a failure are not alive then). Rounded up; the base is the GL
+// driver and the program (up to 475 MiB measured, with 16 llvmpipe threads).
+constexpr double kRenderBytesPerPixel = 12, kVerifyBytesPerPixel = 64;
+constexpr double kBaseBytes = 512.0 * 1024 * 1024;
+
+// Refuses a size whose images will not fit in memory, before anything is allocated: the
+// alternative is a bare std::bad_alloc (or a crash inside the GL driver) minutes later.
+void check_memory(const gt_demo &demo, const Settings &s) {
+    const int w = s.width ? s.width : demo.width, h = s.height ? s.height : demo.height;
+    const bool verifies = s.verify || s.all_variants || s.mutation_test;
+    const double need = kBaseBytes + static_cast<double>(w) * h *
+                                         (verifies ? kVerifyBytesPerPixel : kRenderBytesPerPixel);
+    const MemoryAvailable avail = available_memory();
+    if (need <= static_cast<double>(avail.bytes)) return;
+    auto gib = [](double b) {
+        char t[32];
+        if (b >= 1024.0 * 1024 * 1024)
+            snprintf(t, sizeof t, "%.1f GiB", b / (1024.0 * 1024 * 1024));
+        else
+            snprintf(t, sizeof t, "%.0f MiB", b / (1024.0 * 1024));
+        return std::string(t);
+    };
+    const std::string size = std::to_string(w) + "x" + std::to_string(h);
+    throw std::runtime_error((s.width ? "--size " + size : "the default size " + size) + ": " +
+                             (verifies ? "rendering and verifying" : "rendering") +
+                             " needs about " + gib(need) + ", only " +
+                             gib(static_cast<double>(avail.bytes)) + " is available (" +
+                             avail.limit + "); choose a smaller --size");
+}
+
 } // namespace
 
 int run_headless(const gt_demo &demo, const Settings &settings) {
+    check_memory(demo, settings);
     Renderer renderer(demo, settings);
     if (settings.mutation_test) return run_mutations(renderer, settings);
     if (settings.all_variants) return run_all(renderer, settings);

@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
 # No silent loss, no crash, every failure explained: a full disk, a forged or foreign golden
-# image, a directory in the way and outputs aimed at the golden images each get a non-zero exit
-# and a line naming the file or option and the reason, and leave every file already written as
-# it was (compared with copies made before); leftover temporaries are cleaned up and the
-# longest legal file name works.
-# usage: reliability_test.sh DEMO_EXE WORKDIR   (DEMO_EXE: wrap_modes)
+# image, leftover temporaries, a directory in the way, a long name, outputs aimed at the golden
+# images and a size that does not fit in memory each get a non-zero exit and a line naming the
+# file or option and the reason, and leave every file already written as it was (compared with
+# copies made before). usage: reliability_test.sh DEMO_EXE WORKDIR   (DEMO_EXE: wrap_modes)
 set -uo pipefail
 exe=$1 work=$2
 data=$(cd "$(dirname "$0")/data/png" && pwd)
@@ -15,12 +14,16 @@ fail() { echo "FAIL: $1"; [ -s "$work/out" ] && sed 's/^/  out: /' "$work/out"; 
 
 # run [LIMIT...] -- ARGS: the demo with ulimit LIMITs (e.g. -f 0: every write fails with EFBIG,
 # as on a full disk; SIGXFSZ ignored so the write returns the error). stdout and stderr pass
-# through pipes, which the file-size limit does not touch. Sets rc.
+# through pipes, which the file-size limit does not touch. Under memory limits, thread pools
+# sized by the core count would make the need depend on the machine (and OpenBLAS, which
+# OpenImageIO's OpenCV loads, spins in malloc at exit when its buffer does not fit): two
+# llvmpipe threads, one OpenBLAS thread. Sets rc.
 run() {
   local limits=()
   while [ "$1" != -- ]; do limits+=("$1"); shift; done
   shift
-  { ( trap '' XFSZ; [ ${#limits[@]} -eq 0 ] || ulimit "${limits[@]}"; exec "$exe" "$@" ) 2>&1 1>&3 |
+  { ( trap '' XFSZ; [ ${#limits[@]} -eq 0 ] || ulimit "${limits[@]}"
+      LP_NUM_THREADS=2 OPENBLAS_NUM_THREADS=1 exec "$exe" "$@" ) 2>&1 1>&3 |
       cat >"$work/err"; echo "${PIPESTATUS[0]}" >"$work/rc"; } 3>&1 | cat >"$work/out"
   rc=$(cat "$work/rc")
 }
@@ -119,6 +122,17 @@ done
 run -- --headless --all-variants --out-dir "$work/golden2" --references "$work/golden"
 if [ "$rc" -eq 0 ]; then ok "--out-dir $work/golden2 beside the golden images accepted"
 else fail "--out-dir beside the golden images refused (rc $rc)"; fi
+
+# 8. A size whose verification cannot fit in memory is refused up front, stating the need and
+# what is available; one that fits runs under the same limit.
+run -d 3000000 -- --headless --verify --size 16384x16384
+if [ "$rc" -eq 1 ] && one_err_line '^wrap_modes: --size 16384x16384: rendering and verifying needs about [0-9.]+ GiB, only [0-9.]+ GiB is available \(ulimit -d\)'; then
+  ok "16384x16384 under ulimit -d -> $(cat "$work/err")"
+else fail "16384x16384 --verify under a 3 GB data limit (rc $rc)"; fi
+run -d 3000000 -- --headless --verify --size 1024x1024 --references "$work/none"
+if [ "$rc" -eq 1 ] && [ ! -s "$work/err" ] && grep -q 'max error 0.00/255.*golden: missing' "$work/out"; then
+  ok "1024x1024 --verify fits under the same limit (verified; no golden image of that size)"
+else fail "1024x1024 --verify under a 3 GB data limit (rc $rc)"; fi
 
 no_temporaries "$work" || { echo "FAIL: temporary files left behind: $(find "$work" -name '.gt-*.tmp')"; failures=$((failures + 1)); }
 echo "$passes passed, $failures failed"
