@@ -158,6 +158,22 @@ std::string not_png(const std::uint8_t *data, size_t size) {
     return "is not a PNG file (it does not start with the PNG signature)";
 }
 
+// A chunk's four-byte type for a message: letters as they are, anything else as \xNN (a
+// damaged file may have a line break there), so the message stays one line.
+std::string chunk_type(const std::uint8_t *p) {
+    std::string t;
+    for (int i = 0; i < 4; ++i) {
+        if ((p[i] >= 'A' && p[i] <= 'Z') || (p[i] >= 'a' && p[i] <= 'z')) {
+            t += static_cast<char>(p[i]);
+        } else {
+            char hex[8];
+            snprintf(hex, sizeof hex, "\\x%02x", p[i]);
+            t += hex;
+        }
+    }
+    return t;
+}
+
 struct PngHeader {
     int width, height, channels;
 };
@@ -229,11 +245,10 @@ PngHeader check_png_header(const std::string &name, const std::uint8_t *data, si
         const std::uint32_t length = be32(data + at);
         if (length > 0x7fffffffu || length > size - at - 12)
             fail("is a truncated PNG (" + std::to_string(size) + " bytes, its " +
-                 std::string(reinterpret_cast<const char *>(data + at + 4), 4) + " chunk at byte " +
-                 std::to_string(at) + " runs past the end)");
+                 chunk_type(data + at + 4) + " chunk at byte " + std::to_string(at) +
+                 " runs past the end)");
         if (crc32(data + at + 4, 4 + length) != be32(data + at + 8 + length))
-            fail("is a corrupt PNG (its " +
-                 std::string(reinterpret_cast<const char *>(data + at + 4), 4) + " chunk at byte " +
+            fail("is a corrupt PNG (its " + chunk_type(data + at + 4) + " chunk at byte " +
                  std::to_string(at) + " fails its CRC)");
         if (std::memcmp(data + at + 4, "IDAT", 4) == 0) idat += length;
         end = std::memcmp(data + at + 4, "IEND", 4) == 0;

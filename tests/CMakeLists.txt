@@ -126,3 +126,6 @@ gtest_discover_tests(image_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
 add_test(NAME unit.reliability.wrap_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability_test.sh
   $<TARGET_FILE:wrap_modes> ${out}/reliability)
 set_tests_properties(unit.reliability.wrap_modes PROPERTIES LABELS unit)
+# unit: every stored fuzz input (tests/fuzz/corpus) replayed through the PNG reader and the
+# command-line parser; the libFuzzer targets themselves build only with GLTEXLAB_FUZZ=ON.
+add_subdirectory(fuzz)
