@@ -129,3 +129,5 @@ set_tests_properties(unit.reliability.wrap_modes PROPERTIES LABELS unit)
 # unit: every stored fuzz input (tests/fuzz/corpus) replayed through the PNG reader and the
 # command-line parser; the libFuzzer targets themselves build only with GLTEXLAB_FUZZ=ON.
 add_subdirectory(fuzz)
+# The asan test preset's helpers: a dlclose that keeps Mesa's driver mapped, and lsan.supp.
+add_subdirectory(sanitizers)

@@ -27,6 +27,10 @@ run() {
       cat >"$work/err"; echo "${PIPESTATUS[0]}" >"$work/rc"; } 3>&1 | cat >"$work/out"
   rc=$(cat "$work/rc")
 }
+# AddressSanitizer reserves terabytes of address space, so no memory limit can apply to an
+# instrumented demo (build-asan): such runs go without one, or are skipped.
+asan=0
+readelf -d "$exe" 2>/dev/null | grep -q 'libasan' && asan=1
 one_err_line() { [ "$(wc -l <"$work/err")" -eq 1 ] && grep -qE -- "$1" "$work/err"; }
 no_temporaries() { [ -z "$(find "$@" -name '.gt-*.tmp' -o -name '*.png.tmp*')" ]; }
 golden_run() { "$exe" --headless --all-variants --out-dir "$1" --references "$2" --update-references >/dev/null; }
@@ -57,7 +61,9 @@ else fail "full disk with --out (rc $rc)"; fi
 cp -r "$work/golden.before" "$work/forged"
 cp "$data/forged-30000x30000.png" "$work/forged/$stem.png"
 start=$(date +%s)
-run -v 4000000 -- --headless --all-variants --out-dir "$work/r2" --references "$work/forged"
+limit=(-v 4000000)
+[ $asan -eq 1 ] && limit=()
+run "${limit[@]}" -- --headless --all-variants --out-dir "$work/r2" --references "$work/forged"
 if [ "$rc" -eq 1 ] && grep -q ' 7/8  pass' "$work/out" && [ $(($(date +%s) - start)) -lt 10 ] &&
    grep -q "FAIL wrap=repeat filter=nearest: golden: unreadable: $work/forged/$stem.png: claims 30000x30000 pixels" "$work/out"; then
   ok "forged size -> $(grep unreadable "$work/out")"
@@ -125,14 +131,18 @@ else fail "--out-dir beside the golden images refused (rc $rc)"; fi
 
 # 8. A size whose verification cannot fit in memory is refused up front, stating the need and
 # what is available; one that fits runs under the same limit.
-run -d 3000000 -- --headless --verify --size 16384x16384
-if [ "$rc" -eq 1 ] && one_err_line '^wrap_modes: --size 16384x16384: rendering and verifying needs about [0-9.]+ GiB, only [0-9.]+ GiB is available \(ulimit -d\)'; then
-  ok "16384x16384 under ulimit -d -> $(cat "$work/err")"
-else fail "16384x16384 --verify under a 3 GB data limit (rc $rc)"; fi
-run -d 3000000 -- --headless --verify --size 1024x1024 --references "$work/none"
-if [ "$rc" -eq 1 ] && [ ! -s "$work/err" ] && grep -q 'max error 0.00/255.*golden: missing' "$work/out"; then
-  ok "1024x1024 --verify fits under the same limit (verified; no golden image of that size)"
-else fail "1024x1024 --verify under a 3 GB data limit (rc $rc)"; fi
+if [ $asan -eq 1 ]; then
+  echo "skip: memory limits under AddressSanitizer"
+else
+  run -d 3000000 -- --headless --verify --size 16384x16384
+  if [ "$rc" -eq 1 ] && one_err_line '^wrap_modes: --size 16384x16384: rendering and verifying needs about [0-9.]+ GiB, only [0-9.]+ GiB is available \(ulimit -d\)'; then
+    ok "16384x16384 under ulimit -d -> $(cat "$work/err")"
+  else fail "16384x16384 --verify under a 3 GB data limit (rc $rc)"; fi
+  run -d 3000000 -- --headless --verify --size 1024x1024 --references "$work/none"
+  if [ "$rc" -eq 1 ] && [ ! -s "$work/err" ] && grep -q 'max error 0.00/255.*golden: missing' "$work/out"; then
+    ok "1024x1024 --verify fits under the same limit (verified; no golden image of that size)"
+  else fail "1024x1024 --verify under a 3 GB data limit (rc $rc)"; fi
+fi
 
 no_temporaries "$work" || { echo "FAIL: temporary files left behind: $(find "$work" -name '.gt-*.tmp')"; failures=$((failures + 1)); }
 echo "$passes passed, $failures failed"
