@@ -8,6 +8,7 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -103,9 +104,15 @@ void remove_stale_temporaries(const fs::path &dir) {
 }
 
 mode_t new_file_mode() {
-    // What open(O_CREAT, 0666) would give; mkstemp makes 0600. Read once, before threads
-    // that might create files would race with the two umask calls.
+    // What open(O_CREAT, 0666) would give; mkstemp makes 0600. The umask from /proc (Linux
+    // 4.7 on), as setting and restoring it would race with other threads creating files.
     static const mode_t mode = [] {
+        std::ifstream status("/proc/self/status");
+        for (std::string line; std::getline(status, line);) {
+            if (line.compare(0, 6, "Umask:") != 0) continue;
+            const unsigned long mask = std::strtoul(line.c_str() + 6, nullptr, 8);
+            return static_cast<mode_t>(0666 & ~mask);
+        }
         const mode_t mask = umask(022);
         umask(mask);
         return static_cast<mode_t>(0666 & ~mask);
@@ -218,6 +225,10 @@ PngHeader check_png_header(const std::string &name, const std::uint8_t *data, si
         valid_depth = depth == 8 || depth == 16;
         break;
     }
+    if (data[26] != 0 || data[27] != 0 || data[28] > 1)
+        fail("is a corrupt PNG (compression method " + std::to_string(data[26]) +
+             ", filter method " + std::to_string(data[27]) + ", interlace method " +
+             std::to_string(data[28]) + ")");
     if (!kind || !valid_depth)
         fail("is a corrupt PNG (bit depth " + std::to_string(depth) + " with color type " +
              std::to_string(type) + ")");

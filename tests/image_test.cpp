@@ -248,6 +248,11 @@ TEST(ImageRead, TheFileOfAnyFailureIsNamed) {
               p + ": is a truncated PNG (20 bytes, no complete header)");
     EXPECT_EQ(read_error("GIF89a....."), p + ": is a GIF file, not a PNG");
     EXPECT_EQ(read_error(png(0, 4, 8, 6)), p + ": is a corrupt PNG (its header claims 0x4 pixels)");
+    std::string interlace7 = png(4, 4, 8, 6);
+    interlace7[28] = 7;
+    interlace7.replace(29, 4, be32(crc32(interlace7.substr(12, 17))));
+    EXPECT_EQ(read_error(interlace7),
+              p + ": is a corrupt PNG (compression method 0, filter method 0, interlace method 7)");
     EXPECT_EQ(read_error(png(4, 4, 5, 6, 10)),
               p + ": is a corrupt PNG (bit depth 5 with color type 6)");
     const std::string whole = png(64, 64, 8, 6);
