@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 
 namespace gt {
@@ -68,9 +69,10 @@ struct VariantResult {
     Verdict verdict;
     std::string golden = "not compared"; // "ok", "updated", "missing ...", or a failure reason
     bool golden_ok = false;
-    bool has_diff = false; // diff and mask images were written
+    bool has_diff = false;   // diff and mask images were written
+    std::string write_error; // a render, diff or mask that could not be written, and why
     double render_ms = 0, reference_ms = 0, verify_ms = 0;
-    bool pass() const { return reference_ok && verdict.pass() && golden_ok; }
+    bool pass() const { return reference_ok && verdict.pass() && golden_ok && write_error.empty(); }
 };
 
 // The golden image passes if it is itself a conforming render of the current reference:
@@ -112,12 +114,20 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     VariantResult r;
     r.label = describe(demo, choices);
     r.stem = file_stem(demo, choices);
+    // A file that cannot be written fails this variant, named, and the others go on.
+    auto write = [&r](const std::string &path, const Image &img) {
+        try {
+            write_png(path, img);
+        } catch (const std::exception &e) {
+            r.write_error += (r.write_error.empty() ? "" : "; ") + std::string(e.what());
+        }
+    };
     auto t0 = Clock::now();
     std::string gl_error;
     const Image image =
         renderer.render(option_values(demo, drawn), s.frames ? s.frames : 1, &gl_error);
     r.render_ms = ms_since(t0);
-    if (!out_png.empty()) write_png(out_png, image);
+    if (!out_png.empty()) write(out_png, image);
     if (!s.verify && !s.all_variants && !s.mutation_test) return r;
 
     t0 = Clock::now();
@@ -132,13 +142,13 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     r.reference_ok = gl_error.empty();
     r.reason = gl_error.empty() ? r.verdict.reason() : gl_error;
     if (!s.out_dir.empty()) {
-        write_png(s.out_dir + "/" + r.stem + ".expected.png", ideal_image(expect->impl));
+        write(s.out_dir + "/" + r.stem + ".expected.png", ideal_image(expect->impl));
         if (!r.verdict.pass()) {
             Image mask; // only failures pay for a second pass that paints the mask
             verify(expect->impl, image, &mask);
-            write_png(s.out_dir + "/" + r.stem + ".diff.png",
-                      amplified_difference(expect->impl, image));
-            write_png(s.out_dir + "/" + r.stem + ".mask.png", mask);
+            write(s.out_dir + "/" + r.stem + ".diff.png",
+                  amplified_difference(expect->impl, image));
+            write(s.out_dir + "/" + r.stem + ".mask.png", mask);
             r.has_diff = true;
         }
     }
@@ -147,10 +157,14 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     } else {
         const std::string golden = s.references + "/" + r.stem + ".png";
         if (s.update_references && r.verdict.pass()) {
-            make_directories(s.references);
-            write_png(golden, image);
-            r.golden = "updated";
-            r.golden_ok = true;
+            try { // a failed write leaves the old golden image as it was
+                make_directories(s.references);
+                write_png(golden, image);
+                r.golden = "updated";
+                r.golden_ok = true;
+            } catch (const std::exception &e) {
+                r.golden = std::string("not updated: ") + e.what();
+            }
         } else if (s.update_references) {
             r.golden = "not updated: the render fails the reference";
         } else {
@@ -168,6 +182,7 @@ int run_single(Renderer &renderer, const Settings &s) {
         apply_assignment(demo, choices, a, "--set");
     const VariantResult r =
         run_variant(renderer, s, choices, drawn_choices(demo, s, choices), s.out);
+    if (!r.write_error.empty()) throw std::runtime_error(r.write_error);
     if (!s.verify) return 0;
     printf("%s %s [%s %s]: %s; max error %.2f/255, PSNR %.1f dB; golden: %s\n", demo.name,
            r.label.c_str(), s.backend.c_str(), renderer.renderer_name().c_str(),
@@ -201,11 +216,12 @@ int run_all(Renderer &renderer, const Settings &s) {
                                       s.out_dir + "/" + file_stem(demo, c) + ".png"));
         const VariantResult &r = results.back();
         const std::string golden = golden_column(r);
-        std::string reason;
+        std::string reason = r.write_error;
+        const char *sep = reason.empty() ? "" : "; ";
         if (!r.reference_ok || !r.verdict.pass())
-            reason = r.reason;
+            reason += sep + r.reason;
         else if (!r.golden_ok)
-            reason = "golden: " + r.golden;
+            reason += sep + ("golden: " + r.golden);
         csv.row({demo.name, r.label, s.backend, renderer.renderer_name(),
                  r.pass() ? "pass" : "FAIL", number(r.verdict.max_error),
                  number(r.verdict.mean_error), number(r.verdict.psnr),
@@ -226,16 +242,21 @@ int run_all(Renderer &renderer, const Settings &s) {
     for (const auto &r : results) {
         if (r.pass()) continue;
         printf("  FAIL %s: ", r.label.c_str());
+        if (!r.write_error.empty())
+            printf("%s%s", r.write_error.c_str(),
+                   r.reference_ok && r.verdict.pass() && r.golden_ok ? "\n" : "; ");
         if (!r.reference_ok || !r.verdict.pass())
             printf("%s%s%s\n", r.reason.c_str(),
                    r.has_diff
                        ? ("; see " + s.out_dir + "/" + r.stem + ".diff.png and .mask.png").c_str()
                        : "",
                    s.update_references ? "; golden not updated" : "");
-        else
+        else if (!r.golden_ok)
             printf("golden: %s\n", r.golden.c_str());
     }
-    return passed == static_cast<int>(results.size()) ? 0 : 1;
+    const std::string csv_error = csv.finish();
+    if (!csv_error.empty()) fprintf(stderr, "%s: %s\n", demo.name, csv_error.c_str());
+    return passed == static_cast<int>(results.size()) && csv_error.empty() ? 0 : 1;
 }
 
 // For every variant and every option, each other value drawn in GL while the reference keeps
@@ -266,9 +287,44 @@ int run_mutations(Renderer &renderer, const Settings &s) {
     return cases > 0 && caught == cases ? 0 : 1;
 }
 
+// Peak bytes a pixel of one variant takes, measured (maximum resident size at 2048x2048 and
+// 4096x4096, golden images of the same size, variants passing and failing): 8 to render (GL's
+// framebuffer and the image read back), 56 to verify as well (the reference's Expectation, a
+// dvec4 ideal and a source: 40; the golden image and OpenImageIO's decode buffer: 8; the mask
+// and difference images of a failure are not alive then). Rounded up; the base is the GL
+// driver and the program (up to 475 MiB measured, with 16 llvmpipe threads).
+constexpr double kRenderBytesPerPixel = 12, kVerifyBytesPerPixel = 64;
+constexpr double kBaseBytes = 512.0 * 1024 * 1024;
+
+// Refuses a size whose images will not fit in memory, before anything is allocated: the
+// alternative is a bare std::bad_alloc (or a crash inside the GL driver) minutes later.
+void check_memory(const gt_demo &demo, const Settings &s) {
+    const int w = s.width ? s.width : demo.width, h = s.height ? s.height : demo.height;
+    const bool verifies = s.verify || s.all_variants || s.mutation_test;
+    const double need = kBaseBytes + static_cast<double>(w) * h *
+                                         (verifies ? kVerifyBytesPerPixel : kRenderBytesPerPixel);
+    const MemoryAvailable avail = available_memory();
+    if (need <= static_cast<double>(avail.bytes)) return;
+    auto gib = [](double b) {
+        char t[32];
+        if (b >= 1024.0 * 1024 * 1024)
+            snprintf(t, sizeof t, "%.1f GiB", b / (1024.0 * 1024 * 1024));
+        else
+            snprintf(t, sizeof t, "%.0f MiB", b / (1024.0 * 1024));
+        return std::string(t);
+    };
+    const std::string size = std::to_string(w) + "x" + std::to_string(h);
+    throw std::runtime_error((s.width ? "--size " + size : "the default size " + size) + ": " +
+                             (verifies ? "rendering and verifying" : "rendering") +
+                             " needs about " + gib(need) + ", only " +
+                             gib(static_cast<double>(avail.bytes)) + " is available (" +
+                             avail.limit + "); choose a smaller --size");
+}
+
 } // namespace
 
 int run_headless(const gt_demo &demo, const Settings &settings) {
+    check_memory(demo, settings);
     Renderer renderer(demo, settings);
     if (settings.mutation_test) return run_mutations(renderer, settings);
     if (settings.all_variants) return run_all(renderer, settings);

@@ -2,7 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
-#include <stdexcept>
+#include <unistd.h>
 
 namespace gt {
 
@@ -11,15 +11,18 @@ const char *ReportCsv::header() {
            "render_ms,reference_ms,verify_ms,stem,reason";
 }
 
-ReportCsv::ReportCsv(const std::string &path) : path_(path) {
-    file_ = std::fopen(path.c_str(), "w");
-    if (!file_)
-        throw std::runtime_error(path + ": cannot write the report: " + std::strerror(errno));
+ReportCsv::ReportCsv(const std::string &path) : path_(path), part_(path + ".part") {
+    file_ = std::fopen(part_.c_str(), "w");
+    if (!file_) fail(std::strerror(errno));
     write(std::string(header()) + "\n");
 }
 
 ReportCsv::~ReportCsv() {
-    if (file_) std::fclose(file_);
+    if (file_) std::fclose(file_); // not finished (the demo failed): the rows stay in .part
+}
+
+void ReportCsv::fail(const char *why) {
+    if (error_.empty()) error_ = path_ + ": cannot write: " + why;
 }
 
 static std::string quoted(const std::string &field) {
@@ -38,10 +41,23 @@ void ReportCsv::row(const std::vector<std::string> &fields) {
 }
 
 void ReportCsv::write(const std::string &line) {
+    if (!file_ || !error_.empty()) return;
     errno = 0;
     if (std::fwrite(line.data(), 1, line.size(), file_) != line.size() || std::fflush(file_) != 0)
-        throw std::runtime_error(
-            path_ + ": cannot write the report: " + (errno ? std::strerror(errno) : "short write"));
+        fail(errno ? std::strerror(errno) : "short write");
+}
+
+std::string ReportCsv::finish() {
+    if (file_) {
+        errno = 0;
+        if (std::fflush(file_) != 0 || fsync(fileno(file_)) != 0) fail(std::strerror(errno));
+        if (std::fclose(file_) != 0) fail(std::strerror(errno));
+        file_ = nullptr;
+    }
+    if (error_.empty() && std::rename(part_.c_str(), path_.c_str()) != 0)
+        fail(std::strerror(errno));
+    if (!error_.empty()) std::remove(part_.c_str());
+    return error_;
 }
 
 } // namespace gt

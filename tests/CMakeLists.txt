@@ -159,3 +159,20 @@ endif()
 add_test(NAME unit.bench_quick COMMAND bash ${PROJECT_SOURCE_DIR}/bench/run.sh --quick
   --out ${out}/bench-quick --build ${CMAKE_BINARY_DIR})
 set_tests_properties(unit.bench_quick PROPERTIES LABELS unit TIMEOUT 600)
+
+# --- Reliability (issue "no silent loss, no crash, every failure explained") ---------------
+# unit: image.cpp's write and read failure paths, without GL.
+add_executable(image_tests image_test.cpp)
+target_link_libraries(image_tests PRIVATE gltexlab_verify GTest::gtest_main)
+target_compile_options(image_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(image_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+# unit: what a demo does on a full disk, forged or foreign golden images, leftover temporaries,
+# a directory in the way, outputs aimed at golden images and sizes that do not fit in memory.
+add_test(NAME unit.reliability.wrap_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability_test.sh
+  $<TARGET_FILE:wrap_modes> ${out}/reliability)
+set_tests_properties(unit.reliability.wrap_modes PROPERTIES LABELS unit)
+# unit: every stored fuzz input (tests/fuzz/corpus) replayed through the PNG reader and the
+# command-line parser; the libFuzzer targets themselves build only with GLTEXLAB_FUZZ=ON.
+add_subdirectory(fuzz)
+# The asan test preset's helpers: a dlclose that keeps Mesa's driver mapped, and lsan.supp.
+add_subdirectory(sanitizers)

@@ -38,6 +38,8 @@ if [ -n "$first" ]; then
   fi
   expect 2 "has no option 'nope'; options: $option_list\$" -- --headless --set nope=1
   expect 2 'expected NAME=VALUE' -- --headless --set "$first"
+  # A line break in an argument is escaped: the error stays one line.
+  expect 2 "'x\\\\x0ay' is not a value of $first" -- --headless --set "$first=x"$'\n'"y"
 fi
 expect 2 "--size 0x5: width '0': expected a whole number from 1 to 16384" -- --headless --size 0x5
 expect 2 '--size 12: expected WxH' -- --headless --size 12
