@@ -9,14 +9,18 @@
 // effect the tests look for (one texel, one weight step, one level) is 1e-3 or more.
 #include "ref/gl_tokens.hpp"
 #include "ref/precision.hpp"
+#include "ref/scene.hpp"
 #include "ref/texenv.hpp"
+#include "ref/texture.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <stdexcept>
+#include <string>
 
 using namespace gt::ref;
 
@@ -598,4 +602,98 @@ TEST(TexEnvRange, RandomSetupsContainTheIdealOfEveryPointOfTheirInputs) {
         ++checked;
     }
     EXPECT_GT(checked, 3000);
+}
+
+// --- one path: the scene evaluates units through the same chain -----------------------------
+
+namespace {
+// A 1x1 RGBA texture (NEAREST reads exactly its texel) and a scene quad filling an 8x8
+// viewport, primary colour kPrimary.
+std::shared_ptr<const Texture> one_texel(const Color &c) {
+    const std::uint8_t t[4] = {static_cast<std::uint8_t>(c.r), static_cast<std::uint8_t>(c.g),
+                               static_cast<std::uint8_t>(c.b), static_cast<std::uint8_t>(c.a)};
+    return std::make_shared<const Texture>(make_texture_2d(1, 1, 4, t));
+}
+SceneUnit scene_unit(const Color &texel, const TexEnv &env) {
+    SceneUnit u;
+    u.enabled = true;
+    u.texture = one_texel(texel);
+    u.sampler.min_filter = u.sampler.mag_filter = GL_NEAREST;
+    u.env = env;
+    return u;
+}
+void add_viewport_quad(Scene &scene, const SceneState &state) {
+    RasterVertex v[4];
+    const double xy[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (int k = 0; k < 4; ++k) {
+        v[k].clip = {xy[k][0], xy[k][1], 0, 1};
+        for (int c = 0; c < 4; ++c)
+            v[k].attr[kColorAttribute + c] = kPrimary[c];
+        for (int u = 0; u < kSceneUnits; ++u)
+            v[k].attr[texcoord_attribute(u) + 3] = 1; // q
+    }
+    scene.add_quad(v, state);
+}
+// Unit 0: COMBINE, RGB REPLACE of GL_TEXTURE1 (ARB_texture_env_crossbar), alpha REPLACE of its
+// own texture.
+TexEnv replace_with_texture1() {
+    TexEnv env = combine(GL_REPLACE, GL_REPLACE);
+    env.source_rgb[0] = GL_TEXTURE1;
+    return env;
+}
+} // namespace
+
+TEST(TexEnvScene, ATexture1SourceOnADisabledUnitIsRefusedAsTheChainDocuments) {
+    // texenv.hpp: a GL_TEXTUREn source naming a disabled unit has no defined result and
+    // throws. The scene used to run its own loop over the units, handing every unit's texel
+    // (0 for a disabled one) without saying which were enabled, so unit 0 read unit 1's
+    // "texel" 0 and the scene expected black where GL's result is undefined.
+    Scene scene(Viewport{0, 0, 8, 8}, Color(0, 0, 0, 255));
+    SceneState state;
+    state.units[0] = scene_unit({10, 20, 30, 40}, replace_with_texture1());
+    state.units[1] = scene_unit({200, 150, 100, 50}, classic(GL_MODULATE));
+    state.units[1].enabled = false;
+    try {
+        add_viewport_quad(scene, state);
+        FAIL() << "a GL_TEXTURE1 source on a disabled unit was accepted; the scene expects "
+               << scene.ideal(4, 4).r << " in red";
+    } catch (const std::invalid_argument &e) {
+        EXPECT_NE(std::string(e.what()).find("GL_TEXTURE1"), std::string::npos) << e.what();
+    }
+    // The chain refuses the same units.
+    std::vector<TexUnit> units = {unit(GL_RGBA, replace_with_texture1(), {10, 20, 30, 40}),
+                                  unit(GL_RGBA, classic(GL_MODULATE), {200, 150, 100, 50}, false)};
+    EXPECT_THROW(apply_texenv_chain(units, kPrimary), std::invalid_argument);
+}
+
+TEST(TexEnvScene, IdealAndBoundsAreTheChainsOwn) {
+    // Unit 0 reads unit 1's texel (crossbar), unit 1 MODULATEs by its own, unit 2 BLENDs with
+    // the environment colour: the scene's ideal is apply_texenv_chain's, and its bounds are
+    // the chain's range around the primary colour's own interval (float colour latitude; a
+    // full-pixel quad has no snapping slack at pixel centres) plus the framebuffer rounding.
+    Scene scene(Viewport{0, 0, 8, 8}, Color(0, 0, 0, 255));
+    SceneState state;
+    const Color t0(10, 20, 30, 40), t1(200, 150, 100, 50), t2(51, 102, 153, 204);
+    state.units[0] = scene_unit(t0, replace_with_texture1());
+    state.units[1] = scene_unit(t1, classic(GL_MODULATE));
+    state.units[2] = scene_unit(t2, classic(GL_BLEND));
+    add_viewport_quad(scene, state);
+    const std::vector<TexUnit> units = {unit(GL_RGBA, replace_with_texture1(), t0),
+                                        unit(GL_RGBA, classic(GL_MODULATE), t1),
+                                        unit(GL_RGBA, classic(GL_BLEND), t2)};
+    const Color want = apply_texenv_chain(units, kPrimary);
+    const ColorRange chain = apply_texenv_chain_range(units, kPrimary);
+    const ColorRange got = scene.bounds(4, 4);
+    for (int c = 0; c < 4; ++c) {
+        EXPECT_NEAR(scene.ideal(4, 4)[c], want[c], 1e-9) << "channel " << c;
+        EXPECT_LE(got.lo[c], chain.lo[c]) << "channel " << c;
+        EXPECT_GE(got.hi[c], chain.hi[c]) << "channel " << c;
+        // The primary colour's latitude is far below one byte: the bounds stay within 0.01 of
+        // the chain's (a one-step change of any input is still rejected).
+        EXPECT_NEAR(got.lo[c], chain.lo[c], 0.01) << "channel " << c;
+        EXPECT_NEAR(got.hi[c], chain.hi[c], 0.01) << "channel " << c;
+    }
+    // Unit 0's RGB is unit 1's texel, then times it (t1 * t1 / 255), then BLEND by t2.
+    const double r1 = 200.0 * 200.0 / 255.0;
+    EXPECT_NEAR(want.r, r1 * (1 - 51 / 255.0) + kEnvColor.r * 51 / 255.0, 1e-9);
 }

@@ -138,12 +138,30 @@ Scene::Scene(const Viewport &viewport, const Color &clear_color)
     : viewport_(viewport), clear_(clear_color),
       cover_(static_cast<size_t>(viewport.width) * viewport.height), slot_(cover_.size(), -1) {}
 
+namespace {
+// A scene unit as the texture environment's chain sees it (texel filled in per fragment).
+TexUnit chain_unit(const SceneUnit &u) {
+    TexUnit c;
+    c.enabled = u.enabled;
+    c.env = u.env;
+    if (u.enabled && u.texture) c.base_format = u.texture->base_format;
+    return c;
+}
+} // namespace
+
 int Scene::state_slot(const SceneState &state) {
-    for (const SceneUnit &u : state.units)
+    TexUnit units[kSceneUnits];
+    for (int k = 0; k < kSceneUnits; ++k) {
+        const SceneUnit &u = state.units[k];
         if (u.enabled) {
             if (!u.texture) throw std::invalid_argument("scene: an enabled unit has no texture");
             check_complete(*u.texture, u.sampler);
         }
+        units[k] = chain_unit(u);
+    }
+    // Refused here, where the state is described, rather than at the first pixel it reaches:
+    // a GL_TEXTUREn source on a disabled unit has no defined result (texenv.hpp).
+    check_texenv_chain(units, kSceneUnits);
     states_.push_back(state);
     return static_cast<int>(states_.size() - 1);
 }
@@ -244,18 +262,14 @@ Color Scene::primitive_color(int primitive, int x, int y) const {
     const Primitive &p = primitives_[primitive];
     const Fragment f = p.triangle.fragment(x, y);
     const SceneState &state = states_[p.state];
-    Color color(f.value[0], f.value[1], f.value[2], f.value[3]);
-    Color texels[kSceneUnits] = {Color(0.0), Color(0.0), Color(0.0)};
-    for (int k = 0; k < kSceneUnits; ++k)
-        if (state.units[k].enabled) texels[k] = unit_texel(state.units[k], unit_coordinates(f, k));
-    const Color primary = color;
+    const Color primary(f.value[0], f.value[1], f.value[2], f.value[3]);
+    TexUnit units[kSceneUnits];
     for (int k = 0; k < kSceneUnits; ++k) {
         const SceneUnit &u = state.units[k];
-        if (!u.enabled) continue;
-        color = apply_texenv(u.env, u.texture->base_format, color, texels[k], primary, texels,
-                             kSceneUnits);
+        units[k] = chain_unit(u);
+        if (u.enabled) units[k].texel = unit_texel(u, unit_coordinates(f, k));
     }
-    return color;
+    return texenv_chain(units, kSceneUnits, primary);
 }
 
 namespace {
@@ -285,20 +299,14 @@ ColorRange Scene::primitive_range(int primitive, int x, int y) const {
     // Colors are clamped to [0, 255] before texturing (GL 2.1 section 2.14.6).
     const ColorRange primary_range{glm::clamp(primary - primary_slack, 0.0, 255.0),
                                    glm::clamp(primary + primary_slack, 0.0, 255.0)};
-    ColorRange color = primary_range;
-    ColorRange texels[kSceneUnits];
-    for (auto &t : texels)
-        t = {Color(0.0), Color(0.0)};
-    for (int k = 0; k < kSceneUnits; ++k)
-        if (state.units[k].enabled)
-            texels[k] = unit_texel_range(state.units[k], unit_coordinates(f, k));
+    TexUnitRange units[kSceneUnits];
     for (int k = 0; k < kSceneUnits; ++k) {
         const SceneUnit &u = state.units[k];
-        if (!u.enabled) continue;
-        color = apply_texenv_range(u.env, u.texture->base_format, color, texels[k], primary_range,
-                                   texels, kSceneUnits);
+        const TexUnit c = chain_unit(u);
+        units[k] = {c.enabled, c.base_format, c.env, {Color(0.0), Color(0.0)}};
+        if (u.enabled) units[k].texel = unit_texel_range(u, unit_coordinates(f, k));
     }
-    return color;
+    return texenv_chain_range(units, kSceneUnits, primary_range);
 }
 
 Color Scene::ideal(int x, int y) const {

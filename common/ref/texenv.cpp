@@ -350,19 +350,30 @@ IColor apply_one(const TexEnv &env, int base_format, const IColor &previous, con
     return unit_function(env, base_format, in, lat);
 }
 
-IColor chain(const std::vector<TexUnit> &units, const Color &primary, const Latitude &lat) {
-    std::vector<IColor> texels;
-    std::vector<char> enabled;
-    for (const TexUnit &u : units) {
-        texels.push_back(as_interval(u.texel));
-        enabled.push_back(u.enabled);
+// The chain, once for ideal values (TexUnit, Color texels) and for intervals (TexUnitRange).
+IColor texel_of(const TexUnit &u) {
+    return as_interval(u.texel);
+}
+IColor texel_of(const TexUnitRange &u) {
+    return as_interval(u.texel);
+}
+
+template <class Unit>
+IColor chain(const Unit *units, int count, const IColor &primary, const Latitude &lat) {
+    if (count < 0 || count > kMaxTexEnvUnits)
+        throw std::invalid_argument("texenv: " + std::to_string(count) + " units, not 0.." +
+                                    std::to_string(kMaxTexEnvUnits));
+    std::array<IColor, kMaxTexEnvUnits> texels;
+    std::array<char, kMaxTexEnvUnits> enabled;
+    for (int n = 0; n < count; ++n) {
+        texels[n] = texel_of(units[n]);
+        enabled[n] = units[n].enabled;
     }
-    const int count = static_cast<int>(units.size());
-    IColor previous = as_interval(primary);
-    for (const TexUnit &u : units)
-        if (u.enabled)
-            previous = apply_one(u.env, u.base_format, previous, as_interval(u.texel),
-                                 as_interval(primary), texels.data(), enabled.data(), count, lat);
+    IColor previous = primary;
+    for (int n = 0; n < count; ++n)
+        if (units[n].enabled)
+            previous = apply_one(units[n].env, units[n].base_format, previous, texels[n], primary,
+                                 texels.data(), enabled.data(), count, lat);
     return previous;
 }
 
@@ -420,12 +431,28 @@ ColorRange apply_texenv_range(const TexEnv &env, int base_format, const ColorRan
                               unit_texels, unit_count);
 }
 
+Color texenv_chain(const TexUnit *units, int count, const Color &primary) {
+    return as_range(chain(units, count, as_interval(primary), kIdeal)).lo;
+}
+
+ColorRange texenv_chain_range(const TexUnitRange *units, int count, const ColorRange &primary) {
+    return as_range(chain(units, count, as_interval(primary), kConforming));
+}
+
+void check_texenv_chain(const TexUnit *units, int count) {
+    (void)texenv_chain(units, count, Color(0.0));
+}
+
 Color apply_texenv_chain(const std::vector<TexUnit> &units, const Color &primary) {
-    return as_range(chain(units, primary, kIdeal)).lo;
+    return texenv_chain(units.data(), static_cast<int>(units.size()), primary);
 }
 
 ColorRange apply_texenv_chain_range(const std::vector<TexUnit> &units, const Color &primary) {
-    IColor r = chain(units, primary, kConforming);
+    std::vector<TexUnitRange> ranges;
+    for (const TexUnit &u : units)
+        ranges.push_back({u.enabled, u.base_format, u.env, {u.texel, u.texel}});
+    IColor r = as_interval(
+        texenv_chain_range(ranges.data(), static_cast<int>(ranges.size()), {primary, primary}));
     for (Interval &v : r)
         v = clamped(widened(v, kFramebufferRounding));
     return as_range(r);

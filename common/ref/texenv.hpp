@@ -85,10 +85,33 @@ struct TexUnit {
     TexEnv env;
     Color texel{0.0}; // this unit's filtered texel for the fragment
 };
+// The same with the texel an interval (every value the unit's filter may conformingly return).
+struct TexUnitRange {
+    bool enabled = true;
+    int base_format = 0x1908; // GL_RGBA
+    TexEnv env;
+    ColorRange texel{Color(0.0), Color(0.0)};
+};
 
-// Units 0..n-1 in order: unit 0's previous color is the primary color, unit k's is unit k-1's
-// result. A TEXTUREn source naming a disabled unit or one beyond the chain throws
-// std::invalid_argument (ARB_texture_env_crossbar's rule for it is not modelled).
+// The one texture-environment path: every caller (these functions, the scene's ideal and
+// bounds) evaluates units through the same chain, so what a test checks is what a demo gets.
+// Units 0..count-1 in order: unit 0's previous color is the primary color, unit k's is unit
+// k-1's result; a disabled unit passes it through. A TEXTUREn source naming a disabled unit or
+// one beyond the chain throws std::invalid_argument: ARB_texture_env_crossbar (and GL 1.4,
+// section 3.8.13) leave the result undefined there, so no image can be expected.
+// kMaxTexEnvUnits bounds count (GL_TEXTURE0..31).
+constexpr int kMaxTexEnvUnits = 32;
+Color texenv_chain(const TexUnit *units, int count, const Color &primary);
+// Over intervals: the primary colour an interval (an interpolated colour), each unit widened
+// by its arithmetic latitude, not by the framebuffer's rounding (a scene takes the union over
+// the primitives that may cover a pixel first, then rounds once).
+ColorRange texenv_chain_range(const TexUnitRange *units, int count, const ColorRange &primary);
+// Throws, as the chain would, if the units' environments cannot be evaluated: a TEXTUREn source
+// naming a disabled unit, an undefined mode for a base format, an unknown token. A scene calls
+// it when a primitive is added, so a bad state is refused where it is described.
+void check_texenv_chain(const TexUnit *units, int count);
+
+// texenv_chain over a vector.
 Color apply_texenv_chain(const std::vector<TexUnit> &units, const Color &primary);
 
 // The interval a conforming implementation may write to an 8-bit framebuffer: the chain over
