@@ -108,6 +108,12 @@ void gt_ref_scene_unit(gt_ref_scene *scene, int unit, const gt_ref_texture *text
                        const gt_ref_sampler *sampler, const gt_ref_texenv *env);
 /* glDisable of the unit's texture target: the unit passes its color through. */
 void gt_ref_scene_disable_unit(gt_ref_scene *scene, int unit);
+/* glColorMask(red, green, blue, alpha) after the clear, for the whole frame: a channel not
+ * written keeps the clear colour's value. */
+void gt_ref_scene_color_mask(gt_ref_scene *scene, int red, int green, int blue, int alpha);
+/* glLoadMatrixd(modelview) between primitives: the primitives added from now on (two objects,
+ * each with its own modelview, in one scene). */
+void gt_ref_scene_modelview(gt_ref_scene *scene, const double modelview[16]);
 /* 1: texcoords and colors interpolated affinely in screen space (the perspective demo). */
 void gt_ref_scene_affine(gt_ref_scene *scene, int affine);
 void gt_ref_scene_triangle(gt_ref_scene *scene, const gt_ref_vertex v[3]);
@@ -129,6 +135,74 @@ void gt_ref_matrix_scale(double m[16], double x, double y, double z);
 
 /* GL_SPHERE_MAP's (s, t) for an eye-space position and unit normal (the slide's formula). */
 void gt_ref_sphere_map(const double eye_position[3], const double eye_normal[3], double st[2]);
+
+/* ---- Values GL computes per vertex in float: lighting and texture coordinate generation ----
+ * Each function returns the exact value and how far GL's float arithmetic may be from it
+ * (common/ref/lighting.hpp, texgen.hpp state the model); hand that latitude to the scene with
+ * gt_ref_scene_color_latitude / gt_ref_scene_texcoord_latitude before the primitive, the
+ * largest over its vertices. */
+
+/* The primitives added from now on: their vertex colours may be off by error[c] ([0, 1] units,
+ * per channel), their unit's texture coordinates by error (each of s, t, r, q). An infinite
+ * texcoord error says GL's coordinates are unspecified (the sphere map's singular direction):
+ * any value is accepted on those primitives. */
+void gt_ref_scene_color_latitude(gt_ref_scene *scene, const double error[4]);
+void gt_ref_scene_texcoord_latitude(gt_ref_scene *scene, int unit, double error);
+
+/* GL_LIGHTi and the material, as glLight / glMaterial / glLightModel set them. */
+typedef struct gt_ref_light {
+    double position[4]; /* eye coordinates as stored: set with gt_ref_light_position */
+    double position_error[4];
+    float ambient[4], diffuse[4], specular[4];
+    float constant_attenuation, linear_attenuation, quadratic_attenuation;
+} gt_ref_light;
+
+typedef struct gt_ref_lighting {
+    gt_ref_light lights[2];
+    int light_count; /* lights[0 .. light_count) are enabled */
+    float emission[4], ambient[4], diffuse[4], specular[4], shininess; /* GL_FRONT material */
+    float model_ambient[4];                                             /* GL_LIGHT_MODEL_AMBIENT */
+    int local_viewer;   /* GL_LIGHT_MODEL_LOCAL_VIEWER */
+    int color_material; /* glColorMaterial's mode if GL_COLOR_MATERIAL is enabled, else 0 */
+    int normalize;      /* GL_NORMALIZE */
+} gt_ref_lighting;
+
+/* GL's initial state, with GL_LIGHT0 (white, at (0, 0, 1, 0)) enabled. */
+gt_ref_lighting gt_ref_lighting_defaults(void);
+/* glLightfv(GL_POSITION, position) with modelview current: stores M p, as GL does. */
+void gt_ref_light_position(gt_ref_light *light, const double position[4],
+                           const double modelview[16]);
+/* The lit colour of a vertex (GL 2.1 section 2.14.1, clamped to [0, 1]): glNormal normal and
+ * glVertex position under modelview, glColor color (for GL_COLOR_MATERIAL). error: per channel,
+ * how far GL's float arithmetic may be from rgba. */
+void gt_ref_light_vertex(gt_expect *expect, const gt_ref_lighting *lighting,
+                         const double modelview[16], const double position[4],
+                         const double normal[3], const double color[4], double rgba[4],
+                         double error[4]);
+
+/* glTexGen state of a unit: coordinates 0..3 are GL_S..GL_Q. */
+typedef struct gt_ref_texgen {
+    int enabled[4]; /* glEnable(GL_TEXTURE_GEN_S + k) */
+    int mode[4];    /* GL_TEXTURE_GEN_MODE */
+    double object_plane[4][4];
+    double eye_plane[4][4]; /* as stored: set with gt_ref_texgen_eye_plane */
+    double eye_plane_error[4][4];
+} gt_ref_texgen;
+
+/* GL's initial state: nothing enabled, GL_EYE_LINEAR, planes (1 0 0 0), (0 1 0 0), 0, 0. */
+gt_ref_texgen gt_ref_texgen_defaults(void);
+/* glTexGendv(coord, GL_EYE_PLANE, plane) with modelview current at that call: GL stores
+ * p M^-1, fixed from then on (the classic pitfall: the modelview at glTexGen time counts). */
+void gt_ref_texgen_eye_plane(gt_ref_texgen *texgen, int coord, const double plane[4],
+                             const double modelview[16]);
+/* The texture coordinates of one vertex (GL 2.1 section 2.12.4, then the texture matrix,
+ * NULL for identity): glVertex position, glNormal normal (GL_NORMALIZE if normalize), glTexCoord
+ * current. Returns the largest error over the four coordinates (infinite where GL's result is
+ * unspecified; out is finite there). */
+double gt_ref_texgen_vertex(gt_expect *expect, const gt_ref_texgen *texgen,
+                            const double modelview[16], const double texture_matrix[16],
+                            const double position[4], const double normal[3], int normalize,
+                            const double current[4], double out[4]);
 
 #ifdef __cplusplus
 }

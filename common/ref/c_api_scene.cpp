@@ -1,13 +1,16 @@
 // The C API of gt_ref.h for scenes, texture environments, matrices and the sphere map.
 #include "c_api.hpp"
 #include "gl_tokens.hpp"
+#include "lighting.hpp"
 #include "scene.hpp"
 #include "texgen.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <cmath>
 #include <exception>
+#include <limits>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -17,6 +20,7 @@ struct gt_ref_scene {
     std::shared_ptr<gt::ref::Scene> scene;
     gt::ref::SceneState state;
     glm::dmat4 clip_from_object; // projection * modelview
+    glm::dmat4 projection;
 };
 
 using gt::ref::record_errors;
@@ -67,7 +71,8 @@ gt_ref_texenv gt_ref_texenv_defaults(void) {
 
 gt_ref_scene *gt_ref_scene_begin(gt_expect *expect, const float clear_color[4],
                                  const double projection[16], const double modelview[16]) {
-    auto *s = new gt_ref_scene{expect, nullptr, {}, load(projection) * load(modelview)};
+    auto *s = new gt_ref_scene{expect, nullptr, {}, load(projection) * load(modelview),
+                               load(projection)};
     record_errors(expect, [&] {
         const gt::ref::Color clear(clear_color[0] * 255.0, clear_color[1] * 255.0,
                                    clear_color[2] * 255.0, clear_color[3] * 255.0);
@@ -173,6 +178,172 @@ void gt_ref_sphere_map(const double eye_position[3], const double eye_normal[3],
         gt::ref::sphere_map(glm::make_vec3(eye_position), glm::make_vec3(eye_normal));
     st[0] = r.x;
     st[1] = r.y;
+}
+
+void gt_ref_scene_color_mask(gt_ref_scene *s, int red, int green, int blue, int alpha) {
+    record_errors(s->expect, [&] {
+        if (s->scene) s->scene->set_color_mask({red != 0, green != 0, blue != 0, alpha != 0});
+    });
+}
+
+void gt_ref_scene_modelview(gt_ref_scene *s, const double modelview[16]) {
+    s->clip_from_object = s->projection * load(modelview);
+}
+
+void gt_ref_scene_color_latitude(gt_ref_scene *s, const double error[4]) {
+    for (int c = 0; c < 4; ++c)
+        s->state.color_error[c] = error[c] * 255.0;
+}
+
+void gt_ref_scene_texcoord_latitude(gt_ref_scene *s, int unit, double error) {
+    record_errors(s->expect, [&] {
+        scene_unit(s, unit); // checks the index
+        s->state.texcoord_error[unit] = glm::dvec4(error);
+    });
+}
+
+gt_ref_lighting gt_ref_lighting_defaults(void) {
+    const gt::ref::Lighting d;
+    const gt::ref::Light light;
+    gt_ref_lighting l{};
+    auto put = [](float out[4], const glm::dvec4 &v) {
+        for (int c = 0; c < 4; ++c)
+            out[c] = static_cast<float>(v[c]);
+    };
+    for (gt_ref_light &g : l.lights) {
+        for (int c = 0; c < 4; ++c) {
+            g.position[c] = light.position[c];
+            g.position_error[c] = 0;
+        }
+        put(g.ambient, light.ambient);
+        put(g.diffuse, light.diffuse);
+        put(g.specular, light.specular);
+        g.constant_attenuation = static_cast<float>(light.constant_attenuation);
+        g.linear_attenuation = static_cast<float>(light.linear_attenuation);
+        g.quadratic_attenuation = static_cast<float>(light.quadratic_attenuation);
+    }
+    l.light_count = 1;
+    put(l.emission, d.material.emission);
+    put(l.ambient, d.material.ambient);
+    put(l.diffuse, d.material.diffuse);
+    put(l.specular, d.material.specular);
+    l.shininess = static_cast<float>(d.material.shininess);
+    put(l.model_ambient, d.model_ambient);
+    l.local_viewer = d.local_viewer;
+    l.color_material = d.color_material;
+    l.normalize = d.normalize;
+    return l;
+}
+
+void gt_ref_light_position(gt_ref_light *light, const double position[4],
+                           const double modelview[16]) {
+    gt::ref::Light l;
+    gt::ref::set_light_position(l, glm::make_vec4(position), load(modelview));
+    for (int c = 0; c < 4; ++c) {
+        light->position[c] = l.position[c];
+        light->position_error[c] = l.position_error[c];
+    }
+}
+
+void gt_ref_light_vertex(gt_expect *expect, const gt_ref_lighting *lighting,
+                         const double modelview[16], const double position[4],
+                         const double normal[3], const double color[4], double rgba[4],
+                         double error[4]) {
+    for (int c = 0; c < 4; ++c) {
+        rgba[c] = 0;
+        error[c] = std::numeric_limits<double>::infinity(); // until computed
+    }
+    record_errors(expect, [&] {
+        auto vec = [](const float v[4]) { return glm::dvec4(v[0], v[1], v[2], v[3]); };
+        gt::ref::Lighting l;
+        if (lighting->light_count < 0 || lighting->light_count > 2)
+            throw std::invalid_argument("reference: light_count " +
+                                        std::to_string(lighting->light_count) + " is not 0..2");
+        for (int k = 0; k < lighting->light_count; ++k) {
+            const gt_ref_light &g = lighting->lights[k];
+            gt::ref::Light light;
+            light.position = glm::make_vec4(g.position);
+            light.position_error = glm::make_vec4(g.position_error);
+            light.ambient = vec(g.ambient);
+            light.diffuse = vec(g.diffuse);
+            light.specular = vec(g.specular);
+            light.constant_attenuation = g.constant_attenuation;
+            light.linear_attenuation = g.linear_attenuation;
+            light.quadratic_attenuation = g.quadratic_attenuation;
+            l.lights.push_back(light);
+        }
+        l.material.emission = vec(lighting->emission);
+        l.material.ambient = vec(lighting->ambient);
+        l.material.diffuse = vec(lighting->diffuse);
+        l.material.specular = vec(lighting->specular);
+        l.material.shininess = lighting->shininess;
+        l.model_ambient = vec(lighting->model_ambient);
+        l.local_viewer = lighting->local_viewer != 0;
+        l.color_material = lighting->color_material;
+        l.normalize = lighting->normalize != 0;
+        const gt::ref::LitVertex v =
+            gt::ref::light_vertex(l, load(modelview), glm::make_vec4(position),
+                                  glm::make_vec3(normal), glm::make_vec4(color));
+        for (int c = 0; c < 4; ++c) {
+            rgba[c] = v.color[c];
+            error[c] = v.error[c];
+        }
+    });
+}
+
+gt_ref_texgen gt_ref_texgen_defaults(void) {
+    const gt::ref::TexGen d;
+    gt_ref_texgen g{};
+    for (int k = 0; k < 4; ++k) {
+        g.enabled[k] = d.enabled[k];
+        g.mode[k] = d.mode[k];
+        for (int c = 0; c < 4; ++c) {
+            g.object_plane[k][c] = d.object_plane[k][c];
+            g.eye_plane[k][c] = d.eye_plane[k][c];
+            g.eye_plane_error[k][c] = 0;
+        }
+    }
+    return g;
+}
+
+void gt_ref_texgen_eye_plane(gt_ref_texgen *texgen, int coord, const double plane[4],
+                             const double modelview[16]) {
+    if (coord < 0 || coord > 3) return; // gt_ref_texgen_vertex reports the bad state
+    gt::ref::TexGen g;
+    gt::ref::set_eye_plane(g, coord, glm::make_vec4(plane), load(modelview));
+    for (int c = 0; c < 4; ++c) {
+        texgen->eye_plane[coord][c] = g.eye_plane[coord][c];
+        texgen->eye_plane_error[coord][c] = g.eye_plane_error[coord][c];
+    }
+}
+
+double gt_ref_texgen_vertex(gt_expect *expect, const gt_ref_texgen *texgen,
+                            const double modelview[16], const double texture_matrix[16],
+                            const double position[4], const double normal[3], int normalize,
+                            const double current[4], double out[4]) {
+    double worst = std::numeric_limits<double>::infinity();
+    for (int c = 0; c < 4; ++c)
+        out[c] = current[c];
+    record_errors(expect, [&] {
+        gt::ref::TexGen g;
+        for (int k = 0; k < 4; ++k) {
+            g.enabled[k] = texgen->enabled[k] != 0;
+            g.mode[k] = texgen->mode[k];
+            g.object_plane[k] = glm::make_vec4(texgen->object_plane[k]);
+            g.eye_plane[k] = glm::make_vec4(texgen->eye_plane[k]);
+            g.eye_plane_error[k] = glm::make_vec4(texgen->eye_plane_error[k]);
+        }
+        const glm::dmat4 tm = texture_matrix ? load(texture_matrix) : glm::dmat4(1.0);
+        const gt::ref::BoundedTexcoord b = gt::ref::generate_texcoord_bounded(
+            g, glm::make_vec4(current), glm::make_vec4(position), load(modelview),
+            glm::make_vec3(normal), normalize != 0, tm);
+        worst = 0;
+        for (int c = 0; c < 4; ++c) {
+            out[c] = b.value[c];
+            worst = std::max(worst, b.error[c]);
+        }
+    });
+    return worst;
 }
 
 } // extern "C"

@@ -290,7 +290,13 @@ ColorRange Scene::primitive_range(int primitive, int x, int y) const {
     const Fragment f = p.triangle.fragment(x, y);
     const SceneState &state = states_[p.state];
     const Color primary(f.value[0], f.value[1], f.value[2], f.value[3]);
+    for (int k = 0; k < kSceneUnits; ++k) {
+        const glm::dvec4 &e = state.texcoord_error[k];
+        if (state.units[k].enabled && !std::isfinite(e.x + e.y + e.z + e.w))
+            return {Color(0.0), Color(255.0)}; // unspecified coordinates (scene.hpp)
+    }
     Color primary_slack(f.slack[0], f.slack[1], f.slack[2], f.slack[3]);
+    primary_slack += state.color_error;
     // glColor's double becomes a float at the vertex (half a float32 ulp of v / 255, in bytes),
     // and the float colour a byte at the end (float_color_latitude of v).
     for (int k = 0; k < 4; ++k)
@@ -304,7 +310,11 @@ ColorRange Scene::primitive_range(int primitive, int x, int y) const {
         const SceneUnit &u = state.units[k];
         const TexUnit c = chain_unit(u);
         units[k] = {c.enabled, c.base_format, c.env, {Color(0.0), Color(0.0)}};
-        if (u.enabled) units[k].texel = unit_texel_range(u, unit_coordinates(f, k));
+        if (!u.enabled) continue;
+        Fragment g = f; // the vertices' own error joins the interpolation's slack
+        for (int i = 0; i < 4; ++i)
+            g.slack[texcoord_attribute(k) + i] += state.texcoord_error[k][i];
+        units[k].texel = unit_texel_range(u, unit_coordinates(g, k));
     }
     return texenv_chain_range(units, kSceneUnits, primary_range);
 }
@@ -312,7 +322,10 @@ ColorRange Scene::primitive_range(int primitive, int x, int y) const {
 Color Scene::ideal(int x, int y) const {
     const Cover &c =
         cover_[static_cast<size_t>(y - viewport_.y) * viewport_.width + (x - viewport_.x)];
-    return primitive_color(c.ideal, x, y);
+    Color v = primitive_color(c.ideal, x, y);
+    for (int k = 0; k < 4; ++k)
+        if (!mask_[k]) v[k] = clear_[k];
+    return v;
 }
 
 std::string Scene::describe_primitive(int primitive, int x, int y) const {
@@ -352,11 +365,18 @@ std::string Scene::describe(int x, int y) const {
 ColorRange Scene::bounds(int x, int y) const {
     const Cover &c =
         cover_[static_cast<size_t>(y - viewport_.y) * viewport_.width + (x - viewport_.x)];
-    if (c.overflow) return {Color(0.0), Color(255.0)};
     ColorRange r{Color(HUGE_VAL), Color(-HUGE_VAL)};
-    for (int k = 0; k < c.count; ++k)
-        include(r, primitive_range(c.sources[k], x, y));
-    return widened(r, kFramebufferRounding);
+    if (c.overflow) {
+        r = {Color(-kFramebufferRounding), Color(255.0 + kFramebufferRounding)};
+    } else {
+        for (int k = 0; k < c.count; ++k)
+            include(r, primitive_range(c.sources[k], x, y));
+        r = widened(r, kFramebufferRounding);
+    }
+    const ColorRange cleared = widened(float_color_range(clear_), kFramebufferRounding);
+    for (int k = 0; k < 4; ++k)
+        if (!mask_[k]) r.lo[k] = cleared.lo[k], r.hi[k] = cleared.hi[k];
+    return r;
 }
 
 } // namespace gt::ref

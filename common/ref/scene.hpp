@@ -34,6 +34,15 @@ struct SceneUnit {
 struct SceneState {
     std::array<SceneUnit, kSceneUnits> units;
     Interpolation interpolation = Interpolation::perspective;
+    // Latitude of values GL computed per vertex in float before rasterizing them (lighting,
+    // texgen: lighting.hpp, texgen.hpp), the largest over the primitive's vertices. An
+    // interpolated value is a convex combination of the vertices' (GL 2.1 section 3.5.1), so
+    // it is off by at most the largest vertex error. Colour in 8-bit units per channel;
+    // texture coordinates in their own units, each of (s, t, r, q). An infinite texcoord
+    // error means GL's coordinates are unspecified there (a division by zero, GL 2.1 section
+    // 2.1.1): every fragment of the primitive may then take any value.
+    Color color_error{0.0};
+    std::array<glm::dvec4, kSceneUnits> texcoord_error{};
 };
 
 class Scene : public PixelModel {
@@ -43,6 +52,10 @@ class Scene : public PixelModel {
     // glBegin(GL_TRIANGLES) with one triangle; GL_QUADS with one quad (either diagonal).
     void add_triangle(const RasterVertex v[3], const SceneState &state);
     void add_quad(const RasterVertex v[4], const SceneState &state);
+
+    // glColorMask for the whole frame after the clear: a channel not written keeps the clear
+    // colour's value at every pixel.
+    void set_color_mask(const std::array<bool, 4> &mask) { mask_ = mask; }
 
     Color ideal(int x, int y) const override;
     ColorRange bounds(int x, int y) const override;
@@ -79,6 +92,7 @@ class Scene : public PixelModel {
 
     Viewport viewport_;
     Color clear_;
+    std::array<bool, 4> mask_{true, true, true, true};
     std::vector<bool> shape_is_quad_; // per add_triangle / add_quad call
     std::vector<Primitive> primitives_;
     std::vector<SceneState> states_;

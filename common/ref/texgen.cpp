@@ -3,6 +3,8 @@
 #include "texgen.hpp"
 
 #include "gl_tokens.hpp"
+#include "lighting.hpp"
+#include "running_error.hpp"
 
 #include <cmath>
 #include <limits>
@@ -55,6 +57,13 @@ glm::dvec4 eye_plane_as_stored(glm::dvec4 plane, const glm::dmat4 &modelview) {
 void set_eye_plane(TexGen &gen, int coord, glm::dvec4 plane, const glm::dmat4 &modelview) {
     check_coord(coord);
     gen.eye_plane[coord] = eye_plane_as_stored(plane, modelview);
+    // Mesa stores p times its float inverse of M (texgen.c, m_matrix.c).
+    constexpr double d = kFloat32Rounding;
+    const BVec4 p{as_float(plane.x, d), as_float(plane.y, d), as_float(plane.z, d),
+                  as_float(plane.w, d)};
+    const BVec4 stored = row_times(p, affine_inverse(as_float(modelview, d), d), d);
+    for (int k = 0; k < 4; ++k)
+        gen.eye_plane_error[coord][k] = stored[k].e;
 }
 
 glm::dvec3 eye_normal(const glm::dmat4 &modelview, glm::dvec3 object_normal,
@@ -128,6 +137,74 @@ glm::dvec4 generate_texcoord(const TexGen &gen, glm::dvec4 current, glm::dvec4 o
                              bool normalize) {
     return generate_texcoord(gen, current, object_vertex, modelview, object_normal,
                              normalize ? NormalScaling::normalize : NormalScaling::none);
+}
+
+BoundedTexcoord generate_texcoord_bounded(const TexGen &gen, glm::dvec4 current,
+                                          glm::dvec4 object_vertex, const glm::dmat4 &modelview,
+                                          glm::dvec3 object_normal, bool normalize,
+                                          const glm::dmat4 &texture_matrix) {
+    constexpr double d = kFloat32Rounding;
+    auto f4 = [&](glm::dvec4 v) {
+        return BVec4{as_float(v.x, d), as_float(v.y, d), as_float(v.z, d), as_float(v.w, d)};
+    };
+    const BMat4 mv = as_float(modelview, d);
+    const BVec4 vertex = f4(object_vertex);
+    const BVec4 eye = transform(mv, vertex, d);
+    const BMat4 inv = affine_inverse(mv, d);
+    const BVec3 n_obj{as_float(object_normal.x, d), as_float(object_normal.y, d),
+                      as_float(object_normal.z, d)};
+    BVec3 n;
+    for (int c = 0; c < 3; ++c)
+        n[c] = dot(n_obj, BVec3{inv[c][0], inv[c][1], inv[c][2]}, d);
+    if (normalize) n = normalized(n, d);
+    const BVec3 u = normalized(BVec3{eye[0], eye[1], eye[2]}, d);
+    const Bounded nu = dot(n, u, d);
+    const Bounded two_nu = mul(exact(2), nu, d);
+    const BVec3 r = sub(u, scale(n, two_nu, d), d);
+    // m = 2 sqrt(rx^2 + ry^2 + (rz + 1)^2); s = rx / m + 1/2, t = ry / m + 1/2.
+    const BVec3 r1{r[0], r[1], add(r[2], exact(1), d)};
+    const Bounded m = mul(exact(2), sqrt_of(dot(r1, r1, d), d), d);
+    const Bounded sphere[2] = {add(div(r[0], m, d), exact(0.5), d),
+                               add(div(r[1], m, d), exact(0.5), d)};
+    BVec4 out = f4(current);
+    for (int i = 0; i < 4; ++i) {
+        if (!gen.enabled[i]) continue;
+        if (!mode_allowed(i, gen.mode[i]))
+            throw std::invalid_argument("texgen mode " + std::to_string(gen.mode[i]) +
+                                        " for coordinate " + std::to_string(i));
+        switch (gen.mode[i]) {
+        case GL_OBJECT_LINEAR:
+            out[i] = dot(f4(gen.object_plane[i]), vertex, d);
+            break;
+        case GL_EYE_LINEAR: {
+            BVec4 plane = f4(gen.eye_plane[i]);
+            for (int k = 0; k < 4; ++k)
+                plane[k].e += gen.eye_plane_error[i][k];
+            out[i] = dot(plane, eye, d);
+            break;
+        }
+        case GL_SPHERE_MAP:
+            out[i] = sphere[i];
+            break;
+        case GL_REFLECTION_MAP:
+            out[i] = r[i];
+            break;
+        default:
+            out[i] = n[i];
+            break;
+        }
+    }
+    const BVec4 t = transform(as_float(texture_matrix, d), out, d);
+    BoundedTexcoord b;
+    for (int i = 0; i < 4; ++i) {
+        b.value[i] = t[i].v;
+        b.error[i] = t[i].e;
+        if (!std::isfinite(b.value[i]) || !std::isfinite(b.error[i])) {
+            b.value[i] = 0.5; // unspecified: a finite stand-in, never NaN
+            b.error[i] = std::numeric_limits<double>::infinity();
+        }
+    }
+    return b;
 }
 
 glm::dvec4 apply_texture_matrix(const glm::dmat4 &texture_matrix, glm::dvec4 texcoord) {

@@ -25,6 +25,9 @@ struct TexGen {
     int mode[4] = {0x2400, 0x2400, 0x2400, 0x2400}; // GL_EYE_LINEAR
     glm::dvec4 object_plane[4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
     glm::dvec4 eye_plane[4] = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
+    // How far GL's stored eye plane (p M^-1 with M^-1 inverted in float) may be from eye_plane,
+    // per component; set_eye_plane fills it.
+    glm::dvec4 eye_plane_error[4] = {};
 };
 
 // glTexGeni(coord, GL_TEXTURE_GEN_MODE, mode) with coord 0..3 for GL_S..GL_Q. Throws
@@ -68,6 +71,24 @@ glm::dvec4 generate_texcoord(const TexGen &gen, glm::dvec4 current, glm::dvec4 o
 // The same with GL_NORMALIZE on or off and no GL_RESCALE_NORMAL.
 glm::dvec4 generate_texcoord(const TexGen &gen, glm::dvec4 current, glm::dvec4 object_vertex,
                              const glm::dmat4 &modelview, glm::dvec3 object_normal, bool normalize);
+
+// The latitude of GL's float arithmetic in texgen: Mesa runs it in the fixed-function vertex
+// program in IEEE float32 (lighting.hpp: kFloat32Rounding per operation, a reciprocal square
+// root as a square root and a division; positions, normals and matrices given in double are
+// kept as floats; the modelview's inverse is Mesa's float invert_matrix_3d). The reference
+// evaluates generate_texcoord's formulas on Bounded values (running_error.hpp): the value is
+// the exact one, the error a first-order bound, per coordinate, through the texture matrix.
+// Where a division's divisor may be 0 (SPHERE_MAP at r = (0, 0, -1), or close enough that the
+// float error reaches it) the error is infinite: GL's result is unspecified there (texgen.hpp
+// above), and the value is finite (0.5, the map's centre), never NaN.
+struct BoundedTexcoord {
+    glm::dvec4 value{0.0};
+    glm::dvec4 error{0.0};
+};
+BoundedTexcoord generate_texcoord_bounded(const TexGen &gen, glm::dvec4 current,
+                                          glm::dvec4 object_vertex, const glm::dmat4 &modelview,
+                                          glm::dvec3 object_normal, bool normalize,
+                                          const glm::dmat4 &texture_matrix);
 
 // The texture matrix (GL 2.1 section 2.11.2): the generated (s, t, r, q) times the top of the
 // unit's GL_TEXTURE stack, M v with v a column. The rasterizer interpolates the result and
