@@ -122,3 +122,16 @@ foreach(driver IN LISTS drivers)
   set_tests_properties(snapshot.gl_float_color.${driver} PROPERTIES
     ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
 endforeach()
+
+# --- Texture environment, lighting, texgen, environment maps, bump mapping -------------------
+# The token-change test's recorder (token_record_shim.c): token_swap_test.sh finds it beside
+# the swap shim and tries only the tokens a demo passes.
+add_library(token_record_shim MODULE token_record_shim.c)
+target_compile_options(token_record_shim PRIVATE ${GLTEXLAB_WARNINGS})
+target_link_libraries(token_record_shim PRIVATE ${CMAKE_DL_LIBS})
+
+# unit: the lighting equation and the float latitude of lighting and texgen (running_error.hpp).
+add_executable(ref_lighting_tests ref_lighting_test.cpp)
+target_link_libraries(ref_lighting_tests PRIVATE gltexlab_ref GTest::gtest_main)
+target_compile_options(ref_lighting_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_lighting_tests TEST_PREFIX unit. PROPERTIES LABELS unit)

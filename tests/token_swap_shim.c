@@ -60,3 +60,69 @@ void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
     }
     real(target, pname, param);
 }
+
+/* ---- Texture environment, texgen, blending, depth, units and enables (token_classes.h) ----
+ * Classes ENVMODE, CRGB, CALPHA, SOURCE, ORGB, OALPHA (glTexEnv), GENMODE (glTexGen), BLENDS,
+ * BLENDD (glBlendFunc's source and destination factor), DEPTH (glDepthFunc), UNIT
+ * (glActiveTexture and glMultiTexCoord2f's unit), TARGET and COORD (glEnable of a texture target,
+ * of a texgen coordinate). */
+#include "token_classes.h"
+
+/* The token to pass instead of value in class cls: changed (and counted) only for the class
+ * GT_SWAP names and its FROM token. */
+static unsigned swapped(const char *cls, unsigned value) {
+    if (!cls || strcmp(swap_class, cls) || value != from_token) return value;
+    ++swaps;
+    return to_token;
+}
+
+#define REAL_CALL(name, result, params) \
+    static result(*real) params; \
+    if (!real) *(void **)&real = dlsym(RTLD_NEXT, name) /* POSIX idiom */
+
+void glTexEnvi(GLenum target, GLenum pname, GLint param) {
+    REAL_CALL("glTexEnvi", void, (GLenum, GLenum, GLint));
+    if (target == GL_TEXTURE_ENV) param = (GLint)swapped(texenv_class(pname), (unsigned)param);
+    real(target, pname, param);
+}
+void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
+    REAL_CALL("glTexEnvf", void, (GLenum, GLenum, GLfloat));
+    if (target == GL_TEXTURE_ENV)
+        param = (GLfloat)swapped(texenv_class(pname), (unsigned)param);
+    real(target, pname, param);
+}
+void glTexGeni(GLenum coord, GLenum pname, GLint param) {
+    REAL_CALL("glTexGeni", void, (GLenum, GLenum, GLint));
+    if (pname == GL_TEXTURE_GEN_MODE && !strcmp(swap_class, "GENMODE") &&
+        (unsigned)param == from_token && texgen_mode_allowed(coord, to_token))
+        param = (GLint)swapped("GENMODE", (unsigned)param);
+    real(coord, pname, param);
+}
+void glBlendFunc(GLenum sfactor, GLenum dfactor) {
+    REAL_CALL("glBlendFunc", void, (GLenum, GLenum));
+    real(swapped("BLENDS", sfactor), swapped("BLENDD", dfactor));
+}
+void glDepthFunc(GLenum func) {
+    REAL_CALL("glDepthFunc", void, (GLenum));
+    real(swapped("DEPTH", func));
+}
+void glActiveTexture(GLenum unit) {
+    REAL_CALL("glActiveTexture", void, (GLenum));
+    real(swapped("UNIT", unit));
+}
+void glActiveTextureARB(GLenum unit) {
+    REAL_CALL("glActiveTextureARB", void, (GLenum));
+    real(swapped("UNIT", unit));
+}
+void glMultiTexCoord2f(GLenum unit, GLfloat s, GLfloat t) {
+    REAL_CALL("glMultiTexCoord2f", void, (GLenum, GLfloat, GLfloat));
+    real(swapped("UNIT", unit), s, t);
+}
+void glMultiTexCoord2fARB(GLenum unit, GLfloat s, GLfloat t) {
+    REAL_CALL("glMultiTexCoord2fARB", void, (GLenum, GLfloat, GLfloat));
+    real(swapped("UNIT", unit), s, t);
+}
+void glEnable(GLenum cap) {
+    REAL_CALL("glEnable", void, (GLenum));
+    real(swapped(enable_class(cap), cap));
+}

@@ -17,7 +17,23 @@ filters="0x2600 0x2601"                    # NEAREST LINEAR
 mipmapped="0x2700 0x2701 0x2702 0x2703"    # NEAREST_MIPMAP_NEAREST LINEAR_MIPMAP_NEAREST ...
 caught=0 missed=0 unused=0 k=0
 
+# Which tokens the demo passes, per class (token_record_shim.c, built beside the swap shim): a
+# swap whose FROM token is not among them is unused and not run. Classes the recorder does not
+# list are always run.
+recorder="$(dirname "$shim")/libtoken_record_shim.so"
+recorded="$work/recorded"
+if [ -f "$recorder" ]; then
+  GT_RECORD_LOG="$recorded" LD_PRELOAD="$recorder" \
+    "$exe" --headless --all-variants --out-dir "$work/record" --references "$work/none" >/dev/null 2>&1
+fi
+uses() { # uses CLASS TOKEN: the demo passes TOKEN in CLASS, or the recorder cannot tell
+  [ -f "$recorded" ] || return 0
+  head -1 "$recorded" | tr ' ' '\n' | grep -qx "$1" || return 0
+  grep -qix "$1 $(printf '0x%X' "$2")" "$recorded"
+}
+
 try() { # try CLASS FROM TO
+  uses "$1" "$2" || { unused=$((unused + 1)); return; }
   k=$((k + 1))
   GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim" \
     "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
@@ -37,6 +53,38 @@ try() { # try CLASS FROM TO
 for from in $wraps; do for to in $wraps; do [ "$from" = "$to" ] || try WRAP "$from" "$to"; done; done
 for from in $filters; do for to in $filters; do [ "$from" = "$to" ] || try MAG "$from" "$to"; done; done
 for from in $filters; do for to in $mipmapped; do try MIN "$from" "$to"; done; done
+
+# Texture environment, texgen, blending, depth, units, enables (token_classes.h): every token
+# the demo passes in these calls, to every other valid token of its class.
+try_recorded_classes() {
+  local envmodes="0x2100 0x1E01 0x2101 0x0BE2 0x0104" # MODULATE REPLACE DECAL BLEND ADD
+  # GL_COMBINE with its initial state is MODULATE of texture and previous (GL 2.1 section
+  # 3.8.13): a change to it shows only where the demo set combine state.
+  grep -qE '^(CRGB|CALPHA|SOURCE|ORGB|OALPHA) ' "$recorded" 2>/dev/null && envmodes="$envmodes 0x8570"
+  local factors="0x0 0x1 0x300 0x301 0x302 0x303 0x304 0x305 0x306 0x307"
+  local -A lists=(
+    [ENVMODE]="$envmodes"
+    [CRGB]="0x1E01 0x2100 0x0104 0x8574 0x8575 0x84E7 0x86AE 0x86AF"
+    [CALPHA]="0x1E01 0x2100 0x0104 0x8574 0x8575 0x84E7"
+    [SOURCE]="0x1702 0x8576 0x8577 0x8578 0x84C0 0x84C1 0x84C2"
+    [ORGB]="0x300 0x301 0x302 0x303" [OALPHA]="0x302 0x303"
+    [GENMODE]="0x2401 0x2400 0x2402 0x8511 0x8512" # OBJECT_LINEAR EYE_LINEAR SPHERE NORMAL REFLECTION
+    [BLENDS]="$factors 0x308" [BLENDD]="$factors"
+    [DEPTH]="0x200 0x201 0x202 0x203 0x204 0x205 0x206 0x207"
+    [UNIT]="0x84C0 0x84C1 0x84C2"
+    [TARGET]="0xDE0 0xDE1 0x806F 0x8513" # 1D 2D 3D CUBE_MAP
+    [COORD]="0xC60 0xC61 0xC62 0xC63")   # GEN_S .. GEN_Q
+  [ -f "$recorded" ] || return 0
+  local cls from to
+  for cls in ENVMODE CRGB CALPHA SOURCE ORGB OALPHA GENMODE BLENDS BLENDD DEPTH UNIT TARGET COORD; do
+    for from in $(awk -v c="$cls" '$1 == c { print $2 }' "$recorded"); do
+      for to in ${lists[$cls]}; do
+        [ $((from)) -eq $((to)) ] || try "$cls" "$from" "$to"
+      done
+    done
+  done
+}
+try_recorded_classes
 
 echo "$name: $caught token changes caught, $unused unused by the demo, $missed missed"
 echo "$caught passed, $missed failed"
