@@ -275,3 +275,82 @@ TEST(GlScene, ScenesLieInsideTheBoundsAndOneTokenChangesOutside) {
 }
 
 } // namespace
+
+namespace {
+// A cube map of one level whose faces are split in halves of two colours: at a face edge,
+// GL_REPEAT blends the edge texel with the opposite edge's (another colour), CLAMP_TO_EDGE
+// does not. A wall facing the camera reads +X across the face's whole t range near s = 1.
+TextureData halves_cube(int size) {
+    TextureData t;
+    t.ref = std::make_shared<gt::ref::Texture>();
+    t.ref->target = GL_TEXTURE_CUBE_MAP;
+    t.ref->base_format = GL_RGBA;
+    t.ref->faces.resize(6);
+    t.client.resize(6);
+    for (int f = 0; f < 6; ++f) {
+        std::vector<std::uint8_t> data(static_cast<size_t>(size) * size * 4);
+        for (int j = 0; j < size; ++j)
+            for (int i = 0; i < size; ++i) {
+                std::uint8_t *p = &data[(static_cast<size_t>(j) * size + i) * 4];
+                const bool right = i >= size / 2;
+                p[0] = right ? 230 : 20, p[1] = static_cast<std::uint8_t>(40 * f), p[2] = 128;
+                p[3] = 255;
+            }
+        t.ref->faces[f].push_back(gt::ref::make_level(size, size, 1, GL_RGBA, data.data()));
+        t.client[f].push_back(std::move(data));
+    }
+    return t;
+}
+} // namespace
+
+// Mesa 22.3.6 defect, kept as an expected failure: llvmpipe ignores GL_TEXTURE_WRAP_S/T on cube
+// maps and draws REPEAT, CLAMP and CLAMP_TO_BORDER as CLAMP_TO_EDGE (its render with REPEAT is
+// byte-identical to the one with CLAMP_TO_EDGE). GL 2.1 section 3.8.6 samples the chosen face
+// "using the rules given in sections 3.8.7 through 3.8.9", wrap modes included (seamless
+// filtering, which ignores them, came with GL 3.2 behind GL_TEXTURE_CUBE_MAP_SEAMLESS, off by
+// default). softpipe follows the spec. Minimal reproduction: a 16 x 16 cube map, LINEAR,
+// GL_REPEAT, directions with s from 0.9 to 1 on +X. The demos use CLAMP_TO_EDGE on cube maps,
+// where both drivers agree; token_swap_test.sh runs their cube-map wrap swaps on softpipe.
+TEST(GlScene, CubeMapWrapModesLlvmpipeDrawsAsClampToEdge) {
+    auto ctx = gt::make_egl_context(false);
+    ctx->resize(kSize, kSize);
+    const TextureData cube = halves_cube(16);
+    const GLuint names[2] = {upload(cube), 0};
+    // +X: s = (-rz / rx + 1) / 2; rz from -0.8 to -1 gives s from 0.9 to 1.
+    const std::vector<SceneVertex> quad = {
+        {{-1, -1, -3}, {255, 255, 255, 255}, {{1, -0.9, -0.8, 1}, {0, 0, 0, 1}}},
+        {{1, -1, -3}, {255, 255, 255, 255}, {{1, -0.9, -1.0, 1}, {0, 0, 0, 1}}},
+        {{1, 1, -3}, {255, 255, 255, 255}, {{1, 0.9, -1.0, 1}, {0, 0, 0, 1}}},
+        {{-1, 1, -3}, {255, 255, 255, 255}, {{1, 0.9, -0.8, 1}, {0, 0, 0, 1}}}};
+    Case c{"cube map near the +X face's s = 1 edge", quad, {}, {}};
+    gt::ref::SceneUnit &u = c.state.units[0];
+    u.enabled = true;
+    u.texture = cube.ref;
+    u.sampler.min_filter = u.sampler.mag_filter = GL_LINEAR;
+    u.env.mode = GL_REPLACE;
+    SceneState repeat = c.state, edge = c.state;
+    repeat.units[0].sampler.wrap_s = repeat.units[0].sampler.wrap_t = GL_REPEAT;
+    edge.units[0].sampler.wrap_s = edge.units[0].sampler.wrap_t = GL_CLAMP_TO_EDGE;
+    c.state = repeat;
+    const gt::Image with_repeat = render(c, *ctx, names);
+    c.state = edge;
+    const gt::Image with_edge = render(c, *ctx, names);
+    const gt::Verdict as_repeat = gt::verify(expectation(c, repeat), with_repeat);
+    const gt::Verdict as_edge = gt::verify(expectation(c, edge), with_edge);
+    EXPECT_TRUE(as_edge.pass()) << as_edge.reason();
+    // The two wrap modes differ in the reference wherever s is within half a texel of 1.
+    EXPECT_GT(gt::verify(expectation(c, edge), with_repeat).outside +
+                  gt::verify(expectation(c, repeat), with_edge).outside,
+              0);
+    if (gt::gl_renderer().find("llvmpipe") != std::string::npos) {
+        EXPECT_FALSE(as_repeat.pass())
+            << "llvmpipe now samples cube maps with GL_REPEAT as the spec says: drop this "
+               "expected failure and the softpipe detour in token_swap_test.sh";
+        EXPECT_EQ(with_repeat.rgba, with_edge.rgba);
+        std::printf("llvmpipe cube map GL_REPEAT: %ld pixels outside the REPEAT bounds (the "
+                    "known defect)\n",
+                    as_repeat.outside);
+    } else {
+        EXPECT_TRUE(as_repeat.pass()) << as_repeat.reason();
+    }
+}

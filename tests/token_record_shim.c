@@ -33,7 +33,7 @@ __attribute__((destructor)) static void write_log(void) {
     const char *path = getenv("GT_RECORD_LOG");
     FILE *f = path ? fopen(path, "w") : NULL;
     if (!f) return;
-    fprintf(f, "CLASSES WRAP MAG MIN ENVMODE CRGB CALPHA SOURCE ORGB OALPHA GENMODE BLENDS BLENDD "
+    fprintf(f, "CLASSES WRAP CUBEWRAP MAG MIN ENVMODE CRGB CALPHA SOURCE ORGB OALPHA GENMODE BLENDS BLENDD "
                "DEPTH UNIT TARGET COORD\n");
     for (int k = 0; k < seen_count; ++k)
         fprintf(f, "%s 0x%X\n", seen[k].cls, seen[k].token);
@@ -44,9 +44,10 @@ __attribute__((destructor)) static void write_log(void) {
     static result(*real) params; \
     if (!real) *(void **)&real = dlsym(RTLD_NEXT, name) /* POSIX idiom */
 
-static const char *parameter_class(GLenum pname) {
+/* Wrap modes of cube maps are their own class, CUBEWRAP (token_swap_test.sh says why). */
+static const char *parameter_class(GLenum target, GLenum pname) {
     if (pname == GL_TEXTURE_WRAP_S || pname == GL_TEXTURE_WRAP_T || pname == GL_TEXTURE_WRAP_R)
-        return "WRAP";
+        return target == GL_TEXTURE_CUBE_MAP ? "CUBEWRAP" : "WRAP";
     if (pname == GL_TEXTURE_MAG_FILTER) return "MAG";
     if (pname == GL_TEXTURE_MIN_FILTER) return "MIN";
     return NULL;
@@ -54,12 +55,12 @@ static const char *parameter_class(GLenum pname) {
 
 void glTexParameteri(GLenum target, GLenum pname, GLint param) {
     REAL("glTexParameteri", void, (GLenum, GLenum, GLint));
-    record(parameter_class(pname), (unsigned)param);
+    record(parameter_class(target, pname), (unsigned)param);
     real(target, pname, param);
 }
 void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
     REAL("glTexParameterf", void, (GLenum, GLenum, GLfloat));
-    record(parameter_class(pname), (unsigned)param);
+    record(parameter_class(target, pname), (unsigned)param);
     real(target, pname, param);
 }
 void glTexEnvi(GLenum target, GLenum pname, GLint param) {

@@ -86,6 +86,35 @@ try_recorded_classes() {
 }
 try_recorded_classes
 
+# Wrap modes on cube maps (the recorder's CUBEWRAP; the swap shim's WRAP class changes them).
+# A face's coordinates always lie in [0, 1], where MIRRORED_REPEAT reads what CLAMP_TO_EDGE
+# reads: that pair is the same state there and is not tried. llvmpipe (Mesa 22.3.6) ignores
+# wrap modes on cube maps and draws every one as CLAMP_TO_EDGE, a defect gl_scene_tests
+# (GlScene.CubeMapWrapModesLlvmpipeDrawsAsClampToEdge) keeps catching; these swaps run on
+# softpipe, which follows the spec, so the demo's check of them is still tested.
+try_cube_wraps() {
+  [ -f "$recorded" ] || return 0
+  local saved=${GALLIUM_DRIVER-} from to
+  export GALLIUM_DRIVER=softpipe
+  for from in $(awk '$1 == "CUBEWRAP" { print $2 }' "$recorded"); do
+    for to in $wraps; do
+      [ $((from)) -eq $((to)) ] && continue
+      [ $((from)) -eq $((0x812F)) ] && [ $((to)) -eq $((0x8370)) ] && continue
+      [ $((from)) -eq $((0x8370)) ] && [ $((to)) -eq $((0x812F)) ] && continue
+      try_cube "$from" "$to"
+    done
+  done
+  if [ -n "$saved" ]; then export GALLIUM_DRIVER=$saved; else unset GALLIUM_DRIVER; fi
+}
+try_cube() { # the WRAP swap, counted as CUBEWRAP's
+  local rec="$recorded"
+  recorded="$work/cube-recorded" # uses() must not skip it as an unused WRAP token
+  printf 'CLASSES\n' >"$recorded"
+  try WRAP "$1" "$2"
+  recorded=$rec
+}
+try_cube_wraps
+
 echo "$name: $caught token changes caught, $unused unused by the demo, $missed missed"
 echo "$caught passed, $missed failed"
 [ $missed -eq 0 ] && [ $caught -gt 0 ]

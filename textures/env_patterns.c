@@ -23,6 +23,126 @@ void gt_env_tiles(unsigned char *texels, int size, int components) {
         }
 }
 
+void gt_env_plaid(unsigned char *rgb, int size) {
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            unsigned char *p = rgb + 3 * (j * size + i);
+            const int band = (4 * i) / size, dark = ((4 * j) / size) % 2;
+            static const unsigned char colors[4][3] = {
+                {240, 90, 60}, {250, 220, 120}, {70, 170, 120}, {80, 120, 230}};
+            for (int c = 0; c < 3; ++c)
+                p[c] = (unsigned char)(dark ? colors[band][c] / 2 : colors[band][c]);
+        }
+}
+
+static unsigned char to_byte(double v) {
+    return (unsigned char)(v <= 0 ? 0 : v >= 1 ? 255 : (int)(v * 255 + 0.5));
+}
+
+void gt_env_sky(const double d[3], unsigned char rgb[3]) {
+    const double len = sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    const double x = d[0] / len, y = d[1] / len, z = d[2] / len;
+    double c[3];
+    if (y >= 0) { /* haze at the horizon to deep blue, and a sun up and to the right */
+        const double h = pow(y, 0.6);
+        c[0] = 0.85 - 0.7 * h, c[1] = 0.9 - 0.55 * h, c[2] = 0.95 - 0.2 * h;
+        const double sun[3] = {0.48, 0.6, 0.64}; /* unit */
+        const double cosine = x * sun[0] + y * sun[1] + z * sun[2];
+        const double glow = cosine > 0.97 ? 1 : cosine > 0.9 ? (cosine - 0.9) / 0.07 : 0;
+        for (int k = 0; k < 3; ++k)
+            c[k] += glow * (1.0 - c[k]) * (k == 2 ? 0.8 : 1.0);
+    } else { /* a checkerboard on the plane y = -1, fading into the haze far away */
+        const double u = x / -y, v = z / -y;
+        const int check = ((int)floor(u) + (int)floor(v)) & 1;
+        const double fade = 1 - exp(8 * y);
+        const double g[3] = {check ? 0.75 : 0.25, check ? 0.55 : 0.3, check ? 0.35 : 0.2};
+        const double haze[3] = {0.85, 0.9, 0.95};
+        for (int k = 0; k < 3; ++k)
+            c[k] = haze[k] + (g[k] - haze[k]) * fade;
+    }
+    for (int k = 0; k < 3; ++k)
+        rgb[k] = to_byte(c[k]);
+}
+
+/* The direction of face f at (sc, tc) in [-1, 1] (GL 2.1 table 3.21, inverted). */
+static void face_direction(int face, double sc, double tc, double d[3]) {
+    switch (face) {
+    case 0: d[0] = 1, d[1] = -tc, d[2] = -sc; break;
+    case 1: d[0] = -1, d[1] = -tc, d[2] = sc; break;
+    case 2: d[0] = sc, d[1] = 1, d[2] = tc; break;
+    case 3: d[0] = sc, d[1] = -1, d[2] = -tc; break;
+    case 4: d[0] = sc, d[1] = -tc, d[2] = 1; break;
+    default: d[0] = -sc, d[1] = -tc, d[2] = -1; break;
+    }
+}
+
+void gt_env_cube_face(int face, int size, unsigned char *rgb) {
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            double d[3];
+            face_direction(face, 2.0 * (i + 0.5) / size - 1, 2.0 * (j + 0.5) / size - 1, d);
+            gt_env_sky(d, rgb + 3 * (j * size + i));
+        }
+}
+
+/* The reflected direction seen at sphere-map texel centre (i, j); 0 outside the disc. */
+static int sphere_map_direction(int size, int i, int j, double r[3]) {
+    const double x = 2.0 * (i + 0.5) / size - 1, y = 2.0 * (j + 0.5) / size - 1;
+    const double zz = 1 - x * x - y * y;
+    if (zz <= 0) {
+        r[0] = 0, r[1] = 0, r[2] = -1;
+        return 0;
+    }
+    const double z = sqrt(zz);
+    r[0] = 2 * x * z, r[1] = 2 * y * z, r[2] = 2 * z * z - 1;
+    return 1;
+}
+
+void gt_env_sphere_map_traced(int size, unsigned char *rgb) {
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            double r[3];
+            sphere_map_direction(size, i, j, r);
+            gt_env_sky(r, rgb + 3 * (j * size + i));
+        }
+}
+
+void gt_env_sphere_map_from_cube(int size, const unsigned char *const faces[6], int face_size,
+                                 unsigned char *rgb) {
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            double r[3];
+            sphere_map_direction(size, i, j, r);
+            /* The face of the largest |component| (x, then y, then z on ties), and its (s, t). */
+            const double ax = fabs(r[0]), ay = fabs(r[1]), az = fabs(r[2]);
+            int face;
+            double sc, tc, ma;
+            if (ax >= ay && ax >= az) {
+                face = r[0] > 0 ? 0 : 1, ma = ax, sc = r[0] > 0 ? -r[2] : r[2], tc = -r[1];
+            } else if (ay >= az) {
+                face = r[1] > 0 ? 2 : 3, ma = ay, sc = r[0], tc = r[1] > 0 ? r[2] : -r[2];
+            } else {
+                face = r[2] > 0 ? 4 : 5, ma = az, sc = r[2] > 0 ? r[0] : -r[0], tc = -r[1];
+            }
+            /* Bilinear at texel space (s * size - 1/2), clamped to the face's edge texels. */
+            const double u = ((sc / ma + 1) / 2) * face_size - 0.5,
+                         v = ((tc / ma + 1) / 2) * face_size - 0.5;
+            const int i0 = (int)floor(u), j0 = (int)floor(v);
+            const double a = u - i0, b = v - j0;
+            for (int c = 0; c < 3; ++c) {
+                double sum = 0;
+                for (int k = 0; k < 4; ++k) {
+                    int ii = i0 + (k & 1), jj = j0 + (k >> 1);
+                    ii = ii < 0 ? 0 : ii >= face_size ? face_size - 1 : ii;
+                    jj = jj < 0 ? 0 : jj >= face_size ? face_size - 1 : jj;
+                    const double w = ((k & 1) ? a : 1 - a) * ((k >> 1) ? b : 1 - b);
+                    sum += w * faces[face][3 * (jj * face_size + ii) + c];
+                }
+                rgb[3 * (j * size + i) + c] = (unsigned char)(sum + 0.5);
+            }
+        }
+}
+
 static gt_env_vertex *put(gt_env_vertex *v, const double p[3], const double n[3], double s,
                           double t) {
     for (int c = 0; c < 3; ++c) {

@@ -14,6 +14,31 @@ extern "C" {
  * again, so DECAL and the alpha of MODULATE show it, seamless under GL_REPEAT). */
 void gt_env_tiles(unsigned char *texels, int size, int components);
 
+/* size x size RGB plaid: coloured bands along s, darker bands along t, so a generated s and t
+ * both show (texgen's linear modes). */
+void gt_env_plaid(unsigned char *rgb, int size);
+
+/* The environment the reflective objects reflect, infinitely far away, as a function of the
+ * direction d (any length; y is up): a sky from the horizon's haze to a deep blue zenith with
+ * a sun, over a checkered ground plane. Writes RGB bytes. */
+void gt_env_sky(const double d[3], unsigned char rgb[3]);
+/* Face f (0..5: +X, -X, +Y, -Y, +Z, -Z) of a cube map of gt_env_sky, size x size RGB, texel
+ * (i, j) at the direction GL 2.1 table 3.21 maps to its centre s = (i + 1/2) / size,
+ * t = (j + 1/2) / size: +X (1, -tc, -sc), -X (-1, -tc, sc), +Y (sc, 1, tc), -Y (sc, -1, -tc),
+ * +Z (sc, -tc, 1), -Z (-sc, -tc, -1) with sc = 2s - 1, tc = 2t - 1. */
+void gt_env_cube_face(int face, int size, unsigned char *rgb);
+/* A sphere map of gt_env_sky, size x size RGB, made by ray tracing: texel (s, t) sees the unit
+ * sphere's point n = (x, y, sqrt(1 - x^2 - y^2)), x = 2s - 1, y = 2t - 1, from a viewer far
+ * along +z, and shows the environment in the reflected direction r = (2 nx nz, 2 ny nz,
+ * 2 nz^2 - 1) (the inverse of GL_SPHERE_MAP's s = rx / m + 1/2: m = 4 nz). Outside the disc:
+ * the environment behind the sphere, d = (0, 0, -1) (the singular direction's colour). */
+void gt_env_sphere_map_traced(int size, unsigned char *rgb);
+/* The same sphere map resampled from a cube map (faces[0..5], face_size square, as
+ * gt_env_cube_face makes them): each texel's r looked up bilinearly (CLAMP_TO_EDGE) on the face
+ * its largest component picks. */
+void gt_env_sphere_map_from_cube(int size, const unsigned char *const faces[6], int face_size,
+                                 unsigned char *rgb);
+
 /* A mesh as a triangle list: 3 * triangle_count vertices of position (object space), unit
  * normal and texture coordinate (s, t). */
 typedef struct gt_env_vertex {
