@@ -108,6 +108,16 @@ void gt_ref_scene_unit(gt_ref_scene *scene, int unit, const gt_ref_texture *text
                        const gt_ref_sampler *sampler, const gt_ref_texenv *env);
 /* glDisable of the unit's texture target: the unit passes its color through. */
 void gt_ref_scene_disable_unit(gt_ref_scene *scene, int unit);
+/* This scene is a second pass over first (a scene begun and described, not ended: this call
+ * takes it over and frees it), as the multipass light map draws it: with glEnable(GL_BLEND),
+ * glBlendFunc(sfactor, dfactor) and glDepthFunc(GL_EQUAL); gt_ref_scene_end of this scene
+ * ends both. Its fragments pass the depth test where the first pass shows its
+ * shape same_as (0-based count of its gt_ref_scene_triangle / _quad calls) drawn again with the
+ * same vertices, and fail where anything else shows. Factors: sfactor GL_ZERO, GL_ONE,
+ * GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA; dfactor GL_ZERO,
+ * GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA. */
+void gt_ref_scene_second_pass(gt_ref_scene *scene, gt_ref_scene *first, int sfactor, int dfactor,
+                              int same_as);
 /* glColorMask(red, green, blue, alpha) after the clear, for the whole frame: a channel not
  * written keeps the clear colour's value. */
 void gt_ref_scene_color_mask(gt_ref_scene *scene, int red, int green, int blue, int alpha);

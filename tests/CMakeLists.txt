@@ -135,3 +135,15 @@ add_executable(ref_lighting_tests ref_lighting_test.cpp)
 target_link_libraries(ref_lighting_tests PRIVATE gltexlab_ref GTest::gtest_main)
 target_compile_options(ref_lighting_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(ref_lighting_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+
+# snapshot: light_map's multipass (left) and multitexture (right) halves agree within the
+# bound their roundings allow (halves_agree.cpp derives 6), on each driver's renders.
+add_executable(halves_agree halves_agree.cpp)
+target_link_libraries(halves_agree PRIVATE gltexlab_verify)
+target_compile_options(halves_agree PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME snapshot.light_map.methods_agree.${driver} COMMAND halves_agree 6
+    ${out}/light_map/egl-${driver}/shift-0.png ${out}/light_map/egl-${driver}/shift-0.25.png)
+  set_tests_properties(snapshot.light_map.methods_agree.${driver} PROPERTIES LABELS snapshot
+    FIXTURES_REQUIRED renders.light_map.${driver})
+endforeach()

@@ -697,3 +697,33 @@ TEST(TexEnvScene, IdealAndBoundsAreTheChainsOwn) {
     const double r1 = 200.0 * 200.0 / 255.0;
     EXPECT_NEAR(want.r, r1 * (1 - 51 / 255.0) + kEnvColor.r * 51 / 255.0, 1e-9);
 }
+
+// --- a second pass blended over a first (the multipass light map) -----------------------------
+
+TEST(BlendedScene, ZeroSrcColorMultipliesTheStoredBytesWhereTheSameShapeShows) {
+    // First pass: the quad with texel (200, 100, 50, 255) under REPLACE; second pass: the same
+    // quad with texel (128, 255, 0, 255): glBlendFunc(GL_ZERO, GL_SRC_COLOR) gives dst * src.
+    auto first = std::make_shared<Scene>(Viewport{0, 0, 8, 8}, Color(0, 0, 0, 255));
+    auto second = std::make_shared<Scene>(Viewport{0, 0, 8, 8}, Color(0, 0, 0, 255));
+    SceneState a, b;
+    a.units[0] = scene_unit({200, 100, 50, 255}, classic(GL_REPLACE));
+    b.units[0] = scene_unit({128, 255, 0, 255}, classic(GL_REPLACE));
+    add_viewport_quad(*first, a);
+    add_viewport_quad(*second, b);
+    const BlendedScene blended(first, second, GL_ZERO, GL_SRC_COLOR, 0);
+    const Color want(200 * 128 / 255.0, 100, 0, 255);
+    const ColorRange r = blended.bounds(3, 3);
+    for (int c = 0; c < 4; ++c) {
+        EXPECT_NEAR(blended.ideal(3, 3)[c], want[c], 1e-9) << "channel " << c;
+        // src within 0.5 (+ the texenv's float latitude) of its value, one 8-bit product
+        // (128/255), the final rounding (0.5): 200 * 0.5 / 255 + 128/255 + 0.5 ~ 1.4 at most.
+        EXPECT_LE(r.lo[c], want[c]);
+        EXPECT_GE(r.hi[c], want[c]);
+        EXPECT_LT(r.hi[c] - r.lo[c], 2 * 1.41) << "channel " << c;
+    }
+    // Where the first pass shows another shape (here: none, shape 1), the second pass fails
+    // the depth test and the first pass stays.
+    const BlendedScene elsewhere(first, second, GL_ZERO, GL_SRC_COLOR, 1);
+    EXPECT_NEAR(elsewhere.ideal(3, 3).r, 200, 1e-9);
+    EXPECT_THROW(BlendedScene(first, second, GL_SRC_COLOR, GL_ZERO, 0), std::invalid_argument);
+}

@@ -34,7 +34,7 @@ __attribute__((destructor)) static void write_log(void) {
     FILE *f = path ? fopen(path, "w") : NULL;
     if (!f) return;
     fprintf(f, "CLASSES WRAP CUBEWRAP MAG MIN ENVMODE CRGB CALPHA SOURCE ORGB OALPHA GENMODE BLENDS BLENDD "
-               "DEPTH UNIT TARGET COORD\n");
+               "DEPTH UNIT MTCOORD TARGET COORD\n");
     for (int k = 0; k < seen_count; ++k)
         fprintf(f, "%s 0x%X\n", seen[k].cls, seen[k].token);
     fclose(f);
@@ -101,12 +101,12 @@ void glActiveTextureARB(GLenum unit) {
 }
 void glMultiTexCoord2f(GLenum unit, GLfloat s, GLfloat t) {
     REAL("glMultiTexCoord2f", void, (GLenum, GLfloat, GLfloat));
-    record("UNIT", unit);
+    record("MTCOORD", unit);
     real(unit, s, t);
 }
 void glMultiTexCoord2fARB(GLenum unit, GLfloat s, GLfloat t) {
     REAL("glMultiTexCoord2fARB", void, (GLenum, GLfloat, GLfloat));
-    record("UNIT", unit);
+    record("MTCOORD", unit);
     real(unit, s, t);
 }
 void glEnable(GLenum cap) {

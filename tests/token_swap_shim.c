@@ -64,7 +64,8 @@ void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
 /* ---- Texture environment, texgen, blending, depth, units and enables (token_classes.h) ----
  * Classes ENVMODE, CRGB, CALPHA, SOURCE, ORGB, OALPHA (glTexEnv), GENMODE (glTexGen), BLENDS,
  * BLENDD (glBlendFunc's source and destination factor), DEPTH (glDepthFunc), UNIT
- * (glActiveTexture and glMultiTexCoord2f's unit), TARGET and COORD (glEnable of a texture target,
+ * (glActiveTexture's unit), MTCOORD (glMultiTexCoord2f's unit: a class of its own, since
+ * renaming a unit in every call at once changes nothing), TARGET and COORD (glEnable of a texture target,
  * of a texgen coordinate). */
 #include "token_classes.h"
 
@@ -116,11 +117,11 @@ void glActiveTextureARB(GLenum unit) {
 }
 void glMultiTexCoord2f(GLenum unit, GLfloat s, GLfloat t) {
     REAL_CALL("glMultiTexCoord2f", void, (GLenum, GLfloat, GLfloat));
-    real(swapped("UNIT", unit), s, t);
+    real(swapped("MTCOORD", unit), s, t);
 }
 void glMultiTexCoord2fARB(GLenum unit, GLfloat s, GLfloat t) {
     REAL_CALL("glMultiTexCoord2fARB", void, (GLenum, GLfloat, GLfloat));
-    real(swapped("UNIT", unit), s, t);
+    real(swapped("MTCOORD", unit), s, t);
 }
 void glEnable(GLenum cap) {
     REAL_CALL("glEnable", void, (GLenum));

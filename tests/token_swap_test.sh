@@ -71,18 +71,45 @@ try_recorded_classes() {
     [GENMODE]="0x2401 0x2400 0x2402 0x8511 0x8512" # OBJECT_LINEAR EYE_LINEAR SPHERE NORMAL REFLECTION
     [BLENDS]="$factors 0x308" [BLENDD]="$factors"
     [DEPTH]="0x200 0x201 0x202 0x203 0x204 0x205 0x206 0x207"
-    [UNIT]="0x84C0 0x84C1 0x84C2"
+    [UNIT]="0x84C0 0x84C1 0x84C2" [MTCOORD]="0x84C0 0x84C1 0x84C2"
     [TARGET]="0xDE0 0xDE1 0x806F 0x8513" # 1D 2D 3D CUBE_MAP
     [COORD]="0xC60 0xC61 0xC62 0xC63")   # GEN_S .. GEN_Q
   [ -f "$recorded" ] || return 0
   local cls from to
-  for cls in ENVMODE CRGB CALPHA SOURCE ORGB OALPHA GENMODE BLENDS BLENDD DEPTH UNIT TARGET COORD; do
+  for cls in ENVMODE CRGB CALPHA SOURCE ORGB OALPHA GENMODE BLENDS BLENDD DEPTH UNIT MTCOORD TARGET COORD; do
     for from in $(awk -v c="$cls" '$1 == c { print $2 }' "$recorded"); do
       for to in ${lists[$cls]}; do
-        [ $((from)) -eq $((to)) ] || try "$cls" "$from" "$to"
+        [ $((from)) -eq $((to)) ] && continue
+        if listed_equivalent "$cls" "$from" "$to"; then try_equivalent "$cls" "$from" "$to"; else try "$cls" "$from" "$to"; fi
       done
     done
   done
+}
+# Swaps token_swap_equivalences.txt lists for this demo as giving the same image by
+# construction (each with its reason): run, and every render must equal the recorder's run
+# byte for byte; a difference fails as a wrong claim.
+listed_equivalent() {
+  awk -v d="$name" -v c="$1" -v f="$(printf '0x%X' "$2")" -v t="$(printf '0x%X' "$3")" \
+    '$1 == d && $2 == c && toupper($3) == toupper(f) && toupper($4) == toupper(t) { found = 1 }
+     END { exit !found }' "$(dirname "$0")/token_swap_equivalences.txt"
+}
+equivalent=0
+try_equivalent() {
+  k=$((k + 1))
+  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim" \
+    "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
+  local f differ=0
+  for f in "$work/record"/*.png; do
+    case $f in *.expected.png | *.diff.png | *.mask.png) continue ;; esac
+    cmp -s "$f" "$work/$k/$(basename "$f")" || differ=1
+  done
+  if [ $differ -eq 0 ]; then
+    equivalent=$((equivalent + 1))
+    echo "same    $1 $2 -> $3: every render equal, as token_swap_equivalences.txt says"
+  else
+    missed=$((missed + 1))
+    echo "MISSED  $1 $2 -> $3: listed as equivalent, but the renders differ and the check passed"
+  fi
 }
 try_recorded_classes
 
@@ -115,6 +142,7 @@ try_cube() { # the WRAP swap, counted as CUBEWRAP's
 }
 try_cube_wraps
 
+[ "${equivalent:-0}" -gt 0 ] && echo "$name: $equivalent token changes give the same image by construction (token_swap_equivalences.txt), checked"
 echo "$name: $caught token changes caught, $unused unused by the demo, $missed missed"
 echo "$caught passed, $missed failed"
 [ $missed -eq 0 ] && [ $caught -gt 0 ]

@@ -143,6 +143,35 @@ void gt_env_sphere_map_from_cube(int size, const unsigned char *const faces[6], 
         }
 }
 
+void gt_env_bricks(unsigned char *rgba, int size) {
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            unsigned char *p = rgba + 4 * (j * size + i);
+            const int row = j / 8, shifted = (i + (row % 2) * 8) % size;
+            const int brick = (shifted / 16) + 7 * row;
+            if (j % 8 == 0 || shifted % 16 == 0) { /* mortar */
+                p[0] = p[1] = 150, p[2] = 140, p[3] = 128;
+                continue;
+            }
+            const int shade = (brick * 37) % 40; /* each brick its own shade */
+            p[0] = (unsigned char)(150 + shade + (i * j) % 7);
+            p[1] = (unsigned char)(60 + shade / 2);
+            p[2] = (unsigned char)(40 + shade / 3);
+            p[3] = 255;
+        }
+}
+
+void gt_env_light_map(unsigned char *rgb, int size) {
+    static const double warm[3] = {1.0, 0.85, 0.6};
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            const double s = (i + 0.5) / size - 0.5, t = (j + 0.5) / size - 0.62;
+            const double spot = exp(-(s * s + t * t) / 0.05);
+            for (int c = 0; c < 3; ++c)
+                rgb[3 * (j * size + i) + c] = to_byte(0.25 + 0.75 * warm[c] * spot);
+        }
+}
+
 static gt_env_vertex *put(gt_env_vertex *v, const double p[3], const double n[3], double s,
                           double t) {
     for (int c = 0; c < 3; ++c) {

@@ -39,6 +39,14 @@ void gt_env_sphere_map_traced(int size, unsigned char *rgb);
 void gt_env_sphere_map_from_cube(int size, const unsigned char *const faces[6], int face_size,
                                  unsigned char *rgb);
 
+/* size x size RGBA bricks (16 x 8 texels each, every other row shifted by half a brick, each
+ * brick its own shade of red-brown) in a grey mortar whose alpha is 1/2 (DECAL shows it:
+ * Cf (1 - As) + Cs As); the bricks' alpha is 1. size a multiple of 16. */
+void gt_env_bricks(unsigned char *rgba, int size);
+/* size x size RGB light map: a dim ambient 0.25 plus a warm spot at (0.5, 0.62) in (s, t),
+ * falling off smoothly (every value at most 1, so a product only darkens). */
+void gt_env_light_map(unsigned char *rgb, int size);
+
 /* A mesh as a triangle list: 3 * triangle_count vertices of position (object space), unit
  * normal and texture coordinate (s, t). */
 typedef struct gt_env_vertex {

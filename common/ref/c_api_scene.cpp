@@ -21,7 +21,11 @@ struct gt_ref_scene {
     gt::ref::SceneState state;
     glm::dmat4 clip_from_object; // projection * modelview
     glm::dmat4 projection;
+    // gt_ref_scene_second_pass: the first pass and how this one is blended over it.
+    std::shared_ptr<const gt::ref::Scene> first;
+    int sfactor = 0, dfactor = 0, same_as = -1;
 };
+
 
 using gt::ref::record_errors;
 
@@ -72,7 +76,7 @@ gt_ref_texenv gt_ref_texenv_defaults(void) {
 gt_ref_scene *gt_ref_scene_begin(gt_expect *expect, const float clear_color[4],
                                  const double projection[16], const double modelview[16]) {
     auto *s = new gt_ref_scene{expect, nullptr, {}, load(projection) * load(modelview),
-                               load(projection)};
+                               load(projection), nullptr};
     record_errors(expect, [&] {
         const gt::ref::Color clear(clear_color[0] * 255.0, clear_color[1] * 255.0,
                                    clear_color[2] * 255.0, clear_color[3] * 255.0);
@@ -146,8 +150,12 @@ void gt_ref_scene_quad(gt_ref_scene *s, const gt_ref_vertex v[4]) {
 void gt_ref_scene_end(gt_ref_scene *s) {
     record_errors(s->expect, [&] {
         if (!s->scene) return;
+        std::shared_ptr<const gt::ref::PixelModel> model = s->scene;
+        if (s->first)
+            model = std::make_shared<gt::ref::BlendedScene>(s->first, s->scene, s->sfactor,
+                                                            s->dfactor, s->same_as);
         s->expect->impl.set_model(0, 0, s->expect->impl.width(), s->expect->impl.height(),
-                                  s->scene);
+                                  model);
     });
     delete s;
 }
@@ -184,6 +192,20 @@ void gt_ref_scene_color_mask(gt_ref_scene *s, int red, int green, int blue, int 
     record_errors(s->expect, [&] {
         if (s->scene) s->scene->set_color_mask({red != 0, green != 0, blue != 0, alpha != 0});
     });
+}
+
+void gt_ref_scene_second_pass(gt_ref_scene *s, gt_ref_scene *first, int sfactor, int dfactor,
+                              int same_as) {
+    record_errors(s->expect, [&] {
+        if (!first || first == s || first->first)
+            throw std::invalid_argument("reference: a second pass needs a first pass scene");
+        s->first = first->scene; // null if its begin failed: that error is recorded
+        if (!first->scene) throw std::invalid_argument("reference: the first pass has no scene");
+        s->sfactor = sfactor;
+        s->dfactor = dfactor;
+        s->same_as = same_as;
+    });
+    delete first; // its primitives live on in s->first
 }
 
 void gt_ref_scene_modelview(gt_ref_scene *s, const double modelview[16]) {

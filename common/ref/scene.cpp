@@ -380,3 +380,129 @@ ColorRange Scene::bounds(int x, int y) const {
 }
 
 } // namespace gt::ref
+
+namespace gt::ref {
+
+bool Scene::candidates(int x, int y, std::vector<Candidate> &out) const {
+    out.clear();
+    const Cover &c =
+        cover_[static_cast<size_t>(y - viewport_.y) * viewport_.width + (x - viewport_.x)];
+    if (c.overflow) return false;
+    for (int k = 0; k < c.count; ++k) {
+        const int p = c.sources[k];
+        out.push_back({p < 0 ? -1 : primitives_[p].shape,
+                       widened(primitive_range(p, x, y), kFramebufferRounding)});
+    }
+    return true;
+}
+
+int Scene::ideal_shape(int x, int y) const {
+    const Cover &c =
+        cover_[static_cast<size_t>(y - viewport_.y) * viewport_.width + (x - viewport_.x)];
+    return c.ideal < 0 ? -1 : primitives_[c.ideal].shape;
+}
+
+namespace {
+bool source_factor_modelled(int f) {
+    return f == GL_ZERO || f == GL_ONE || f == GL_DST_COLOR || f == GL_ONE_MINUS_DST_COLOR ||
+           f == GL_DST_ALPHA || f == GL_ONE_MINUS_DST_ALPHA;
+}
+bool destination_factor_modelled(int f) {
+    return f == GL_ZERO || f == GL_ONE || f == GL_SRC_COLOR || f == GL_ONE_MINUS_SRC_COLOR ||
+           f == GL_SRC_ALPHA || f == GL_ONE_MINUS_SRC_ALPHA;
+}
+// A factor in [0, 255] for channel value c and alpha a of the colour it reads.
+double factor(int f, double c, double a) {
+    switch (f) {
+    case GL_ZERO: return 0;
+    case GL_ONE: return 255;
+    case GL_SRC_COLOR: case GL_DST_COLOR: return c;
+    case GL_ONE_MINUS_SRC_COLOR: case GL_ONE_MINUS_DST_COLOR: return 255 - c;
+    case GL_SRC_ALPHA: case GL_DST_ALPHA: return a;
+    default: return 255 - a; // GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_DST_ALPHA
+    }
+}
+// Channel k of src * sfactor + dst * dfactor, 8-bit units, clamped.
+double blend(int sf, int df, int k, const Color &src, const Color &dst) {
+    const double v =
+        (src[k] * factor(sf, dst[k], dst.a) + dst[k] * factor(df, src[k], src.a)) / 255.0;
+    return std::clamp(v, 0.0, 255.0);
+}
+} // namespace
+
+BlendedScene::BlendedScene(std::shared_ptr<const Scene> first, std::shared_ptr<const Scene> second,
+                           int sfactor, int dfactor, int same_as)
+    : first_(std::move(first)), second_(std::move(second)), sfactor_(sfactor), dfactor_(dfactor),
+      same_as_(same_as) {
+    if (!source_factor_modelled(sfactor) || !destination_factor_modelled(dfactor))
+        throw std::invalid_argument("reference: glBlendFunc(" + token_name(sfactor) + ", " +
+                                    token_name(dfactor) + ") is not modelled");
+}
+
+Color BlendedScene::ideal(int x, int y) const {
+    Color v = first_->ideal(x, y);
+    if (first_->ideal_shape(x, y) == same_as_) {
+        // The first pass stored bytes: the correctly rounded ones.
+        const Color dst = glm::roundEven(glm::clamp(v, 0.0, 255.0)), src = second_->ideal(x, y);
+        for (int k = 0; k < 4; ++k)
+            v[k] = blend(sfactor_, dfactor_, k, src, dst);
+    }
+    for (int k = 0; k < 4; ++k)
+        if (!second_->color_mask()[k]) v[k] = first_->clear_color()[k];
+    return v;
+}
+
+ColorRange BlendedScene::bounds(int x, int y) const {
+    std::vector<Scene::Candidate> candidates;
+    ColorRange r{Color(HUGE_VAL), Color(-HUGE_VAL)};
+    if (!first_->candidates(x, y, candidates)) {
+        r = {Color(-kFramebufferRounding), Color(255 + kFramebufferRounding)};
+    } else {
+        const ColorRange src = second_->bounds(x, y);
+        const int products = (sfactor_ != GL_ZERO && sfactor_ != GL_ONE) +
+                             (dfactor_ != GL_ZERO && dfactor_ != GL_ONE);
+        const double slack = products * kTexEnvProductRounding + kFramebufferRounding;
+        for (const Scene::Candidate &c : candidates) {
+            if (c.shape != same_as_) { // the depth test fails there: the first pass stays
+                include(r, c.range);
+                continue;
+            }
+            // The stored bytes the first pass may have left, and every corner of the box.
+            ColorRange dst;
+            for (int k = 0; k < 4; ++k) {
+                dst.lo[k] = std::ceil(std::max(c.range.lo[k], 0.0) - 1e-9);
+                dst.hi[k] = std::floor(std::min(c.range.hi[k], 255.0) + 1e-9);
+            }
+            ColorRange b{Color(HUGE_VAL), Color(-HUGE_VAL)};
+            for (int corner = 0; corner < 16; ++corner) {
+                Color s, d;
+                for (int k = 0; k < 4; ++k) {
+                    s[k] = std::clamp(corner & 1 ? src.hi[k] : src.lo[k], 0.0, 255.0);
+                    d[k] = corner & 4 ? dst.hi[k] : dst.lo[k];
+                }
+                // Alpha has its own corner bits (2, 8) so colour and alpha vary independently.
+                s.a = std::clamp(corner & 2 ? src.hi.a : src.lo.a, 0.0, 255.0);
+                d.a = corner & 8 ? dst.hi.a : dst.lo.a;
+                for (int k = 0; k < 4; ++k) {
+                    const double v = blend(sfactor_, dfactor_, k, s, d);
+                    b.lo[k] = std::min(b.lo[k], v);
+                    b.hi[k] = std::max(b.hi[k], v);
+                }
+            }
+            include(r, widened(b, slack));
+        }
+    }
+    const ColorRange cleared =
+        widened(float_color_range(first_->clear_color()), kFramebufferRounding);
+    for (int k = 0; k < 4; ++k)
+        if (!second_->color_mask()[k]) r.lo[k] = cleared.lo[k], r.hi[k] = cleared.hi[k];
+    return r;
+}
+
+std::string BlendedScene::describe(int x, int y) const {
+    return "first pass: " + first_->describe(x, y) + "; then, where it shows shape " +
+           std::to_string(same_as_) + " (glDepthFunc(GL_EQUAL)), blended with glBlendFunc(" +
+           token_name(sfactor_) + ", " + token_name(dfactor_) + "): " + second_->describe(x, y);
+}
+
+} // namespace gt::ref

@@ -63,6 +63,20 @@ class Scene : public PixelModel {
     // and every enabled unit's texture and environment.
     std::string describe(int x, int y) const override;
 
+    // For a later pass over this one (BlendedScene): what may show at (x, y), each candidate
+    // with the add_triangle / add_quad call that made it (its shape, -1 for the clear colour)
+    // and the bytes it may leave (framebuffer rounding included); false if more candidates
+    // than the scene follows may show (any value).
+    struct Candidate {
+        int shape;
+        ColorRange range;
+    };
+    bool candidates(int x, int y, std::vector<Candidate> &out) const;
+    // The shape of the ideal's source at (x, y), -1 for the clear colour.
+    int ideal_shape(int x, int y) const;
+    const std::array<bool, 4> &color_mask() const { return mask_; }
+    const Color &clear_color() const { return clear_; }
+
   private:
     struct Primitive {
         RasterTriangle triangle;
@@ -98,6 +112,35 @@ class Scene : public PixelModel {
     std::vector<SceneState> states_;
     std::vector<Cover> cover_; // viewport pixels, row-major from the bottom-left
     std::vector<int> slot_;    // add()'s scratch: pixel -> its entry, -1 between primitives
+};
+
+// A second pass drawn over a first with blending and glDepthFunc(GL_EQUAL), as the slide's
+// multipass light map does: the second pass's fragments pass the depth test exactly where the
+// first pass's visible surface is the shape `same_as` drawn again with the same vertices (GL 2.1
+// appendix A, rule 2: the same primitive under the same state produces the same fragments and
+// depths), and fail over anything nearer. Where they pass, the framebuffer gets
+//   src * sfactor + dst * dfactor   (GL 2.1 section 4.1.8)
+// with dst the first pass's stored byte and src the second pass's colour. Factors modelled:
+// sfactor ZERO, ONE, DST_COLOR, ONE_MINUS_DST_COLOR, DST_ALPHA, ONE_MINUS_DST_ALPHA and dfactor
+// ZERO, ONE, SRC_COLOR, ONE_MINUS_SRC_COLOR, SRC_ALPHA, ONE_MINUS_SRC_ALPHA: the result is then
+// multilinear in the colours, so its extremes over intervals are among their corners.
+// Latitude: src may be converted to 8 bits before blending (llvmpipe) or not (softpipe): its
+// interval is the second scene's bounds, which include that rounding; each product with a
+// factor other than ZERO or ONE is an 8-bit multiply in llvmpipe (kTexEnvProductRounding); the
+// result is rounded once more (kFramebufferRounding). Channels the second pass's colour mask
+// leaves out keep the clear colour.
+class BlendedScene : public PixelModel {
+  public:
+    // Throws std::invalid_argument for a factor not modelled.
+    BlendedScene(std::shared_ptr<const Scene> first, std::shared_ptr<const Scene> second,
+                 int sfactor, int dfactor, int same_as);
+    Color ideal(int x, int y) const override;
+    ColorRange bounds(int x, int y) const override;
+    std::string describe(int x, int y) const override;
+
+  private:
+    std::shared_ptr<const Scene> first_, second_;
+    int sfactor_, dfactor_, same_as_;
 };
 
 // The (s, t, r) a unit reads at a fragment, with what the LOD and the bounds need.
