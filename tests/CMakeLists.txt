@@ -147,3 +147,14 @@ foreach(driver IN LISTS drivers)
   set_tests_properties(snapshot.light_map.methods_agree.${driver} PROPERTIES LABELS snapshot
     FIXTURES_REQUIRED renders.light_map.${driver})
 endforeach()
+
+# cube_map on softpipe is an expected failure: softpipe's cube-map LOD ignores the face
+# projection (gl_scene_tests GlScene.SoftpipeCubeMapLodIgnoresTheFaceProjection reproduces it),
+# so its mipmapped reflections leave the bounds. The run must still end in a verification
+# failure, never a GL error or a crash; once softpipe is fixed it passes and this test fails,
+# asking for the expectation to go.
+foreach(backend IN LISTS backends)
+  set_tests_properties(snapshot.cube_map.${backend}.softpipe PROPERTIES
+    PASS_REGULAR_EXPRESSION "FAIL faces=uploaded: [0-9]+ pixels outside the bound.*FAIL faces=rendered: [0-9]+ pixels outside the bound"
+    FAIL_REGULAR_EXPRESSION "GL error")
+endforeach()

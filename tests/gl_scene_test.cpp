@@ -354,3 +354,45 @@ TEST(GlScene, CubeMapWrapModesLlvmpipeDrawsAsClampToEdge) {
         EXPECT_TRUE(as_repeat.pass()) << as_repeat.reason();
     }
 }
+
+// Mesa 22.3.6 defect, kept as an expected failure: softpipe's cube-map LOD is formed from the
+// derivatives of the direction (s, t, r) itself times size / 2 (sp_tex_sample.c,
+// compute_lambda_cube), not from the face coordinates s = (sc / |ma| + 1) / 2, which GL's
+// lambda uses (cube_map.hpp). Beyond the length dependence the first cube case shows, that
+// makes it pick a finer level wherever |ma| < 1 even for unit directions: off a face's centre by
+// up to log2(1 / |ma|) = 0.79 levels at a corner, far beyond the LOD latitude. Minimal
+// reproduction: unit directions towards the corners of +X (|ma| = 0.71), minified about 7 times,
+// LINEAR_MIPMAP_LINEAR over independent random levels. llvmpipe stays inside the bounds. The
+// cube_map demo (mipmapped, any direction) fails on softpipe for this reason; its softpipe
+// snapshots are kept as expected failures (tests/CMakeLists.txt).
+TEST(GlScene, SoftpipeCubeMapLodIgnoresTheFaceProjection) {
+    auto ctx = gt::make_egl_context(false);
+    ctx->resize(kSize, kSize);
+    const TextureData cube = random_texture(GL_TEXTURE_CUBE_MAP, 128, 4);
+    const GLuint names[2] = {upload(cube), 0};
+    auto unit_dir = [](double x, double y, double z) {
+        const glm::dvec3 d = glm::normalize(glm::dvec3(x, y, z));
+        return glm::dvec4(d, 1.0);
+    };
+    const double h = 0.3; // a 26-pixel quad across most of the face
+    const std::vector<SceneVertex> quad = {
+        {{-h, -h, -3}, {255, 255, 255, 255}, {unit_dir(1, -0.7, 0.7), {0, 0, 0, 1}}},
+        {{h, -h, -3}, {255, 255, 255, 255}, {unit_dir(1, -0.7, -0.7), {0, 0, 0, 1}}},
+        {{h, h, -3}, {255, 255, 255, 255}, {unit_dir(1, 0.7, -0.7), {0, 0, 0, 1}}},
+        {{-h, h, -3}, {255, 255, 255, 255}, {unit_dir(1, 0.7, 0.7), {0, 0, 0, 1}}}};
+    Case c{"unit directions to +X's corners, minified", quad, {}, {}};
+    gt::ref::SceneUnit &u = c.state.units[0];
+    u.enabled = true;
+    u.texture = cube.ref;
+    u.sampler.wrap_s = u.sampler.wrap_t = GL_CLAMP_TO_EDGE;
+    u.sampler.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+    u.env.mode = GL_REPLACE;
+    const gt::Verdict v = gt::verify(expectation(c, c.state), render(c, *ctx, names));
+    if (gt::gl_renderer().find("softpipe") != std::string::npos) {
+        EXPECT_FALSE(v.pass()) << "softpipe's cube-map LOD now follows the face coordinates: "
+                                  "drop the cube_map demo's expected softpipe failures";
+        std::printf("softpipe cube map LOD: %ld pixels outside (the known defect)\n", v.outside);
+    } else {
+        EXPECT_TRUE(v.pass()) << v.reason();
+    }
+}

@@ -118,11 +118,17 @@ try_recorded_classes
 # reads: that pair is the same state there and is not tried. llvmpipe (Mesa 22.3.6) ignores
 # wrap modes on cube maps and draws every one as CLAMP_TO_EDGE, a defect gl_scene_tests
 # (GlScene.CubeMapWrapModesLlvmpipeDrawsAsClampToEdge) keeps catching; these swaps run on
-# softpipe, which follows the spec, so the demo's check of them is still tested.
+# softpipe, which follows the spec there. softpipe has a cube-map LOD defect of its own
+# (GlScene.SoftpipeCubeMapLodIgnoresTheFaceProjection) that makes a mipmapped cube map fail
+# unchanged, so a swap counts as caught only if it leaves more pixels outside the bounds than
+# the unchanged demo does on softpipe.
 try_cube_wraps() {
   [ -f "$recorded" ] || return 0
+  grep -q '^CUBEWRAP ' "$recorded" || return 0
   local saved=${GALLIUM_DRIVER-} from to
   export GALLIUM_DRIVER=softpipe
+  "$exe" --headless --all-variants --out-dir "$work/cube-baseline" --references "$work/none" >/dev/null 2>&1
+  cube_baseline=$(outside_sum "$work/cube-baseline")
   for from in $(awk '$1 == "CUBEWRAP" { print $2 }' "$recorded"); do
     for to in $wraps; do
       [ $((from)) -eq $((to)) ] && continue
@@ -133,12 +139,23 @@ try_cube_wraps() {
   done
   if [ -n "$saved" ]; then export GALLIUM_DRIVER=$saved; else unset GALLIUM_DRIVER; fi
 }
-try_cube() { # the WRAP swap, counted as CUBEWRAP's
-  local rec="$recorded"
-  recorded="$work/cube-recorded" # uses() must not skip it as an unused WRAP token
-  printf 'CLASSES\n' >"$recorded"
-  try WRAP "$1" "$2"
-  recorded=$rec
+outside_sum() { awk -F, 'FNR > 1 { s += $9 } END { print s + 0 }' "$1/report.csv" 2>/dev/null || echo 0; }
+try_cube() { # the WRAP swap, on cube maps, on softpipe
+  k=$((k + 1))
+  GT_SWAP="WRAP $1 $2" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim" \
+    "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
+  local rc=$? swaps outside
+  swaps=$(cat "$work/swaps" 2>/dev/null || echo 0)
+  outside=$(outside_sum "$work/$k")
+  if [ "$swaps" -eq 0 ]; then
+    unused=$((unused + 1))
+  elif [ $rc -eq 1 ] && [ "$outside" -gt "$cube_baseline" ]; then
+    caught=$((caught + 1))
+    echo "caught  CUBEWRAP $1 -> $2 (softpipe): $outside pixels outside the bounds, $cube_baseline unchanged"
+  else
+    missed=$((missed + 1))
+    echo "MISSED  CUBEWRAP $1 -> $2 (softpipe, rc $rc, $swaps calls changed, $outside pixels outside, $cube_baseline unchanged):"; cat "$work/log"
+  fi
 }
 try_cube_wraps
 

@@ -172,6 +172,48 @@ void gt_env_light_map(unsigned char *rgb, int size) {
         }
 }
 
+/* Side walls show a window (sky blue, a bar across it) and a dark skirting; the floor (-Y)
+ * tiles; the ceiling (+Y) a lamp. */
+static const gt_env_rect side_rects[] = {
+    {0, 0, 64, 6, {60, 40, 30}},       {20, 28, 44, 52, {150, 200, 250}},
+    {20, 39, 44, 41, {240, 240, 235}}, {31, 28, 33, 52, {240, 240, 235}}};
+static const gt_env_rect floor_rects[] = {
+    {0, 0, 32, 32, {200, 190, 170}}, {32, 32, 64, 64, {200, 190, 170}},
+    {0, 32, 32, 64, {90, 70, 60}},   {32, 0, 64, 32, {90, 70, 60}}};
+static const gt_env_rect ceiling_rects[] = {{24, 24, 40, 40, {255, 250, 200}}};
+
+int gt_env_room(int face, unsigned char wall[3], const gt_env_rect **rects) {
+    static const unsigned char walls[6][3] = {{200, 90, 80}, {80, 170, 110}, {230, 230, 220},
+                                              {0, 0, 0},     {90, 120, 200}, {210, 180, 70}};
+    for (int c = 0; c < 3; ++c)
+        wall[c] = walls[face][c];
+    if (face == 2) {
+        *rects = ceiling_rects;
+        return (int)(sizeof ceiling_rects / sizeof ceiling_rects[0]);
+    }
+    if (face == 3) {
+        *rects = floor_rects;
+        return (int)(sizeof floor_rects / sizeof floor_rects[0]);
+    }
+    *rects = side_rects;
+    return (int)(sizeof side_rects / sizeof side_rects[0]);
+}
+
+void gt_env_room_face(int face, unsigned char *rgb) {
+    unsigned char wall[3];
+    const gt_env_rect *rects;
+    const int n = gt_env_room(face, wall, &rects);
+    for (int j = 0; j < GT_ENV_ROOM; ++j)
+        for (int i = 0; i < GT_ENV_ROOM; ++i) {
+            const unsigned char *c = wall;
+            for (int k = 0; k < n; ++k) /* later rectangles over earlier ones, as drawn */
+                if (i >= rects[k].x0 && i < rects[k].x1 && j >= rects[k].y0 && j < rects[k].y1)
+                    c = rects[k].rgb;
+            for (int k = 0; k < 3; ++k)
+                rgb[3 * (j * GT_ENV_ROOM + i) + k] = c[k];
+        }
+}
+
 static gt_env_vertex *put(gt_env_vertex *v, const double p[3], const double n[3], double s,
                           double t) {
     for (int c = 0; c < 3; ++c) {

@@ -47,6 +47,20 @@ void gt_env_bricks(unsigned char *rgba, int size);
  * falling off smoothly (every value at most 1, so a product only darkens). */
 void gt_env_light_map(unsigned char *rgb, int size);
 
+/* A room for a cube map drawn by GL itself (render to texture): face f (0..5, +X .. -Z) of
+ * GT_ENV_ROOM x GT_ENV_ROOM texels is its wall colour with a few axis-aligned rectangles on it
+ * (a window, a door, floor tiles, a lamp), every edge on a texel boundary and every colour a
+ * byte, so GL's glClear and glRecti in an orthographic 0..size view write exactly these
+ * bytes. gt_env_room returns face f's wall colour and rectangles (x0, y0 inclusive, x1, y1
+ * exclusive, in texels); gt_env_room_face draws the same into rgb. */
+#define GT_ENV_ROOM 64
+typedef struct gt_env_rect {
+    int x0, y0, x1, y1;
+    unsigned char rgb[3];
+} gt_env_rect;
+int gt_env_room(int face, unsigned char wall[3], const gt_env_rect **rects);
+void gt_env_room_face(int face, unsigned char *rgb);
+
 /* A mesh as a triangle list: 3 * triangle_count vertices of position (object space), unit
  * normal and texture coordinate (s, t). */
 typedef struct gt_env_vertex {

@@ -1,0 +1,174 @@
+/* Slide "Cube mapping": compute the reflection vector r; the largest |component| picks the
+ * face, the other two divided by it give the coordinates (GL 2.1 table 3.21):
+ *   +X: (sc, tc, ma) = (-rz, -ry, rx)   -X: (rz, -ry, rx)   +Y: (rx, rz, ry)   -Y: (rx, -rz, ry)
+ *   +Z: (rx, -ry, rz)                   -Z: (-rx, -ry, rz)  s = (sc / |ma| + 1) / 2, t likewise
+ * The slide's r = (5, -1, 2): +X, (ry, rz) / 5 = (-1/5, 2/5); GL's s = (-2/5 + 1) / 2 = 0.3,
+ * t = (1/5 + 1) / 2 = 0.6. A tinted mirror torus, GL_REFLECTION_MAP on s, t, r, mipmapped with
+ * glGenerateMipmap. F cube faces: uploaded (glTexImage2D, a procedural sky) or rendered (a room
+ * drawn into each face through a framebuffer object every frame). Mouse drag / wheel: turn.
+ * --set faces=uploaded|rendered
+ * Try:  ./gltexlab show cube_map --set faces=rendered */
+#include "env_patterns.h"
+#include "gt_demo.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <string.h>
+
+enum { FACES };
+static const gt_choice sources[] = {{"uploaded", 0}, {"rendered", 1}};
+static const gt_option options[] = {{"faces", 'f', "cube map faces", GT_TOKENS(sources)}};
+
+#define FACE GT_ENV_ROOM
+static unsigned char sky[6][FACE * FACE * 3], room[6][FACE * FACE * 3];
+static const float clear_color[4] = {0.1f, 0.1f, 0.15f, 1.0f}, tint[4] = {0.9f, 0.95f, 1.0f, 1};
+static gt_env_mesh torus;
+static int order[4096];
+static GLuint tex[2], fbo; /* uploaded, rendered */
+
+static void matrices(double projection[16], double modelview[16]) {
+    const gt_view view = gt_current_view();
+    gt_ref_matrix_identity(projection);
+    gt_ref_matrix_frustum(projection, -0.5, 0.5, -0.5, 0.5, 1.5, 10);
+    gt_ref_matrix_identity(modelview);
+    gt_ref_matrix_translate(modelview, 0, 0, -4.5 / view.zoom);
+    gt_ref_matrix_rotate(modelview, view.pitch - 55, 1, 0, 0);
+    gt_ref_matrix_rotate(modelview, view.yaw + 20, 0, 0, 1);
+}
+
+/* Each face of the rendered cube map: its wall cleared, then its rectangles (env_patterns). */
+static void render_room(void) {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, FACE, FACE);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, FACE, 0, FACE, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    for (int f = 0; f < 6; ++f) {
+        unsigned char wall[3];
+        const gt_env_rect *r;
+        const int n = gt_env_room(f, wall, &r);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
+                               GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, tex[1], 0);
+        glClearColor(wall[0] / 255.0f, wall[1] / 255.0f, wall[2] / 255.0f, 1);
+        glClear(GL_COLOR_BUFFER_BIT);
+        for (int k = 0; k < n; ++k) {
+            glColor3ubv(r[k].rgb);
+            glRecti(r[k].x0, r[k].y0, r[k].x1, r[k].y1);
+        }
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, gt_target_framebuffer());
+}
+
+static void init(void) {
+    for (int f = 0; f < 6; ++f) {
+        gt_env_cube_face(f, FACE, sky[f]);
+        gt_env_room_face(f, room[f]);
+    }
+    torus = gt_env_torus(1.0, 0.4, 48, 24);
+    glGenTextures(2, tex);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int k = 0; k < 2; ++k) {
+        glBindTexture(GL_TEXTURE_CUBE_MAP, tex[k]);
+        for (int f = 0; f < 6; ++f)
+            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGB8, FACE, FACE, 0, GL_RGB,
+                         GL_UNSIGNED_BYTE, k ? NULL : sky[f]);
+    }
+    glBindTexture(GL_TEXTURE_CUBE_MAP, tex[0]);
+    glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
+    glGenFramebuffers(1, &fbo);
+}
+
+static void draw(const gt_value *opt, int width, int height) {
+    const int rendered = opt[FACES].gl;
+    if (rendered) {
+        render_room();
+        glBindTexture(GL_TEXTURE_CUBE_MAP, tex[1]);
+        glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
+        glViewport(0, 0, width, height);
+    }
+    double projection[16], modelview[16];
+    matrices(projection, modelview);
+    glClearColor(clear_color[0], clear_color[1], clear_color[2], clear_color[3]);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(projection);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(modelview);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, tex[rendered]);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_CUBE_MAP, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
+    glEnable(GL_TEXTURE_GEN_S);
+    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_GEN_R);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    glColor4fv(tint);
+    const int n = gt_env_front_triangles(&torus, modelview, order);
+    glBegin(GL_TRIANGLES);
+    for (int k = 0; k < 3 * n; ++k) {
+        const gt_env_vertex *v = &torus.vertices[3 * order[k / 3] + k % 3];
+        glNormal3dv(v->normal);
+        glVertex3dv(v->position);
+    }
+    glEnd();
+    glDisable(GL_TEXTURE_CUBE_MAP);
+    glDisable(GL_TEXTURE_GEN_S), glDisable(GL_TEXTURE_GEN_T), glDisable(GL_TEXTURE_GEN_R);
+}
+
+/* The faces as GL holds them (the room is what render_room draws, byte for byte), the levels
+ * as this driver's glGenerateMipmap makes them, r per vertex with its float latitude. */
+static void reference(const gt_value *opt, gt_expect *expect) {
+    static gt_ref_texture *cubes[2];
+    if (!cubes[0]) {
+        for (int k = 0; k < 2; ++k) {
+            const unsigned char *f[6];
+            for (int i = 0; i < 6; ++i)
+                f[i] = k ? room[i] : sky[i];
+            cubes[k] = gt_ref_texture_cube(GL_RGB, FACE, f);
+            gt_ref_texture_generate_mipmaps(expect, cubes[k]);
+        }
+    }
+    gt_ref_sampler sampler = gt_ref_sampler_defaults();
+    sampler.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+    sampler.wrap_s = sampler.wrap_t = GL_CLAMP_TO_EDGE;
+    const gt_ref_texenv env = gt_ref_texenv_defaults(); /* GL_MODULATE */
+    gt_ref_texgen gen = gt_ref_texgen_defaults();
+    for (int c = 0; c < 3; ++c)
+        gen.enabled[c] = 1, gen.mode[c] = GL_REFLECTION_MAP;
+    double projection[16], modelview[16];
+    matrices(projection, modelview);
+    gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, projection, modelview);
+    gt_ref_scene_unit(scene, 0, cubes[opt[FACES].gl], &sampler, &env);
+    const int n = gt_env_front_triangles(&torus, modelview, order);
+    for (int t = 0; t < n; ++t) {
+        gt_ref_vertex v[3];
+        double worst = 0;
+        memset(v, 0, sizeof v);
+        for (int k = 0; k < 3; ++k) {
+            const gt_env_vertex *m = &torus.vertices[3 * order[t] + k];
+            const double p[4] = {m->position[0], m->position[1], m->position[2], 1};
+            const double current[4] = {0, 0, 0, 1};
+            memcpy(v[k].position, p, sizeof p);
+            for (int c = 0; c < 4; ++c)
+                v[k].color[c] = tint[c];
+            const double e = gt_ref_texgen_vertex(expect, &gen, modelview, NULL, p, m->normal, 0,
+                                                  current, v[k].texcoord[0]);
+            worst = e > worst ? e : worst;
+        }
+        gt_ref_scene_texcoord_latitude(scene, 0, worst);
+        gt_ref_scene_triangle(scene, v);
+    }
+    gt_ref_scene_end(scene);
+}
+
+GT_DEMO(.name = "cube_map", .title = "Cube mapping: the reflection vector picks a face",
+        GT_OPTIONS(options), .width = 256, .height = 256, .orbit = 1, .gl_version = "1.3",
+        .gl_extensions = "GL_ARB_framebuffer_object", .init = init, .draw = draw,
+        .reference = reference)
