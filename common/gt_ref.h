@@ -121,6 +121,11 @@ void gt_ref_scene_second_pass(gt_ref_scene *scene, gt_ref_scene *first, int sfac
 /* glColorMask(red, green, blue, alpha) after the clear, for the whole frame: a channel not
  * written keeps the clear colour's value. */
 void gt_ref_scene_color_mask(gt_ref_scene *scene, int red, int green, int blue, int alpha);
+/* glUseProgram of shaders/bump.vert + bump.frag (on: 1) or 0: the primitives added from now
+ * on are shaded as that program does, rgb = max(n . l / |l|, 0) * base, alpha base's, with n
+ * unit 0's texel decoded (2 c - 1), l the primary colour decoded, base unit 1's texel
+ * (common/ref/scene.hpp, Shading::bump_diffuse). Units 0 and 1 must be set. */
+void gt_ref_scene_bump_shader(gt_ref_scene *scene, int on);
 /* glLoadMatrixd(modelview) between primitives: the primitives added from now on (two objects,
  * each with its own modelview, in one scene). */
 void gt_ref_scene_modelview(gt_ref_scene *scene, const double modelview[16]);

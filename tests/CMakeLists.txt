@@ -164,3 +164,9 @@ add_executable(env_patterns_tests env_patterns_test.cpp)
 target_link_libraries(env_patterns_tests PRIVATE gltexlab_textures gltexlab_ref GTest::gtest_main)
 target_compile_options(env_patterns_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(env_patterns_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+
+# unit: a broken GLSL program (compile error on a known line, link error, missing file) stops
+# bump_mapping with the driver's log naming the file and line.
+add_test(NAME unit.shader_errors.bump_mapping COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_error_test.sh
+  $<TARGET_FILE:bump_mapping> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors)
+set_tests_properties(unit.shader_errors.bump_mapping PROPERTIES LABELS unit)

@@ -727,3 +727,45 @@ TEST(BlendedScene, ZeroSrcColorMultipliesTheStoredBytesWhereTheSameShapeShows) {
     EXPECT_NEAR(elsewhere.ideal(3, 3).r, 200, 1e-9);
     EXPECT_THROW(BlendedScene(first, second, GL_SRC_COLOR, GL_ZERO, 0), std::invalid_argument);
 }
+
+// --- shaders/bump.frag's formula (Shading::bump_diffuse) --------------------------------------
+
+TEST(BumpShading, IsTheNormalMapsDotTheNormalizedLightTimesTheBase) {
+    // n encoded (0.6, 0, 0.8) -> bytes (n + 1) / 2 * 255; l = (0, 0, 0.5) encoded, not unit:
+    // the shader normalizes it, so n . l^ = 0.8 (DOT3 would give 0.4); base (200, 100, 50, 255).
+    const Color n(encode_normal_component(0.6), encode_normal_component(0),
+                  encode_normal_component(0.8), 255);
+    const Color l(127.5, 127.5, encode_normal_component(0.5), 255);
+    Scene scene(Viewport{0, 0, 8, 8}, Color(0, 0, 0, 255));
+    SceneState state;
+    state.shading = Shading::bump_diffuse;
+    state.units[0] = scene_unit({0, 0, 0, 0}, classic(GL_REPLACE));
+    state.units[1] = scene_unit({200, 100, 50, 255}, classic(GL_REPLACE));
+    // 1x1 textures hold bytes: use the nearest bytes of n and check against them exactly.
+    const Color nb = glm::round(n);
+    state.units[0].texture = one_texel(nb);
+    RasterVertex v[4];
+    const double xy[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (int k = 0; k < 4; ++k) {
+        v[k].clip = {xy[k][0], xy[k][1], 0, 1};
+        for (int c = 0; c < 4; ++c)
+            v[k].attr[kColorAttribute + c] = l[c];
+        for (int u = 0; u < kSceneUnits; ++u)
+            v[k].attr[texcoord_attribute(u) + 3] = 1;
+    }
+    scene.add_quad(v, state);
+    const glm::dvec3 nd = glm::dvec3(nb) / 127.5 - 1.0;
+    const double d = glm::dot(nd, glm::dvec3(0, 0, 1));
+    EXPECT_NEAR(d, 0.8, 0.01);
+    const Color ideal = scene.ideal(4, 4);
+    EXPECT_NEAR(ideal.r, d * 200, 1e-9);
+    EXPECT_NEAR(ideal.g, d * 100, 1e-9);
+    EXPECT_NEAR(ideal.a, 255, 1e-9);
+    // The bounds: the primary colour's tiny latitude through the normalization, the
+    // framebuffer's 0.5: within a byte of the ideal, and DOT3's unnormalized 0.4 * 200 far out.
+    const ColorRange r = scene.bounds(4, 4);
+    EXPECT_LE(r.lo.r, ideal.r);
+    EXPECT_GE(r.hi.r, ideal.r);
+    EXPECT_LT(r.hi.r - r.lo.r, 2.0);
+    EXPECT_GT(r.lo.r, 0.5 * 200);
+}

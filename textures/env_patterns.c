@@ -214,6 +214,35 @@ void gt_env_room_face(int face, unsigned char *rgb) {
         }
 }
 
+void gt_env_brick_heights(double *height, int size) {
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            const int row = j / 8, shifted = (i + (row % 2) * 8) % size;
+            const int u = shifted % 16, v = j % 8; /* 0 is mortar */
+            const int edge_u = u < 16 - u ? u : 16 - u, edge_v = v < 8 - v ? v : 8 - v;
+            const int edge = edge_u < edge_v ? edge_u : edge_v; /* texels to the mortar */
+            const double bevel = edge >= 3 ? 1.0 : edge / 3.0;
+            const double bulge = sin(kPi * u / 16.0) * sin(kPi * v / 8.0);
+            height[j * size + i] = bevel * (0.85 + 0.15 * bulge);
+        }
+}
+
+void gt_env_normal_map(const double *height, int size, double k, unsigned char *rgb) {
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            const int l = (i + size - 1) % size, r = (i + 1) % size;
+            const int d = (j + size - 1) % size, u = (j + 1) % size;
+            const double ds = (height[j * size + r] - height[j * size + l]) / 2;
+            const double dt = (height[u * size + i] - height[d * size + i]) / 2;
+            double n[3] = {-k * ds, -k * dt, 1};
+            const double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+            for (int c = 0; c < 3; ++c) {
+                const double stored = (n[c] / len + 1) / 2 * 255;
+                rgb[3 * (j * size + i) + c] = (unsigned char)(stored + 0.5);
+            }
+        }
+}
+
 static gt_env_vertex *put(gt_env_vertex *v, const double p[3], const double n[3], double s,
                           double t) {
     for (int c = 0; c < 3; ++c) {

@@ -61,6 +61,13 @@ typedef struct gt_env_rect {
 int gt_env_room(int face, unsigned char wall[3], const gt_env_rect **rects);
 void gt_env_room_face(int face, unsigned char *rgb);
 
+/* size x size heights in [0, 1] for gt_env_bricks' layout: bricks raised to 1 with bevelled
+ * edges (three texels), mortar at 0, a gentle bulge on each brick. Periodic. */
+void gt_env_brick_heights(double *height, int size);
+/* The slide's normal map of a height map: n = normalize(-k dh/ds, -k dh/dt, 1) by central
+ * differences (periodic, in texels), stored as (n + 1) / 2 * 255 rounded, RGB. */
+void gt_env_normal_map(const double *height, int size, double k, unsigned char *rgb);
+
 /* A mesh as a triangle list: 3 * triangle_count vertices of position (object space), unit
  * normal and texture coordinate (s, t). */
 typedef struct gt_env_vertex {

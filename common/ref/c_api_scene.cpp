@@ -208,6 +208,10 @@ void gt_ref_scene_second_pass(gt_ref_scene *s, gt_ref_scene *first, int sfactor,
     delete first; // its primitives live on in s->first
 }
 
+void gt_ref_scene_bump_shader(gt_ref_scene *s, int on) {
+    s->state.shading = on ? gt::ref::Shading::bump_diffuse : gt::ref::Shading::texenv;
+}
+
 void gt_ref_scene_modelview(gt_ref_scene *s, const double modelview[16]) {
     s->clip_from_object = s->projection * load(modelview);
 }

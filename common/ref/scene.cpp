@@ -139,6 +139,38 @@ Scene::Scene(const Viewport &viewport, const Color &clear_color)
       cover_(static_cast<size_t>(viewport.width) * viewport.height), slot_(cover_.size(), -1) {}
 
 namespace {
+// shaders/bump.frag (scene.hpp, Shading::bump_diffuse), exactly.
+Color bump_diffuse(const Color &primary, const Color &normal, const Color &base) {
+    const glm::dvec3 n = glm::dvec3(normal) / 127.5 - 1.0, l = glm::dvec3(primary) / 127.5 - 1.0;
+    const double d = std::max(glm::dot(n, glm::normalize(l)), 0.0);
+    return {d * base.r, d * base.g, d * base.b, base.a};
+}
+
+ColorRange bump_diffuse_range(const ColorRange &primary, const ColorRange &normal,
+                              const ColorRange &base) {
+    const glm::dvec3 n0 = (glm::dvec3(normal.lo) + glm::dvec3(normal.hi)) / 255.0 - 1.0;
+    const glm::dvec3 l0 = (glm::dvec3(primary.lo) + glm::dvec3(primary.hi)) / 255.0 - 1.0;
+    const glm::dvec3 dn = (glm::dvec3(normal.hi) - glm::dvec3(normal.lo)) / 255.0;
+    const glm::dvec3 dl = (glm::dvec3(primary.hi) - glm::dvec3(primary.lo)) / 255.0;
+    const double len = glm::length(l0);
+    if (len <= glm::length(dl)) return {Color(0.0), Color(255.0)}; // l may be 0: unbounded
+    const double d0 = glm::dot(n0, l0 / len);
+    const double slack = glm::length(dn) + 2 * glm::length(n0) * glm::length(dl) / len;
+    const double lo = std::max(d0 - slack, 0.0), hi = std::max(d0 + slack, 0.0);
+    ColorRange r;
+    for (int k = 0; k < 3; ++k) { // d * B over the box: d, B >= 0, so the corners lo, hi
+        r.lo[k] = lo * std::max(base.lo[k], 0.0) - kShaderFloatArithmetic;
+        r.hi[k] = hi * base.hi[k] + kShaderFloatArithmetic;
+    }
+    r.lo.a = base.lo.a - kShaderFloatArithmetic;
+    r.hi.a = base.hi.a + kShaderFloatArithmetic;
+    for (int k = 0; k < 4; ++k) {
+        r.lo[k] = std::clamp(r.lo[k], 0.0, 255.0);
+        r.hi[k] = std::clamp(r.hi[k], 0.0, 255.0);
+    }
+    return r;
+}
+
 // A scene unit as the texture environment's chain sees it (texel filled in per fragment).
 TexUnit chain_unit(const SceneUnit &u) {
     TexUnit c;
@@ -161,7 +193,9 @@ int Scene::state_slot(const SceneState &state) {
     }
     // Refused here, where the state is described, rather than at the first pixel it reaches:
     // a GL_TEXTUREn source on a disabled unit has no defined result (texenv.hpp).
-    check_texenv_chain(units, kSceneUnits);
+    if (state.shading == Shading::texenv) check_texenv_chain(units, kSceneUnits);
+    else if (!state.units[0].enabled || !state.units[1].enabled)
+        throw std::invalid_argument("scene: the bump shader reads units 0 and 1");
     states_.push_back(state);
     return static_cast<int>(states_.size() - 1);
 }
@@ -269,6 +303,8 @@ Color Scene::primitive_color(int primitive, int x, int y) const {
         units[k] = chain_unit(u);
         if (u.enabled) units[k].texel = unit_texel(u, unit_coordinates(f, k));
     }
+    if (state.shading == Shading::bump_diffuse)
+        return bump_diffuse(primary, units[0].texel, units[1].texel);
     return texenv_chain(units, kSceneUnits, primary);
 }
 
@@ -316,6 +352,8 @@ ColorRange Scene::primitive_range(int primitive, int x, int y) const {
             g.slack[texcoord_attribute(k) + i] += state.texcoord_error[k][i];
         units[k].texel = unit_texel_range(u, unit_coordinates(g, k));
     }
+    if (state.shading == Shading::bump_diffuse)
+        return bump_diffuse_range(primary_range, units[0].texel, units[1].texel);
     return texenv_chain_range(units, kSceneUnits, primary_range);
 }
 

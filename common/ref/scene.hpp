@@ -31,8 +31,23 @@ struct SceneUnit {
     TexEnv env;
 };
 
+// How a fragment's colour is formed from its primary colour and its units' texels.
+// texenv: the fixed-function texture environments, chained (texenv.hpp). bump_diffuse: the GLSL
+// program shaders/bump.vert + bump.frag: with n = 2 T0 / 255 - 1 (unit 0's texel, the normal
+// map), l = 2 Cf / 255 - 1 (the primary colour carries the light vector), B unit 1's texel,
+//   rgb = max(n . l / |l|, 0) B.rgb,   alpha = B.a.
+// Its bounds: the value at the inputs' centre plus the first-order change over their boxes,
+// |d(n . l^)| <= |dn| + 2 |n| |dl| / |l| (|l^(l + d) - l^(l)| <= 2 |d| / |l|), times the base
+// colour's interval, plus kShaderFloatArithmetic.
+enum class Shading { texenv, bump_diffuse };
+// The float32 arithmetic of bump.frag: about 25 operations (decode 6, normalize 7, dot 5, max,
+// multiply 3); 64 roundings of 2^-24 relative on values up to 2 (|n| |l^| <= 1 + the decode's
+// slack), in 8-bit units.
+constexpr double kShaderFloatArithmetic = 64.0 / (1 << 24) * 2 * 255;
+
 struct SceneState {
     std::array<SceneUnit, kSceneUnits> units;
+    Shading shading = Shading::texenv;
     Interpolation interpolation = Interpolation::perspective;
     // Latitude of values GL computed per vertex in float before rasterizing them (lighting,
     // texgen: lighting.hpp, texgen.hpp), the largest over the primitive's vertices. An
