@@ -85,8 +85,8 @@ unsigned gt_shader_program(const char *vertex, const char *fragment) {
         std::string log(static_cast<size_t>(length > 0 ? length : 1), '\0');
         glGetProgramInfoLog(program, length, nullptr, &log[0]);
         // A link error belongs to the pair: name both.
-        fail(located(log.c_str(), vpath + " + " + fpath) + "gt_shader: " + vpath + " and " +
-             fpath + " do not link");
+        fail(located(log.c_str(), vpath + " + " + fpath) + "gt_shader: " + vpath + " and " + fpath +
+             " do not link");
     }
     return program;
 }

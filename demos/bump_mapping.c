@@ -99,7 +99,7 @@ static void draw(const gt_value *opt, int width, int height) {
     glBindTexture(GL_TEXTURE_2D, tex[0]);
     glEnable(GL_TEXTURE_2D);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_COMBINE);
-    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGB);   /* Arg0 GL_TEXTURE (initial) */
+    glTexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_DOT3_RGB);      /* Arg0 GL_TEXTURE (initial) */
     glTexEnvi(GL_TEXTURE_ENV, GL_SOURCE1_RGB, GL_PRIMARY_COLOR); /* Arg1: the light vector */
     glActiveTexture(GL_TEXTURE1);
     glBindTexture(GL_TEXTURE_2D, tex[1]);
@@ -151,8 +151,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
                     memset(v, 0, sizeof v);
                     for (int k = 0; k < 3; ++k) {
                         double st[2];
-                        corner(i, j, 3 * t + k, opt[LIGHT].number, v[k].position, st,
-                               v[k].color);
+                        corner(i, j, 3 * t + k, opt[LIGHT].number, v[k].position, st, v[k].color);
                         for (int u = 0; u < 2; ++u) {
                             v[k].texcoord[u][0] = st[0], v[k].texcoord[u][1] = st[1];
                             v[k].texcoord[u][3] = 1;
@@ -164,6 +163,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     gt_ref_scene_end(scene);
 }
 
-GT_DEMO(.name = "bump_mapping", .title = "Bump mapping: DOT3 in the texture environment and in GLSL",
-        GT_OPTIONS(options), .width = 512, .height = 256, .gl_version = "2.0", .init = init,
-        .draw = draw, .reference = reference)
+GT_DEMO(.name = "bump_mapping",
+        .title = "Bump mapping: DOT3 in the texture environment and in GLSL", GT_OPTIONS(options),
+        .width = 512, .height = 256, .gl_version = "2.0", .init = init, .draw = draw,
+        .reference = reference)

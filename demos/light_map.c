@@ -159,8 +159,8 @@ static void ref_quad(gt_ref_scene *scene, gt_expect *expect, const double v[4][2
             q[k].color[c] = color[c];
         for (int u = 0; u < 1 + two_units; ++u) {
             const double st[4] = {u ? s : s * repeat0, u ? t : t * repeat0, 0, 1};
-            const double e = gt_ref_texgen_vertex(expect, &none, matrix[u], matrix[u], p, normal,
-                                                  0, st, q[k].texcoord[u]);
+            const double e = gt_ref_texgen_vertex(expect, &none, matrix[u], matrix[u], p, normal, 0,
+                                                  st, q[k].texcoord[u]);
             worst[u] = e > worst[u] ? e : worst[u];
         }
     }
@@ -210,5 +210,4 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 
 GT_DEMO(.name = "light_map", .title = "Light maps: multipass blending and ARB multitexture",
         GT_OPTIONS(options), .width = 512, .height = 256, .needs_depth = 1, .gl_version = "1.3",
-        .gl_extensions = "GL_ARB_multitexture", .init = init, .draw = draw,
-        .reference = reference)
+        .gl_extensions = "GL_ARB_multitexture", .init = init, .draw = draw, .reference = reference)

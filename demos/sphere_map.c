@@ -132,5 +132,5 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 }
 
 GT_DEMO(.name = "sphere_map", .title = "Sphere map: s, t from the reflection vector",
-        GT_OPTIONS(options), .width = 256, .height = 256, .orbit = 1, .gl_version = "1.3",
+        GT_OPTIONS(options), .width = 256, .height = 256, .orbit = 1, .gl_version = "1.1",
         .init = init, .draw = draw, .reference = reference)

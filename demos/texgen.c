@@ -36,8 +36,12 @@ static gt_env_mesh sphere;
 static int order[2048];
 static GLuint tex_ids[3]; /* plaid, sphere map, cube map */
 
-static int is_cube(int mode) { return mode == GL_REFLECTION_MAP || mode == GL_NORMAL_MAP; }
-static int texture_index(int mode) { return mode == GL_SPHERE_MAP ? 1 : is_cube(mode) ? 2 : 0; }
+static int is_cube(int mode) {
+    return mode == GL_REFLECTION_MAP || mode == GL_NORMAL_MAP;
+}
+static int texture_index(int mode) {
+    return mode == GL_SPHERE_MAP ? 1 : is_cube(mode) ? 2 : 0;
+}
 
 static void matrices(double projection[16], double modelview[16]) {
     const gt_view view = gt_current_view();

@@ -47,7 +47,7 @@ TEST(EnvPatterns, CubeFacesFollowTheSpecTable) {
             for (int i = 0; i < size; ++i) {
                 const double sc = 2.0 * (i + 0.5) / size - 1, tc = 2.0 * (j + 0.5) / size - 1;
                 const glm::dvec3 d[6] = {{1, -tc, -sc}, {-1, -tc, sc}, {sc, 1, tc},
-                                         {sc, -1, -tc}, {sc, -tc, 1}, {-sc, -tc, -1}};
+                                         {sc, -1, -tc}, {sc, -tc, 1},  {-sc, -tc, -1}};
                 const gt::ref::CubeFaceCoord c = gt::ref::cube_face_coord(f, d[f]);
                 ASSERT_NEAR(c.s, (i + 0.5) / size, 1e-12) << "face " << f;
                 ASSERT_NEAR(c.t, (j + 0.5) / size, 1e-12) << "face " << f;
@@ -89,7 +89,8 @@ TEST(EnvPatterns, SphereMapFromTheCubeMapMatchesTheTracedOne) {
             }
     const double mean = sum / traced.size(), mirror = mirrored / traced.size();
     std::printf("sphere map mean |difference|: traced vs resampled %.2f, traced vs its mirror "
-                "%.2f\n", mean, mirror);
+                "%.2f\n",
+                mean, mirror);
     EXPECT_LT(mean, mirror / 5);
     EXPECT_GT(mean, 0.0); // they are two different images (the demo's map option)
 }

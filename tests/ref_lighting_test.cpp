@@ -52,7 +52,8 @@ glm::vec4 light_in_float(const Lighting &l, const glm::dmat4 &mv_d, const glm::d
     glm::vec4 c;
     for (int k = 0; k < 3; ++k) {
         const float base = e[k] + a[k] * ma[k];
-        const float term = a[k] * la[k] + std::max(nvp, 0.0f) * (d[k] * ld[k]) + spec * (s[k] * ls[k]);
+        const float term =
+            a[k] * la[k] + std::max(nvp, 0.0f) * (d[k] * ld[k]) + spec * (s[k] * ls[k]);
         c[k] = std::clamp(reversed ? term + base : base + term, 0.0f, 1.0f);
     }
     c.a = d.a;
@@ -66,7 +67,8 @@ glm::dvec3 random_unit(std::mt19937 &rng) {
 
 glm::dmat4 random_modelview(std::mt19937 &rng) {
     std::uniform_real_distribution<double> angle(-180, 180), shift(-3, 3);
-    glm::dmat4 m = glm::translate(glm::dmat4(1.0), glm::dvec3(shift(rng), shift(rng), -5 + shift(rng)));
+    glm::dmat4 m =
+        glm::translate(glm::dmat4(1.0), glm::dvec3(shift(rng), shift(rng), -5 + shift(rng)));
     m = glm::rotate(m, glm::radians(angle(rng)), random_unit(rng));
     return m;
 }
@@ -105,9 +107,8 @@ TEST(Lighting, SpecularUsesTheHalfVectorAndShininess) {
     const LitVertex v = light_vertex(l, glm::dmat4(1.0), {0, 0, 0, 1}, h, {1, 1, 1, 1});
     EXPECT_NEAR(v.color.r, 0.04 + 0.5 * glm::dot(h, vp) + 0.3, 1e-12);
     // 10 degrees off h the factor is cos(10 deg)^20.
-    const glm::dvec3 off = glm::dvec3(glm::rotate(glm::dmat4(1.0), glm::radians(10.0),
-                                                  glm::dvec3(0, 1, 0)) *
-                                      glm::dvec4(h, 0));
+    const glm::dvec3 off = glm::dvec3(
+        glm::rotate(glm::dmat4(1.0), glm::radians(10.0), glm::dvec3(0, 1, 0)) * glm::dvec4(h, 0));
     const LitVertex w = light_vertex(l, glm::dmat4(1.0), {0, 0, 0, 1}, off, {1, 1, 1, 1});
     EXPECT_NEAR(w.color.g,
                 0.04 + 0.5 * glm::dot(off, vp) + 0.3 * std::pow(std::cos(glm::radians(10.0)), 20),
@@ -168,8 +169,7 @@ TEST(Lighting, FloatEvaluationsLieInsideTheBoundAndTheBoundIsTight) {
     }
     EXPECT_GT(checked, 2900);
     EXPECT_LT(widest, 0.1) << "the lighting latitude in 8-bit units";
-    std::printf("widest lighting latitude away from the specular switch: %.2e of a byte\n",
-                widest);
+    std::printf("widest lighting latitude away from the specular switch: %.2e of a byte\n", widest);
 }
 
 TEST(Lighting, TheSpecularSwitchAdmitsBothSides) {
@@ -205,8 +205,7 @@ TEST(TexgenBounded, ValuesAreGenerateTexcoordsAndFloatLiesInside) {
         const glm::dvec4 v(coord(rng), coord(rng), coord(rng), 1);
         const glm::dvec3 n = random_unit(rng) * glm::dmat3(mv);
         const glm::dmat4 tm = glm::translate(glm::dmat4(1.0), glm::dvec3(0.25, -0.5, 0));
-        const BoundedTexcoord b =
-            generate_texcoord_bounded(gen, {0, 0, 0, 1}, v, mv, n, true, tm);
+        const BoundedTexcoord b = generate_texcoord_bounded(gen, {0, 0, 0, 1}, v, mv, n, true, tm);
         const glm::dvec4 want =
             apply_texture_matrix(tm, generate_texcoord(gen, {0, 0, 0, 1}, v, mv, n, true));
         // The same formulas in float32 (eye plane from a float inverse, as GL stores it).
@@ -220,10 +219,12 @@ TEST(TexgenBounded, ValuesAreGenerateTexcoordsAndFloatLiesInside) {
         glm::vec4 f(0, 0, 0, 1);
         for (int i = 0; i < 3; ++i) {
             if (!gen.enabled[i]) continue;
-            if (mode == GL_OBJECT_LINEAR) f[i] = glm::dot(glm::vec4(gen.object_plane[i]), glm::vec4(v));
+            if (mode == GL_OBJECT_LINEAR)
+                f[i] = glm::dot(glm::vec4(gen.object_plane[i]), glm::vec4(v));
             if (mode == GL_EYE_LINEAR) {
                 glm::dvec4 p(0);
-                for (int k = 0; k < 4; ++k) // the original plane again, stored through a float inverse
+                for (int k = 0; k < 4;
+                     ++k) // the original plane again, stored through a float inverse
                     p[k] = gen.eye_plane[i][k];
                 const glm::vec4 plane_f = glm::vec4(p * at_spec) * glm::inverse(glm::mat4(at_spec));
                 f[i] = glm::dot(plane_f, eye);
@@ -235,8 +236,10 @@ TEST(TexgenBounded, ValuesAreGenerateTexcoordsAndFloatLiesInside) {
         f = glm::mat4(tm) * f;
         for (int i = 0; i < 4; ++i) {
             ASSERT_NEAR(b.value[i], want[i], 1e-12) << "trial " << trial;
-            ASSERT_LE(std::abs(f[i] - b.value[i]), b.error[i]) << "trial " << trial << " coord " << i;
-            if (mode != GL_SPHERE_MAP || m > 1) widest[trial % 5] = std::max(widest[trial % 5], b.error[i]);
+            ASSERT_LE(std::abs(f[i] - b.value[i]), b.error[i])
+                << "trial " << trial << " coord " << i;
+            if (mode != GL_SPHERE_MAP || m > 1)
+                widest[trial % 5] = std::max(widest[trial % 5], b.error[i]);
         }
     }
     // The bound is relative to the operands and first order at every step, so it adds up over
@@ -260,9 +263,8 @@ TEST(TexgenBounded, TheSphereMapsSingularDirectionIsUnspecifiedNotNaN) {
         gen.enabled[i] = true;
         set_texgen_mode(gen, i, GL_SPHERE_MAP);
     }
-    const BoundedTexcoord b = generate_texcoord_bounded(gen, {0, 0, 0, 1}, {0, 0, -3, 1},
-                                                        glm::dmat4(1.0), {1, 0, 0}, false,
-                                                        glm::dmat4(1.0));
+    const BoundedTexcoord b = generate_texcoord_bounded(
+        gen, {0, 0, 0, 1}, {0, 0, -3, 1}, glm::dmat4(1.0), {1, 0, 0}, false, glm::dmat4(1.0));
     for (int i = 0; i < 2; ++i) {
         EXPECT_TRUE(std::isfinite(b.value[i]));
         EXPECT_EQ(b.error[i], std::numeric_limits<double>::infinity());

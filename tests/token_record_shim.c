@@ -33,15 +33,16 @@ __attribute__((destructor)) static void write_log(void) {
     const char *path = getenv("GT_RECORD_LOG");
     FILE *f = path ? fopen(path, "w") : NULL;
     if (!f) return;
-    fprintf(f, "CLASSES WRAP CUBEWRAP MAG MIN ENVMODE CRGB CALPHA SOURCE ORGB OALPHA GENMODE BLENDS BLENDD "
+    fprintf(f, "CLASSES WRAP CUBEWRAP MAG MIN ENVMODE CRGB CALPHA SOURCE ORGB OALPHA GENMODE "
+               "BLENDS BLENDD "
                "DEPTH UNIT MTCOORD TARGET COORD\n");
     for (int k = 0; k < seen_count; ++k)
         fprintf(f, "%s 0x%X\n", seen[k].cls, seen[k].token);
     fclose(f);
 }
 
-#define REAL(name, result, params) \
-    static result(*real) params; \
+#define REAL(name, result, params)                                                                 \
+    static result(*real) params;                                                                   \
     if (!real) *(void **)&real = dlsym(RTLD_NEXT, name) /* POSIX idiom */
 
 /* Wrap modes of cube maps are their own class, CUBEWRAP (token_swap_test.sh says why). */

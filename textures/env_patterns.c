@@ -67,12 +67,24 @@ void gt_env_sky(const double d[3], unsigned char rgb[3]) {
 /* The direction of face f at (sc, tc) in [-1, 1] (GL 2.1 table 3.21, inverted). */
 static void face_direction(int face, double sc, double tc, double d[3]) {
     switch (face) {
-    case 0: d[0] = 1, d[1] = -tc, d[2] = -sc; break;
-    case 1: d[0] = -1, d[1] = -tc, d[2] = sc; break;
-    case 2: d[0] = sc, d[1] = 1, d[2] = tc; break;
-    case 3: d[0] = sc, d[1] = -1, d[2] = -tc; break;
-    case 4: d[0] = sc, d[1] = -tc, d[2] = 1; break;
-    default: d[0] = -sc, d[1] = -tc, d[2] = -1; break;
+    case 0:
+        d[0] = 1, d[1] = -tc, d[2] = -sc;
+        break;
+    case 1:
+        d[0] = -1, d[1] = -tc, d[2] = sc;
+        break;
+    case 2:
+        d[0] = sc, d[1] = 1, d[2] = tc;
+        break;
+    case 3:
+        d[0] = sc, d[1] = -1, d[2] = -tc;
+        break;
+    case 4:
+        d[0] = sc, d[1] = -tc, d[2] = 1;
+        break;
+    default:
+        d[0] = -sc, d[1] = -tc, d[2] = -1;
+        break;
     }
 }
 
@@ -174,12 +186,14 @@ void gt_env_light_map(unsigned char *rgb, int size) {
 
 /* Side walls show a window (sky blue, a bar across it) and a dark skirting; the floor (-Y)
  * tiles; the ceiling (+Y) a lamp. */
-static const gt_env_rect side_rects[] = {
-    {0, 0, 64, 6, {60, 40, 30}},       {20, 28, 44, 52, {150, 200, 250}},
-    {20, 39, 44, 41, {240, 240, 235}}, {31, 28, 33, 52, {240, 240, 235}}};
-static const gt_env_rect floor_rects[] = {
-    {0, 0, 32, 32, {200, 190, 170}}, {32, 32, 64, 64, {200, 190, 170}},
-    {0, 32, 32, 64, {90, 70, 60}},   {32, 0, 64, 32, {90, 70, 60}}};
+static const gt_env_rect side_rects[] = {{0, 0, 64, 6, {60, 40, 30}},
+                                         {20, 28, 44, 52, {150, 200, 250}},
+                                         {20, 39, 44, 41, {240, 240, 235}},
+                                         {31, 28, 33, 52, {240, 240, 235}}};
+static const gt_env_rect floor_rects[] = {{0, 0, 32, 32, {200, 190, 170}},
+                                          {32, 32, 64, 64, {200, 190, 170}},
+                                          {0, 32, 32, 64, {90, 70, 60}},
+                                          {32, 0, 64, 32, {90, 70, 60}}};
 static const gt_env_rect ceiling_rects[] = {{24, 24, 40, 40, {255, 250, 200}}};
 
 int gt_env_room(int face, unsigned char wall[3], const gt_env_rect **rects) {
@@ -271,8 +285,7 @@ static gt_env_mesh grid_mesh(surface_fn f, const void *params, int rows, int col
             const int tris[2][3] = {{0, 1, 2}, {0, 2, 3}};
             for (int t = 0; t < 2; ++t) {
                 /* At a sphere's pole two corners coincide: that triangle has no area. */
-                if (drop_degenerate && ((j == 0 && t == 0) || (j == rows - 1 && t == 1)))
-                    continue;
+                if (drop_degenerate && ((j == 0 && t == 0) || (j == rows - 1 && t == 1))) continue;
                 for (int k = 0; k < 3; ++k) {
                     const int c = tris[t][k];
                     v = put(v, p[c], n[c], st[c][0], st[c][1]);
@@ -287,8 +300,7 @@ typedef struct sphere_params {
     int rings, segments;
 } sphere_params;
 
-static void sphere_point(const void *params, int i, int j, double p[3], double n[3],
-                         double st[2]) {
+static void sphere_point(const void *params, int i, int j, double p[3], double n[3], double st[2]) {
     const sphere_params *sp = params;
     /* j = 0 at the south pole: the corners (i, j), (i + 1, j), (i + 1, j + 1) turn
      * counter-clockwise seen from outside (east, then north). */
@@ -312,8 +324,7 @@ typedef struct torus_params {
     int rings, segments;
 } torus_params;
 
-static void torus_point(const void *params, int i, int j, double p[3], double n[3],
-                        double st[2]) {
+static void torus_point(const void *params, int i, int j, double p[3], double n[3], double st[2]) {
     const torus_params *tp = params;
     const double u = 2 * kPi * i / tp->rings, v = 2 * kPi * j / tp->segments;
     n[0] = cos(v) * cos(u);

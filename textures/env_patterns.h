@@ -80,8 +80,8 @@ typedef struct gt_env_mesh {
 } gt_env_mesh;
 
 /* A unit sphere, rings x segments quads split in two (poles: triangles), s = 4 * longitude /
- * 2 pi, t = 2 * (latitude + pi/2) / pi, counter-clockwise seen from outside. Planar quads (two vertices on each of two latitude circles),
- * so the polyhedron is convex. */
+ * 2 pi, t = 2 * (latitude + pi/2) / pi, counter-clockwise seen from outside. Planar quads (two
+ * vertices on each of two latitude circles), so the polyhedron is convex. */
 gt_env_mesh gt_env_sphere(int rings, int segments);
 /* A torus about the z axis: tube radius r, ring radius R, s = 2 * ring angle / 2 pi,
  * t = tube angle / 2 pi. */

@@ -89,20 +89,19 @@ LitVertex light_vertex(const Lighting &l, const glm::dmat4 &modelview, const glm
             if (light.position.w != 1) point = scale(point, div(exact(1), p[3], d), d);
             const BVec3 to_light = sub(point, eye, d);
             const Bounded dist = sqrt_of(dot(to_light, to_light, d), d);
-            const Bounded k = add(add(as_float(light.constant_attenuation, d),
-                                      mul(as_float(light.linear_attenuation, d), dist, d), d),
-                                  mul(as_float(light.quadratic_attenuation, d),
-                                      mul(dist, dist, d), d),
-                                  d);
+            const Bounded k =
+                add(add(as_float(light.constant_attenuation, d),
+                        mul(as_float(light.linear_attenuation, d), dist, d), d),
+                    mul(as_float(light.quadratic_attenuation, d), mul(dist, dist, d), d), d);
             attenuation = div(exact(1), k, d);
             vp = normalized(to_light, d);
         } else {
             vp = normalized(xyz(p), d);
         }
         BVec3 to_eye{exact(0), exact(0), exact(1)};
-        if (l.local_viewer) to_eye = normalized(BVec3{{{-eye[0].v, eye[0].e}, {-eye[1].v, eye[1].e},
-                                                       {-eye[2].v, eye[2].e}}},
-                                                d);
+        if (l.local_viewer)
+            to_eye = normalized(
+                BVec3{{{-eye[0].v, eye[0].e}, {-eye[1].v, eye[1].e}, {-eye[2].v, eye[2].e}}}, d);
         const BVec3 h = normalized(add(vp, to_eye, d), d);
         const Bounded n_vp = dot(n, vp, d);
         const Bounded diffuse = max0(n_vp);

@@ -87,8 +87,8 @@ inline Bounded pow_of(Bounded a, double s, double pow_delta) {
 }
 
 // sum_i a_i b_i over n terms as one step (see the top of this file).
-template <size_t N> Bounded dot(const std::array<Bounded, N> &a, const std::array<Bounded, N> &b,
-                                double delta) {
+template <size_t N>
+Bounded dot(const std::array<Bounded, N> &a, const std::array<Bounded, N> &b, double delta) {
     double v = 0, abs = 0, e = 0;
     for (size_t i = 0; i < N; ++i) {
         v += a[i].v * b[i].v;
