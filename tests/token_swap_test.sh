@@ -80,10 +80,45 @@ try_recorded_classes() {
     for from in $(awk -v c="$cls" '$1 == c { print $2 }' "$recorded"); do
       for to in ${lists[$cls]}; do
         [ $((from)) -eq $((to)) ] && continue
-        if listed_equivalent "$cls" "$from" "$to"; then try_equivalent "$cls" "$from" "$to"; else try "$cls" "$from" "$to"; fi
+        if listed_equivalent "$cls" "$from" "$to"; then try_equivalent "$cls" "$from" "$to"; else try_recorded "$cls" "$from" "$to"; fi
       done
     done
   done
+}
+# try for these classes, with one more outcome: a swap whose every render equals the unchanged
+# demo's, byte for byte, had no effect on this demo's image (its scene cannot show the
+# difference: GL_REPLACE and GL_DECAL on an RGB texture, GL_MODULATE by a white colour), which
+# no reference can catch. Demos token_swap_equivalences.txt names "strict" must list each such
+# pair with its reason and count an unlisted one as missed; for the others it is reported and
+# not counted, so these classes ask nothing of demos written before them.
+renders_unchanged() { # renders_unchanged DIR: every render in DIR equals the recorder's
+  local f
+  for f in "$work/record"/*.png; do
+    case $f in *.expected.png | *.diff.png | *.mask.png) continue ;; esac
+    cmp -s "$f" "$1/$(basename "$f")" || return 1
+  done
+}
+strict() { awk -v d="$name" '$1 == "strict" { for (i = 2; i <= NF; ++i) if ($i == d) found = 1 } END { exit !found }' "$(dirname "$0")/token_swap_equivalences.txt"; }
+no_effect=0
+try_recorded() { # try_recorded CLASS FROM TO
+  k=$((k + 1))
+  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim" \
+    "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
+  local rc=$? swaps
+  swaps=$(cat "$work/swaps" 2>/dev/null || echo 0)
+  if [ "$swaps" -eq 0 ]; then
+    unused=$((unused + 1))
+  elif [ $rc -eq 1 ] && grep -q 'pixels outside the bound' "$work/log"; then
+    caught=$((caught + 1))
+    echo "caught  $1 $2 -> $3: $(grep -c 'pixels outside the bound' "$work/log") variants fail the reference"
+  elif renders_unchanged "$work/$k" && ! strict; then
+    no_effect=$((no_effect + 1))
+    echo "no effect  $1 $2 -> $3: every render equals the unchanged demo's (not counted)"
+  else
+    missed=$((missed + 1))
+    renders_unchanged "$work/$k" && echo "MISSED  $1 $2 -> $3: no effect on the image; if that holds by construction, list it in token_swap_equivalences.txt"
+    echo "MISSED  $1 $2 -> $3 (rc $rc, $swaps calls changed):"; cat "$work/log"
+  fi
 }
 # Swaps token_swap_equivalences.txt lists for this demo as giving the same image by
 # construction (each with its reason): run, and every render must equal the recorder's run
@@ -159,6 +194,7 @@ try_cube() { # the WRAP swap, on cube maps, on softpipe
 }
 try_cube_wraps
 
+[ "${no_effect:-0}" -gt 0 ] && echo "$name: $no_effect token changes had no effect on its image (not a strict demo: not counted)"
 [ "${equivalent:-0}" -gt 0 ] && echo "$name: $equivalent token changes give the same image by construction (token_swap_equivalences.txt), checked"
 echo "$name: $caught token changes caught, $unused unused by the demo, $missed missed"
 echo "$caught passed, $missed failed"
