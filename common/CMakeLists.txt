@@ -4,7 +4,7 @@ add_library(gltexlab_ref STATIC
   ref/gl_tokens.cpp ref/texture.cpp ref/mipmap.cpp ref/wrap.cpp ref/sampling.cpp ref/lod.cpp ref/filter.cpp
   ref/cube_map.cpp ref/texgen.cpp ref/texenv.cpp ref/raster.cpp ref/expectation.cpp
   ref/anisotropic.cpp ref/llvmpipe_profile.cpp ref/screen_quad.cpp ref/fast_sampler.cpp ref/scene.cpp
-  ref/projective.cpp ref/c_api.cpp ref/c_api_scene.cpp)
+  ref/projective.cpp ref/c_api.cpp ref/c_api_scene.cpp ref/lighting.cpp)
 target_include_directories(gltexlab_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gltexlab_ref PUBLIC glm::glm Threads::Threads)
 target_compile_options(gltexlab_ref PRIVATE ${GLTEXLAB_WARNINGS})
@@ -30,10 +30,11 @@ target_link_libraries(gltexlab_backends PUBLIC
 
 # The harness: main(), command line, headless runs, the window. Linked into every demo.
 add_library(gltexlab_harness STATIC main.cpp cli.cpp variants.cpp headless.cpp window.cpp
-  gl_checks.cpp overlay.cpp report_csv.cpp view.cpp)
+  gl_checks.cpp overlay.cpp report_csv.cpp view.cpp shader.cpp)
 target_include_directories(gltexlab_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gltexlab_harness PRIVATE
-  GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images")
+  GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images"
+  GT_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_compile_options(gltexlab_harness PRIVATE ${GLTEXLAB_WARNINGS})
 target_link_libraries(gltexlab_harness PUBLIC gltexlab_backends glfw)
 

@@ -176,3 +176,51 @@ set_tests_properties(unit.reliability.wrap_modes PROPERTIES LABELS unit)
 add_subdirectory(fuzz)
 # The asan test preset's helpers: a dlclose that keeps Mesa's driver mapped, and lsan.supp.
 add_subdirectory(sanitizers)
+
+# --- Texture environment, lighting, texgen, environment maps, bump mapping -------------------
+# The token-change test's recorder (token_record_shim.c): token_swap_test.sh finds it beside
+# the swap shim and tries only the tokens a demo passes.
+add_library(token_record_shim MODULE token_record_shim.c)
+target_compile_options(token_record_shim PRIVATE ${GLTEXLAB_WARNINGS})
+target_link_libraries(token_record_shim PRIVATE ${CMAKE_DL_LIBS})
+
+# unit: the lighting equation and the float latitude of lighting and texgen (running_error.hpp).
+add_executable(ref_lighting_tests ref_lighting_test.cpp)
+target_link_libraries(ref_lighting_tests PRIVATE gltexlab_ref GTest::gtest_main)
+target_compile_options(ref_lighting_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_lighting_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+
+# snapshot: light_map's multipass (left) and multitexture (right) halves agree within the
+# bound their roundings allow (halves_agree.cpp derives 6), on each driver's renders.
+add_executable(halves_agree halves_agree.cpp)
+target_link_libraries(halves_agree PRIVATE gltexlab_verify)
+target_compile_options(halves_agree PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME snapshot.light_map.methods_agree.${driver} COMMAND halves_agree 6
+    ${out}/light_map/egl-${driver}/shift-0.png ${out}/light_map/egl-${driver}/shift-0.25.png)
+  set_tests_properties(snapshot.light_map.methods_agree.${driver} PROPERTIES LABELS snapshot
+    FIXTURES_REQUIRED renders.light_map.${driver})
+endforeach()
+
+# cube_map on softpipe is an expected failure: softpipe's cube-map LOD ignores the face
+# projection (gl_scene_tests GlScene.SoftpipeCubeMapLodIgnoresTheFaceProjection reproduces it),
+# so its mipmapped reflections leave the bounds. The run must still end in a verification
+# failure, never a GL error or a crash; once softpipe is fixed it passes and this test fails,
+# asking for the expectation to go.
+foreach(backend IN LISTS backends)
+  set_tests_properties(snapshot.cube_map.${backend}.softpipe PROPERTIES
+    PASS_REGULAR_EXPRESSION "FAIL faces=uploaded: [0-9]+ pixels outside the bound.*FAIL faces=rendered: [0-9]+ pixels outside the bound"
+    FAIL_REGULAR_EXPRESSION "GL error")
+endforeach()
+
+# unit: the environment demos' generated images against GL's formulas.
+add_executable(env_patterns_tests env_patterns_test.cpp)
+target_link_libraries(env_patterns_tests PRIVATE gltexlab_textures gltexlab_ref GTest::gtest_main)
+target_compile_options(env_patterns_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(env_patterns_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+
+# unit: a broken GLSL program (compile error on a known line, link error, missing file) stops
+# bump_mapping with the driver's log naming the file and line.
+add_test(NAME unit.shader_errors.bump_mapping COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_error_test.sh
+  $<TARGET_FILE:bump_mapping> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors)
+set_tests_properties(unit.shader_errors.bump_mapping PROPERTIES LABELS unit)

@@ -138,12 +138,64 @@ Scene::Scene(const Viewport &viewport, const Color &clear_color)
     : viewport_(viewport), clear_(clear_color),
       cover_(static_cast<size_t>(viewport.width) * viewport.height), slot_(cover_.size(), -1) {}
 
+namespace {
+// shaders/bump.frag (scene.hpp, Shading::bump_diffuse), exactly.
+Color bump_diffuse(const Color &primary, const Color &normal, const Color &base) {
+    const glm::dvec3 n = glm::dvec3(normal) / 127.5 - 1.0, l = glm::dvec3(primary) / 127.5 - 1.0;
+    const double d = std::max(glm::dot(n, glm::normalize(l)), 0.0);
+    return {d * base.r, d * base.g, d * base.b, base.a};
+}
+
+ColorRange bump_diffuse_range(const ColorRange &primary, const ColorRange &normal,
+                              const ColorRange &base) {
+    const glm::dvec3 n0 = (glm::dvec3(normal.lo) + glm::dvec3(normal.hi)) / 255.0 - 1.0;
+    const glm::dvec3 l0 = (glm::dvec3(primary.lo) + glm::dvec3(primary.hi)) / 255.0 - 1.0;
+    const glm::dvec3 dn = (glm::dvec3(normal.hi) - glm::dvec3(normal.lo)) / 255.0;
+    const glm::dvec3 dl = (glm::dvec3(primary.hi) - glm::dvec3(primary.lo)) / 255.0;
+    const double len = glm::length(l0);
+    if (len <= glm::length(dl)) return {Color(0.0), Color(255.0)}; // l may be 0: unbounded
+    const double d0 = glm::dot(n0, l0 / len);
+    const double slack = glm::length(dn) + 2 * glm::length(n0) * glm::length(dl) / len;
+    const double lo = std::max(d0 - slack, 0.0), hi = std::max(d0 + slack, 0.0);
+    ColorRange r;
+    for (int k = 0; k < 3; ++k) { // d * B over the box: d, B >= 0, so the corners lo, hi
+        r.lo[k] = lo * std::max(base.lo[k], 0.0) - kShaderFloatArithmetic;
+        r.hi[k] = hi * base.hi[k] + kShaderFloatArithmetic;
+    }
+    r.lo.a = base.lo.a - kShaderFloatArithmetic;
+    r.hi.a = base.hi.a + kShaderFloatArithmetic;
+    for (int k = 0; k < 4; ++k) {
+        r.lo[k] = std::clamp(r.lo[k], 0.0, 255.0);
+        r.hi[k] = std::clamp(r.hi[k], 0.0, 255.0);
+    }
+    return r;
+}
+
+// A scene unit as the texture environment's chain sees it (texel filled in per fragment).
+TexUnit chain_unit(const SceneUnit &u) {
+    TexUnit c;
+    c.enabled = u.enabled;
+    c.env = u.env;
+    if (u.enabled && u.texture) c.base_format = u.texture->base_format;
+    return c;
+}
+} // namespace
+
 int Scene::state_slot(const SceneState &state) {
-    for (const SceneUnit &u : state.units)
+    TexUnit units[kSceneUnits];
+    for (int k = 0; k < kSceneUnits; ++k) {
+        const SceneUnit &u = state.units[k];
         if (u.enabled) {
             if (!u.texture) throw std::invalid_argument("scene: an enabled unit has no texture");
             check_complete(*u.texture, u.sampler);
         }
+        units[k] = chain_unit(u);
+    }
+    // Refused here, where the state is described, rather than at the first pixel it reaches:
+    // a GL_TEXTUREn source on a disabled unit has no defined result (texenv.hpp).
+    if (state.shading == Shading::texenv) check_texenv_chain(units, kSceneUnits);
+    else if (!state.units[0].enabled || !state.units[1].enabled)
+        throw std::invalid_argument("scene: the bump shader reads units 0 and 1");
     states_.push_back(state);
     return static_cast<int>(states_.size() - 1);
 }
@@ -244,18 +296,16 @@ Color Scene::primitive_color(int primitive, int x, int y) const {
     const Primitive &p = primitives_[primitive];
     const Fragment f = p.triangle.fragment(x, y);
     const SceneState &state = states_[p.state];
-    Color color(f.value[0], f.value[1], f.value[2], f.value[3]);
-    Color texels[kSceneUnits] = {Color(0.0), Color(0.0), Color(0.0)};
-    for (int k = 0; k < kSceneUnits; ++k)
-        if (state.units[k].enabled) texels[k] = unit_texel(state.units[k], unit_coordinates(f, k));
-    const Color primary = color;
+    const Color primary(f.value[0], f.value[1], f.value[2], f.value[3]);
+    TexUnit units[kSceneUnits];
     for (int k = 0; k < kSceneUnits; ++k) {
         const SceneUnit &u = state.units[k];
-        if (!u.enabled) continue;
-        color = apply_texenv(u.env, u.texture->base_format, color, texels[k], primary, texels,
-                             kSceneUnits);
+        units[k] = chain_unit(u);
+        if (u.enabled) units[k].texel = unit_texel(u, unit_coordinates(f, k));
     }
-    return color;
+    if (state.shading == Shading::bump_diffuse)
+        return bump_diffuse(primary, units[0].texel, units[1].texel);
+    return texenv_chain(units, kSceneUnits, primary);
 }
 
 namespace {
@@ -276,7 +326,13 @@ ColorRange Scene::primitive_range(int primitive, int x, int y) const {
     const Fragment f = p.triangle.fragment(x, y);
     const SceneState &state = states_[p.state];
     const Color primary(f.value[0], f.value[1], f.value[2], f.value[3]);
+    for (int k = 0; k < kSceneUnits; ++k) {
+        const glm::dvec4 &e = state.texcoord_error[k];
+        if (state.units[k].enabled && !std::isfinite(e.x + e.y + e.z + e.w))
+            return {Color(0.0), Color(255.0)}; // unspecified coordinates (scene.hpp)
+    }
     Color primary_slack(f.slack[0], f.slack[1], f.slack[2], f.slack[3]);
+    primary_slack += state.color_error;
     // glColor's double becomes a float at the vertex (half a float32 ulp of v / 255, in bytes),
     // and the float colour a byte at the end (float_color_latitude of v).
     for (int k = 0; k < 4; ++k)
@@ -285,26 +341,29 @@ ColorRange Scene::primitive_range(int primitive, int x, int y) const {
     // Colors are clamped to [0, 255] before texturing (GL 2.1 section 2.14.6).
     const ColorRange primary_range{glm::clamp(primary - primary_slack, 0.0, 255.0),
                                    glm::clamp(primary + primary_slack, 0.0, 255.0)};
-    ColorRange color = primary_range;
-    ColorRange texels[kSceneUnits];
-    for (auto &t : texels)
-        t = {Color(0.0), Color(0.0)};
-    for (int k = 0; k < kSceneUnits; ++k)
-        if (state.units[k].enabled)
-            texels[k] = unit_texel_range(state.units[k], unit_coordinates(f, k));
+    TexUnitRange units[kSceneUnits];
     for (int k = 0; k < kSceneUnits; ++k) {
         const SceneUnit &u = state.units[k];
+        const TexUnit c = chain_unit(u);
+        units[k] = {c.enabled, c.base_format, c.env, {Color(0.0), Color(0.0)}};
         if (!u.enabled) continue;
-        color = apply_texenv_range(u.env, u.texture->base_format, color, texels[k], primary_range,
-                                   texels, kSceneUnits);
+        Fragment g = f; // the vertices' own error joins the interpolation's slack
+        for (int i = 0; i < 4; ++i)
+            g.slack[texcoord_attribute(k) + i] += state.texcoord_error[k][i];
+        units[k].texel = unit_texel_range(u, unit_coordinates(g, k));
     }
-    return color;
+    if (state.shading == Shading::bump_diffuse)
+        return bump_diffuse_range(primary_range, units[0].texel, units[1].texel);
+    return texenv_chain_range(units, kSceneUnits, primary_range);
 }
 
 Color Scene::ideal(int x, int y) const {
     const Cover &c =
         cover_[static_cast<size_t>(y - viewport_.y) * viewport_.width + (x - viewport_.x)];
-    return primitive_color(c.ideal, x, y);
+    Color v = primitive_color(c.ideal, x, y);
+    for (int k = 0; k < 4; ++k)
+        if (!mask_[k]) v[k] = clear_[k];
+    return v;
 }
 
 std::string Scene::describe_primitive(int primitive, int x, int y) const {
@@ -344,11 +403,144 @@ std::string Scene::describe(int x, int y) const {
 ColorRange Scene::bounds(int x, int y) const {
     const Cover &c =
         cover_[static_cast<size_t>(y - viewport_.y) * viewport_.width + (x - viewport_.x)];
-    if (c.overflow) return {Color(0.0), Color(255.0)};
     ColorRange r{Color(HUGE_VAL), Color(-HUGE_VAL)};
-    for (int k = 0; k < c.count; ++k)
-        include(r, primitive_range(c.sources[k], x, y));
-    return widened(r, kFramebufferRounding);
+    if (c.overflow) {
+        r = {Color(-kFramebufferRounding), Color(255.0 + kFramebufferRounding)};
+    } else {
+        for (int k = 0; k < c.count; ++k)
+            include(r, primitive_range(c.sources[k], x, y));
+        r = widened(r, kFramebufferRounding);
+    }
+    const ColorRange cleared = widened(float_color_range(clear_), kFramebufferRounding);
+    for (int k = 0; k < 4; ++k)
+        if (!mask_[k]) r.lo[k] = cleared.lo[k], r.hi[k] = cleared.hi[k];
+    return r;
+}
+
+} // namespace gt::ref
+
+namespace gt::ref {
+
+bool Scene::candidates(int x, int y, std::vector<Candidate> &out) const {
+    out.clear();
+    const Cover &c =
+        cover_[static_cast<size_t>(y - viewport_.y) * viewport_.width + (x - viewport_.x)];
+    if (c.overflow) return false;
+    for (int k = 0; k < c.count; ++k) {
+        const int p = c.sources[k];
+        out.push_back({p < 0 ? -1 : primitives_[p].shape,
+                       widened(primitive_range(p, x, y), kFramebufferRounding)});
+    }
+    return true;
+}
+
+int Scene::ideal_shape(int x, int y) const {
+    const Cover &c =
+        cover_[static_cast<size_t>(y - viewport_.y) * viewport_.width + (x - viewport_.x)];
+    return c.ideal < 0 ? -1 : primitives_[c.ideal].shape;
+}
+
+namespace {
+bool source_factor_modelled(int f) {
+    return f == GL_ZERO || f == GL_ONE || f == GL_DST_COLOR || f == GL_ONE_MINUS_DST_COLOR ||
+           f == GL_DST_ALPHA || f == GL_ONE_MINUS_DST_ALPHA;
+}
+bool destination_factor_modelled(int f) {
+    return f == GL_ZERO || f == GL_ONE || f == GL_SRC_COLOR || f == GL_ONE_MINUS_SRC_COLOR ||
+           f == GL_SRC_ALPHA || f == GL_ONE_MINUS_SRC_ALPHA;
+}
+// A factor in [0, 255] for channel value c and alpha a of the colour it reads.
+double factor(int f, double c, double a) {
+    switch (f) {
+    case GL_ZERO: return 0;
+    case GL_ONE: return 255;
+    case GL_SRC_COLOR: case GL_DST_COLOR: return c;
+    case GL_ONE_MINUS_SRC_COLOR: case GL_ONE_MINUS_DST_COLOR: return 255 - c;
+    case GL_SRC_ALPHA: case GL_DST_ALPHA: return a;
+    default: return 255 - a; // GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_DST_ALPHA
+    }
+}
+// Channel k of src * sfactor + dst * dfactor, 8-bit units, clamped.
+double blend(int sf, int df, int k, const Color &src, const Color &dst) {
+    const double v =
+        (src[k] * factor(sf, dst[k], dst.a) + dst[k] * factor(df, src[k], src.a)) / 255.0;
+    return std::clamp(v, 0.0, 255.0);
+}
+} // namespace
+
+BlendedScene::BlendedScene(std::shared_ptr<const Scene> first, std::shared_ptr<const Scene> second,
+                           int sfactor, int dfactor, int same_as)
+    : first_(std::move(first)), second_(std::move(second)), sfactor_(sfactor), dfactor_(dfactor),
+      same_as_(same_as) {
+    if (!source_factor_modelled(sfactor) || !destination_factor_modelled(dfactor))
+        throw std::invalid_argument("reference: glBlendFunc(" + token_name(sfactor) + ", " +
+                                    token_name(dfactor) + ") is not modelled");
+}
+
+Color BlendedScene::ideal(int x, int y) const {
+    Color v = first_->ideal(x, y);
+    if (first_->ideal_shape(x, y) == same_as_) {
+        // The first pass stored bytes: the correctly rounded ones.
+        const Color dst = glm::roundEven(glm::clamp(v, 0.0, 255.0)), src = second_->ideal(x, y);
+        for (int k = 0; k < 4; ++k)
+            v[k] = blend(sfactor_, dfactor_, k, src, dst);
+    }
+    for (int k = 0; k < 4; ++k)
+        if (!second_->color_mask()[k]) v[k] = first_->clear_color()[k];
+    return v;
+}
+
+ColorRange BlendedScene::bounds(int x, int y) const {
+    std::vector<Scene::Candidate> candidates;
+    ColorRange r{Color(HUGE_VAL), Color(-HUGE_VAL)};
+    if (!first_->candidates(x, y, candidates)) {
+        r = {Color(-kFramebufferRounding), Color(255 + kFramebufferRounding)};
+    } else {
+        const ColorRange src = second_->bounds(x, y);
+        const int products = (sfactor_ != GL_ZERO && sfactor_ != GL_ONE) +
+                             (dfactor_ != GL_ZERO && dfactor_ != GL_ONE);
+        const double slack = products * kTexEnvProductRounding + kFramebufferRounding;
+        for (const Scene::Candidate &c : candidates) {
+            if (c.shape != same_as_) { // the depth test fails there: the first pass stays
+                include(r, c.range);
+                continue;
+            }
+            // The stored bytes the first pass may have left, and every corner of the box.
+            ColorRange dst;
+            for (int k = 0; k < 4; ++k) {
+                dst.lo[k] = std::ceil(std::max(c.range.lo[k], 0.0) - 1e-9);
+                dst.hi[k] = std::floor(std::min(c.range.hi[k], 255.0) + 1e-9);
+            }
+            ColorRange b{Color(HUGE_VAL), Color(-HUGE_VAL)};
+            for (int corner = 0; corner < 16; ++corner) {
+                Color s, d;
+                for (int k = 0; k < 4; ++k) {
+                    s[k] = std::clamp(corner & 1 ? src.hi[k] : src.lo[k], 0.0, 255.0);
+                    d[k] = corner & 4 ? dst.hi[k] : dst.lo[k];
+                }
+                // Alpha has its own corner bits (2, 8) so colour and alpha vary independently.
+                s.a = std::clamp(corner & 2 ? src.hi.a : src.lo.a, 0.0, 255.0);
+                d.a = corner & 8 ? dst.hi.a : dst.lo.a;
+                for (int k = 0; k < 4; ++k) {
+                    const double v = blend(sfactor_, dfactor_, k, s, d);
+                    b.lo[k] = std::min(b.lo[k], v);
+                    b.hi[k] = std::max(b.hi[k], v);
+                }
+            }
+            include(r, widened(b, slack));
+        }
+    }
+    const ColorRange cleared =
+        widened(float_color_range(first_->clear_color()), kFramebufferRounding);
+    for (int k = 0; k < 4; ++k)
+        if (!second_->color_mask()[k]) r.lo[k] = cleared.lo[k], r.hi[k] = cleared.hi[k];
+    return r;
+}
+
+std::string BlendedScene::describe(int x, int y) const {
+    return "first pass: " + first_->describe(x, y) + "; then, where it shows shape " +
+           std::to_string(same_as_) + " (glDepthFunc(GL_EQUAL)), blended with glBlendFunc(" +
+           token_name(sfactor_) + ", " + token_name(dfactor_) + "): " + second_->describe(x, y);
 }
 
 } // namespace gt::ref
