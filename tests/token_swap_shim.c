@@ -1,23 +1,44 @@
-/* LD_PRELOAD shim for the token-change test: replaces one GL token by another in the
- * glTexParameter calls a demo makes, so the demo's GL state changes by exactly one token while
- * its reference() does not. GT_SWAP="CLASS FROM TO" (hex tokens), CLASS one of WRAP (WRAP_S,
- * _T, _R), MAG (MAG_FILTER), MIN (MIN_FILTER). At exit the number of calls changed is written
- * to the file GT_SWAP_LOG, so a test can tell "not caught" from "token never used". */
+/* LD_PRELOAD shim for the token-change test: replaces one GL token by another in the calls a
+ * demo makes, so the demo's GL state changes by exactly one token while its reference() does
+ * not. GT_SWAP="CLASS FROM TO" (hex tokens) with CLASS one of
+ *   WRAP (glTexParameter WRAP_S, _T, _R), MAG (MAG_FILTER), MIN (MIN_FILTER),
+ *   ENV (glTexEnv GL_TEXTURE_ENV_MODE),
+ *   GLU_IFMT, GLU_FORMAT, GLU_TYPE (gluBuild2DMipmaps' internal format, format, type),
+ *   TEX_IFMT, TEX_FORMAT, TEX_TYPE (glTexImage2D's; GLU's own uploads go through it too),
+ *   ENABLE (glEnable/glDisable of a texture target), PRIM (glBegin), MATRIX (glMatrixMode);
+ * or GT_SWAP="LOG": change nothing, record which tokens of each class the demo passes in
+ * which frame (the number of glReadPixels calls before the call: the harness reads every
+ * variant back once, so frame k is variant k; init() counts as frame 0).
+ * At exit the file GT_SWAP_LOG receives the number of calls changed (or, for LOG, one
+ * "CLASS TOKEN FRAME" line per token and frame), so a test can tell "not caught" from "never
+ * used", and try a token only in the variants that pass it. */
 #define _GNU_SOURCE
 #include <GL/gl.h>
+#include <GL/glu.h>
 #include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-static char swap_class[8];
+static char swap_class[16];
 static unsigned from_token, to_token;
-static long swaps;
+static int logging;
+static long swaps, frame;
+static struct {
+    const char *cls;
+    unsigned token;
+    long frame;
+} seen[4096];
+static int seen_count;
 
 __attribute__((constructor)) static void read_swap(void) {
     const char *spec = getenv("GT_SWAP");
-    if (!spec || sscanf(spec, "%7s %x %x", swap_class, &from_token, &to_token) != 3) {
-        fprintf(stderr, "token_swap_shim: GT_SWAP must be \"CLASS FROM TO\", got '%s'\n",
+    if (spec && !strcmp(spec, "LOG")) {
+        logging = 1;
+        return;
+    }
+    if (!spec || sscanf(spec, "%15s %x %x", swap_class, &from_token, &to_token) != 3) {
+        fprintf(stderr, "token_swap_shim: GT_SWAP must be \"CLASS FROM TO\" or LOG, got '%s'\n",
                 spec ? spec : "(unset)");
         exit(3);
     }
@@ -26,37 +47,114 @@ __attribute__((constructor)) static void read_swap(void) {
 __attribute__((destructor)) static void write_log(void) {
     const char *path = getenv("GT_SWAP_LOG");
     FILE *f = path ? fopen(path, "w") : NULL;
-    if (f) {
+    if (!f) return;
+    if (logging)
+        for (int k = 0; k < seen_count; ++k)
+            fprintf(f, "%s 0x%04X %ld\n", seen[k].cls, seen[k].token, seen[k].frame);
+    else
         fprintf(f, "%ld\n", swaps);
-        fclose(f);
-    }
+    fclose(f);
 }
 
-static int applies(GLenum pname) {
-    if (!strcmp(swap_class, "WRAP"))
-        return pname == GL_TEXTURE_WRAP_S || pname == GL_TEXTURE_WRAP_T ||
-               pname == GL_TEXTURE_WRAP_R;
-    if (!strcmp(swap_class, "MAG")) return pname == GL_TEXTURE_MAG_FILTER;
-    if (!strcmp(swap_class, "MIN")) return pname == GL_TEXTURE_MIN_FILTER;
-    return 0;
+/* The token a call of class cls passes to GL: recorded, or swapped if it is FROM. */
+static unsigned token(const char *cls, unsigned value) {
+    if (logging) {
+        for (int k = 0; k < seen_count; ++k)
+            if (seen[k].token == value && seen[k].frame == frame && !strcmp(seen[k].cls, cls))
+                return value;
+        if (seen_count == (int)(sizeof seen / sizeof seen[0])) {
+            fprintf(stderr, "token_swap_shim: more than %d tokens and frames\n", seen_count);
+            exit(3);
+        }
+        seen[seen_count].cls = cls, seen[seen_count].token = value;
+        seen[seen_count++].frame = frame;
+        return value;
+    }
+    if (strcmp(swap_class, cls) || value != from_token) return value;
+    ++swaps;
+    return to_token;
+}
+
+/* The real function behind name (the POSIX idiom for a function pointer from dlsym). */
+#define REAL(type, name, args)                                                                    \
+    static type(*real) args;                                                                       \
+    if (!real) *(void **)&real = dlsym(RTLD_NEXT, name)
+
+static const char *parameter_class(GLenum pname) {
+    if (pname == GL_TEXTURE_WRAP_S || pname == GL_TEXTURE_WRAP_T || pname == GL_TEXTURE_WRAP_R)
+        return "WRAP";
+    if (pname == GL_TEXTURE_MAG_FILTER) return "MAG";
+    if (pname == GL_TEXTURE_MIN_FILTER) return "MIN";
+    return NULL;
 }
 
 void glTexParameteri(GLenum target, GLenum pname, GLint param) {
-    static void (*real)(GLenum, GLenum, GLint);
-    if (!real) *(void **)&real = dlsym(RTLD_NEXT, "glTexParameteri"); /* POSIX idiom */
-    if (applies(pname) && (unsigned)param == from_token) {
-        param = (GLint)to_token;
-        ++swaps;
-    }
-    real(target, pname, param);
+    REAL(void, "glTexParameteri", (GLenum, GLenum, GLint));
+    const char *cls = parameter_class(pname);
+    real(target, pname, cls ? (GLint)token(cls, (unsigned)param) : param);
 }
 
 void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
-    static void (*real)(GLenum, GLenum, GLfloat);
-    if (!real) *(void **)&real = dlsym(RTLD_NEXT, "glTexParameterf");
-    if (applies(pname) && (unsigned)param == from_token) {
-        param = (GLfloat)to_token;
-        ++swaps;
-    }
-    real(target, pname, param);
+    REAL(void, "glTexParameterf", (GLenum, GLenum, GLfloat));
+    const char *cls = parameter_class(pname);
+    real(target, pname, cls ? (GLfloat)token(cls, (unsigned)param) : param);
+}
+
+void glTexEnvi(GLenum target, GLenum pname, GLint param) {
+    REAL(void, "glTexEnvi", (GLenum, GLenum, GLint));
+    const int mode = target == GL_TEXTURE_ENV && pname == GL_TEXTURE_ENV_MODE;
+    real(target, pname, mode ? (GLint)token("ENV", (unsigned)param) : param);
+}
+
+void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
+    REAL(void, "glTexEnvf", (GLenum, GLenum, GLfloat));
+    const int mode = target == GL_TEXTURE_ENV && pname == GL_TEXTURE_ENV_MODE;
+    real(target, pname, mode ? (GLfloat)token("ENV", (unsigned)param) : param);
+}
+
+GLint gluBuild2DMipmaps(GLenum target, GLint internal_format, GLsizei width, GLsizei height,
+                        GLenum format, GLenum type, const void *data) {
+    REAL(GLint, "gluBuild2DMipmaps", (GLenum, GLint, GLsizei, GLsizei, GLenum, GLenum, const void *));
+    return real(target, (GLint)token("GLU_IFMT", (unsigned)internal_format), width, height,
+                token("GLU_FORMAT", format), token("GLU_TYPE", type), data);
+}
+
+void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei width,
+                  GLsizei height, GLint border, GLenum format, GLenum type, const void *data) {
+    REAL(void, "glTexImage2D",
+         (GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, const void *));
+    real(target, level, (GLint)token("TEX_IFMT", (unsigned)internal_format), width, height,
+         border, token("TEX_FORMAT", format), token("TEX_TYPE", type), data);
+}
+
+static int texture_target(GLenum cap) {
+    return cap == GL_TEXTURE_1D || cap == GL_TEXTURE_2D || cap == GL_TEXTURE_3D ||
+           cap == GL_TEXTURE_CUBE_MAP;
+}
+
+void glEnable(GLenum cap) {
+    REAL(void, "glEnable", (GLenum));
+    real(texture_target(cap) ? token("ENABLE", cap) : cap);
+}
+
+void glDisable(GLenum cap) {
+    REAL(void, "glDisable", (GLenum));
+    real(texture_target(cap) ? token("ENABLE", cap) : cap);
+}
+
+void glBegin(GLenum mode) {
+    REAL(void, "glBegin", (GLenum));
+    real(token("PRIM", mode));
+}
+
+void glMatrixMode(GLenum mode) {
+    REAL(void, "glMatrixMode", (GLenum));
+    real(token("MATRIX", mode));
+}
+
+void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                  void *pixels) {
+    REAL(void, "glReadPixels", (GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void *));
+    real(x, y, width, height, format, type, pixels);
+    ++frame; /* the variant is drawn: the next calls are the next variant's */
 }

@@ -1,43 +1,123 @@
 #!/usr/bin/env bash
-# Changing any wrap or filter token in a demo's GL calls, and not in its reference, must make
-# the demo's snapshot test fail. For every pair FROM -> TO within a class (wrap modes; mag
-# filters; min filters), the shim rewrites the demo's glTexParameter calls and the demo's
-# --all-variants run must then fail verification. A pair whose FROM token the demo never
-# passes changes nothing and is reported as unused, not as caught.
-# MIN_FILTER NEAREST <-> LINEAR is not a state a magnified scene covers (GL: lambda <= c
-# uses the mag filter), so MIN pairs go to the mipmapped filters, which sample levels these
-# demos do not have: the texture becomes incomplete and must be caught as well.
+# Changing any token a demo passes to GL, and not its reference, must make the demo's snapshot
+# test fail. A first run with the shim in LOG mode records every token the demo passes per
+# class (see token_swap_shim.c) and renders the unchanged variants. Then for every token used
+# and every other token of its class, the shim rewrites the demo's calls and the demo's
+# --all-variants run must fail verification ("caught"). Only tokens the demo uses are tried.
+# A change that alters no pixel of any variant is reported as "no effect" (no verifier can see
+# it: GL_DECAL and GL_REPLACE on an RGB texture, a min filter in a magnified scene); one that
+# alters pixels the verifier accepts, or raises a GL error, is "MISSED" and fails the test.
+# Swaps never make GL read past the client's image: formats only lose components, types
+# keep their size.
 # usage: token_swap_test.sh SHIM.so DEMO_EXE WORKDIR
 set -uo pipefail
 shim=$1 exe=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 name=$(basename "$exe")
-wraps="0x2901 0x8370 0x812F 0x812D 0x2900" # REPEAT MIRRORED_REPEAT CLAMP_TO_EDGE CLAMP_TO_BORDER CLAMP
-filters="0x2600 0x2601"                    # NEAREST LINEAR
-mipmapped="0x2700 0x2701 0x2702 0x2703"    # NEAREST_MIPMAP_NEAREST LINEAR_MIPMAP_NEAREST ...
-caught=0 missed=0 unused=0 k=0
 
-try() { # try CLASS FROM TO
-  k=$((k + 1))
-  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim" \
-    "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
-  local rc=$?
-  local swaps; swaps=$(cat "$work/swaps" 2>/dev/null || echo 0)
-  if [ "$swaps" -eq 0 ]; then
-    unused=$((unused + 1))
-  elif [ $rc -eq 1 ] && grep -q 'pixels outside the bound' "$work/log"; then
+# The tokens of each class (hex, as the shim logs them).
+declare -A class_tokens=(
+  [WRAP]="0x2901 0x8370 0x812F 0x812D 0x2900" # REPEAT MIRRORED_REPEAT CLAMP_TO_EDGE _BORDER CLAMP
+  [MAG]="0x2600 0x2601"                       # NEAREST LINEAR
+  [MIN]="0x2600 0x2601 0x2700 0x2701 0x2702 0x2703" # ... NEAREST_MIPMAP_NEAREST .. LINEAR_MIPMAP_LINEAR
+  [ENV]="0x2100 0x1E01 0x2101 0x0BE2 0x0104"  # MODULATE REPLACE DECAL BLEND ADD
+  [ENABLE]="0x0DE0 0x0DE1 0x806F 0x8513"      # TEXTURE_1D _2D _3D _CUBE_MAP
+  [PRIM]="0x0004 0x0005 0x0006 0x0007 0x0009" # TRIANGLES _STRIP _FAN QUADS POLYGON
+  [MATRIX]="0x1700 0x1701 0x1702"             # MODELVIEW PROJECTION TEXTURE
+)
+# Internal formats, one per group of equivalent ones (1, GL_LUMINANCE and GL_LUMINANCE8 ...).
+ifmt_to="0x1909 0x190A 0x1907 0x1908 0x1906 0x8049" # LUMINANCE _ALPHA RGB RGBA ALPHA INTENSITY
+ifmt_group() {
+  case $1 in
+    0x0001 | 0x1909 | 0x8040) echo L ;; 0x0002 | 0x190A | 0x8045) echo LA ;;
+    0x0003 | 0x1907 | 0x8051) echo RGB ;; 0x0004 | 0x1908 | 0x8058) echo RGBA ;;
+    0x1906 | 0x803C) echo A ;; 0x8049 | 0x804B) echo I ;; *) echo "$1" ;;
+  esac
+}
+format_to="0x1909 0x190A 0x1907 0x80E0 0x1908 0x80E1" # LUMINANCE _ALPHA RGB BGR RGBA BGRA
+components() {
+  case $1 in
+    0x1903 | 0x1904 | 0x1905 | 0x1906 | 0x1909) echo 1 ;; 0x190A) echo 2 ;;
+    0x1907 | 0x80E0) echo 3 ;; 0x1908 | 0x80E1) echo 4 ;; *) echo 0 ;;
+  esac
+}
+
+# The tokens FROM may become in class CLASS.
+targets() { # targets CLASS FROM
+  local cls=$1 from=$2 to
+  case $cls in
+    GLU_IFMT | TEX_IFMT)
+      for to in $ifmt_to; do [ "$(ifmt_group "$to")" = "$(ifmt_group "$from")" ] || echo "$to"; done ;;
+    GLU_FORMAT | TEX_FORMAT)
+      for to in $format_to; do
+        [ "$to" != "$from" ] && [ "$(components "$to")" -le "$(components "$from")" ] && echo "$to"
+      done ;;
+    GLU_TYPE | TEX_TYPE) # UNSIGNED_BYTE <-> BYTE: the same size, other values
+      case $from in 0x1401) echo 0x1400 ;; 0x1400) echo 0x1401 ;; esac ;;
+    PRIM) # a quad as a fan is the same quad split along v0-v2: conforming, not a change
+      for to in 0x0004 0x0005 0x0006; do
+        [ "$to" = "$from" ] && continue
+        [ "$to" = 0x0006 ] && { [ "$from" = 0x0007 ] || [ "$from" = 0x0009 ]; } && continue
+        echo "$to"
+      done ;;
+    *) for to in ${class_tokens[$cls]:-}; do [ "$to" = "$from" ] || echo "$to"; done ;;
+  esac
+}
+
+# The unchanged run: every variant, with the shim recording tokens per frame (= variant).
+GT_SWAP=LOG GT_SWAP_LOG="$work/used" LD_PRELOAD="$shim" "$exe" --headless --all-variants \
+  --out-dir "$work/base" --references "$work/none" >"$work/base.log" 2>&1
+if grep -q 'pixels outside the bound\|GL error' "$work/base.log" || [ ! -s "$work/used" ]; then
+  echo "$name: the unchanged run fails verification or passes no token:"; cat "$work/base.log"
+  exit 1
+fi
+# Variant k (a frame): its --set arguments and its file stem, from the report's rows in order.
+mapfile -t variant_sets < <(awk -F, 'FNR > 1 { v = $2; gsub(/ /, " --set ", v); print (v == "default" ? "" : "--set " v) }' "$work/base/report.csv")
+mapfile -t variant_stems < <(awk -F, 'FNR > 1 { print $14 }' "$work/base/report.csv")
+
+# A change is tried first in the first variant that passes FROM, alone; if that variant does
+# not fail, in every variant in one --all-variants run, which must then fail, or render every
+# variant as before ("no effect").
+caught=0 missed=0 no_effect=0 uncovered=0 k=0
+try() { # try CLASS FROM TO FRAME
+  local cls=$1 from=$2 to=$3 frame=$4 d f
+  k=$((k + 1)) d=$work/$k
+  # shellcheck disable=SC2086 # the --set words split on purpose
+  GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim" "$exe" --headless --verify \
+    ${variant_sets[$frame]} --out "$d.png" --references "$work/none" >"$d.log" 2>&1
+  rm -f "$d.png"
+  if grep -q 'pixels outside the bound' "$d.log"; then
     caught=$((caught + 1))
-    echo "caught  $1 $2 -> $3: $(grep -c 'pixels outside the bound' "$work/log") variants fail the reference"
+    echo "caught     $cls $from -> $to: $(grep -o '[0-9]* pixels outside the bound' "$d.log") (${variant_sets[$frame]:-default})"
+    return
+  fi
+  GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim" "$exe" --headless \
+    --all-variants --out-dir "$d" --references "$work/none" >"$d.log" 2>&1
+  local same=1
+  for f in "${variant_stems[@]}"; do cmp -s "$d/$f.png" "$work/base/$f.png" || same=0; done
+  rm -rf "$d"
+  if grep -q 'pixels outside the bound' "$d.log"; then
+    caught=$((caught + 1))
+    echo "caught     $cls $from -> $to: $(grep -c 'pixels outside the bound' "$d.log") variants fail the reference"
+  elif [ $same -eq 1 ] && ! grep -q 'GL error' "$d.log" && [ "$(cat "$d.swaps")" -gt 0 ]; then
+    no_effect=$((no_effect + 1))
+    echo "no effect  $cls $from -> $to: $(cat "$d.swaps") calls changed, every variant renders as before"
   else
     missed=$((missed + 1))
-    echo "MISSED  $1 $2 -> $3 (rc $rc, $swaps calls changed):"; cat "$work/log"
+    echo "MISSED     $cls $from -> $to (some render differs, or a GL error; none fails the reference):"
+    cat "$d.log"
   fi
 }
 
-for from in $wraps; do for to in $wraps; do [ "$from" = "$to" ] || try WRAP "$from" "$to"; done; done
-for from in $filters; do for to in $filters; do [ "$from" = "$to" ] || try MAG "$from" "$to"; done; done
-for from in $filters; do for to in $mipmapped; do try MIN "$from" "$to"; done; done
+while read -r cls from frame; do
+  tos=$(targets "$cls" "$from")
+  if [ -z "$tos" ]; then
+    uncovered=$((uncovered + 1)); echo "UNCOVERED  $cls $from: no token to change it to"; continue
+  fi
+  [ "$frame" -lt ${#variant_stems[@]} ] || frame=0
+  for to in $tos; do try "$cls" "$from" "$to" "$frame"; done
+done < <(awk '!seen[$1 " " $2]++' "$work/used") # the first frame that passes each token
 
-echo "$name: $caught token changes caught, $unused unused by the demo, $missed missed"
+echo "$name: $caught token changes caught, $no_effect without effect, $missed missed, $uncovered tokens uncovered"
 echo "$caught passed, $missed failed"
-[ $missed -eq 0 ] && [ $caught -gt 0 ]
+[ $missed -eq 0 ] && [ $uncovered -eq 0 ] && [ $caught -gt 0 ]
