@@ -22,3 +22,14 @@ void gt_pattern_palette4(unsigned char rgb[4 * 4 * 3]) {
         for (int c = 0; c < 3; ++c)
             rgb[3 * k + c] = palette[k][c];
 }
+
+void gt_pattern_tiles(unsigned char *rgb, int width, int height, int tile) {
+    static const unsigned char colors[3][3] = {{240, 228, 196}, {44, 70, 140}, {60, 40, 30}};
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            const int grout = i % tile == tile - 1 || j % tile == tile - 1;
+            const int k = grout ? 2 : (i / tile + j / tile) & 1;
+            for (int c = 0; c < 3; ++c)
+                rgb[3 * (j * width + i) + c] = colors[k][c];
+        }
+}

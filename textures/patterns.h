@@ -16,6 +16,13 @@ void gt_pattern_ramps(unsigned char *rgb, int size);
  * shows blocks and LINEAR shows the tent filter's gradients. */
 void gt_pattern_palette4(unsigned char rgb[4 * 4 * 3]);
 
+/* width x height: square tiles of tile x tile texels, cream and slate blue in a checkerboard
+ * (a cream one at the origin), each with a one-texel dark grout line along its top and right.
+ * Minified without mipmaps the grout aliases into moire; the grout is detail at the scale of
+ * one texel, so every mip level differs from the one above it; every channel differs between
+ * the colours, so a swapped component order (GL_BGR) or a one-channel format shows. */
+void gt_pattern_tiles(unsigned char *rgb, int width, int height, int tile);
+
 #ifdef __cplusplus
 }
 #endif
