@@ -8,6 +8,19 @@
 #   window.DEMO                         a real window reacts to every key as headless says
 #   snapshot.DEMO.determinism           the same bytes over runs and thread counts
 # FIXTURE, if not empty, is a fixture the golden images come from.
+
+# "DEMO DRIVER" pairs with Mesa defects kept as expected failures (expected_failures.txt): their
+# snapshot tests run through expect_failures.sh.
+file(STRINGS ${CMAKE_CURRENT_LIST_DIR}/expected_failures.txt _defect_lines REGEX "^[a-z]")
+set(_defect_keys "")
+foreach(line IN LISTS _defect_lines)
+  string(REGEX MATCH "^[^ ]+ +[^ ]+" key "${line}")
+  string(REGEX REPLACE " +" " " key "${key}")
+  list(APPEND _defect_keys "${key}")
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_LIST_DIR}/expected_failures.txt)
+
 function(gltexlab_add_demo_tests demo golden fixture)
   add_test(NAME unit.link_order.${demo}
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${demo}> -P ${CMAKE_CURRENT_SOURCE_DIR}/link_order.cmake)
@@ -15,8 +28,13 @@ function(gltexlab_add_demo_tests demo golden fixture)
   foreach(driver IN LISTS drivers)
     foreach(backend IN LISTS backends)
       set(name snapshot.${demo}.${backend}.${driver})
-      add_test(NAME ${name} COMMAND ${demo} --headless --all-variants --backend ${backend}
+      set(run $<TARGET_FILE:${demo}> --headless --all-variants --backend ${backend}
         --out-dir ${out}/${demo}/${backend}-${driver} --references ${golden})
+      if("${demo} ${driver}" IN_LIST _defect_keys)
+        set(run bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_failures.sh
+          ${CMAKE_CURRENT_SOURCE_DIR}/expected_failures.txt ${run})
+      endif()
+      add_test(NAME ${name} COMMAND ${run})
       set_tests_properties(${name} PROPERTIES ENVIRONMENT GALLIUM_DRIVER=${driver}
         LABELS snapshot FIXTURES_SETUP renders.${demo}.${driver})
       if(fixture)

@@ -67,13 +67,33 @@ targets() { # targets CLASS FROM
 # The unchanged run: every variant, with the shim recording tokens per frame (= variant).
 GT_SWAP=LOG GT_SWAP_LOG="$work/used" LD_PRELOAD="$shim" "$exe" --headless --all-variants \
   --out-dir "$work/base" --references "$work/none" >"$work/base.log" 2>&1
-if grep -q 'pixels outside the bound\|GL error' "$work/base.log" || [ ! -s "$work/used" ]; then
-  echo "$name: the unchanged run fails verification or passes no token:"; cat "$work/base.log"
-  exit 1
-fi
-# Variant k (a frame): its --set arguments and its file stem, from the report's rows in order.
+# Variant k (a frame): its --set arguments, its file stem, and whether it passes unchanged
+# (outside = 0, no GL error). Only those can show a change; the others must be Mesa defects
+# listed in expected_failures.txt for this driver.
 mapfile -t variant_sets < <(awk -F, 'FNR > 1 { v = $2; gsub(/ /, " --set ", v); print (v == "default" ? "" : "--set " v) }' "$work/base/report.csv")
 mapfile -t variant_stems < <(awk -F, 'FNR > 1 { print $14 }' "$work/base/report.csv")
+mapfile -t variant_ok < <(awk -F, 'FNR > 1 { print ($9 == 0 && $0 !~ /GL error/) }' "$work/base/report.csv")
+defects=$(awk -v d="$name" -v r="${GALLIUM_DRIVER:-llvmpipe}" '$1 == d && $2 == r { print $3 }' \
+  "$(dirname "$0")/expected_failures.txt")
+ok_frames=()
+for f in "${!variant_stems[@]}"; do
+  if [ "${variant_ok[$f]}" = 1 ]; then ok_frames+=("$f"); continue; fi
+  echo "$defects" | grep -qx "${variant_stems[$f]}" && continue
+  echo "$name: variant ${variant_stems[$f]} fails unchanged:"; cat "$work/base.log"; exit 1
+done
+if [ ${#ok_frames[@]} -eq 0 ] || [ ! -s "$work/used" ]; then
+  echo "$name: no variant passes unchanged, or the demo passes no token:"; cat "$work/base.log"
+  exit 1
+fi
+
+# Variants that pass unchanged and fail now (pixels outside): the change is caught there.
+newly_failing() { # newly_failing REPORT_CSV
+  local f n=0
+  for f in "${ok_frames[@]}"; do
+    awk -F, -v s="${variant_stems[$f]}" 'FNR > 1 && $14 == s && $9 > 0 { found = 1 } END { exit !found }' "$1" && n=$((n + 1))
+  done
+  echo $n
+}
 
 # A change is tried first in the first variant that passes FROM, alone; if that variant does
 # not fail, in every variant in one --all-variants run, which must then fail, or render every
@@ -93,12 +113,12 @@ try() { # try CLASS FROM TO FRAME
   fi
   GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim" "$exe" --headless \
     --all-variants --out-dir "$d" --references "$work/none" >"$d.log" 2>&1
-  local same=1
+  local same=1 n; n=$(newly_failing "$d/report.csv")
   for f in "${variant_stems[@]}"; do cmp -s "$d/$f.png" "$work/base/$f.png" || same=0; done
   rm -rf "$d"
-  if grep -q 'pixels outside the bound' "$d.log"; then
+  if [ "$n" -gt 0 ]; then
     caught=$((caught + 1))
-    echo "caught     $cls $from -> $to: $(grep -c 'pixels outside the bound' "$d.log") variants fail the reference"
+    echo "caught     $cls $from -> $to: $n variants fail the reference"
   elif [ $same -eq 1 ] && ! grep -q 'GL error' "$d.log" && [ "$(cat "$d.swaps")" -gt 0 ]; then
     no_effect=$((no_effect + 1))
     echo "no effect  $cls $from -> $to: $(cat "$d.swaps") calls changed, every variant renders as before"
@@ -109,14 +129,19 @@ try() { # try CLASS FROM TO FRAME
   fi
 }
 
-while read -r cls from frame; do
+while read -r cls from; do
+  # The first variant that passes FROM and passes unchanged; frame 0 may be init(), whose
+  # state every variant inherits, so without one any variant that passes unchanged will do.
+  frame=${ok_frames[0]}
+  for f in $(awk -v c="$cls" -v t="$from" '$1 == c && $2 == t { print $3 }' "$work/used"); do
+    [ "${variant_ok[$f]:-0}" = 1 ] && { frame=$f; break; }
+  done
   tos=$(targets "$cls" "$from")
   if [ -z "$tos" ]; then
     uncovered=$((uncovered + 1)); echo "UNCOVERED  $cls $from: no token to change it to"; continue
   fi
-  [ "$frame" -lt ${#variant_stems[@]} ] || frame=0
   for to in $tos; do try "$cls" "$from" "$to" "$frame"; done
-done < <(awk '!seen[$1 " " $2]++' "$work/used") # the first frame that passes each token
+done < <(awk '!seen[$1 " " $2]++ { print $1, $2 }' "$work/used")
 
 echo "$name: $caught token changes caught, $no_effect without effect, $missed missed, $uncovered tokens uncovered"
 echo "$caught passed, $missed failed"
