@@ -23,13 +23,23 @@ void gt_pattern_palette4(unsigned char rgb[4 * 4 * 3]) {
             rgb[3 * k + c] = palette[k][c];
 }
 
+static const unsigned char cream[3] = {240, 228, 196}, slate[3] = {44, 70, 140};
+
 void gt_pattern_tiles(unsigned char *rgb, int width, int height, int tile) {
-    static const unsigned char colors[3][3] = {{240, 228, 196}, {44, 70, 140}, {60, 40, 30}};
+    static const unsigned char grout[3] = {60, 40, 30};
     for (int j = 0; j < height; ++j)
         for (int i = 0; i < width; ++i) {
-            const int grout = i % tile == tile - 1 || j % tile == tile - 1;
-            const int k = grout ? 2 : (i / tile + j / tile) & 1;
+            const unsigned char *color = i % tile == tile - 1 || j % tile == tile - 1 ? grout
+                                         : (i / tile + j / tile) & 1           ? slate
+                                                                               : cream;
             for (int c = 0; c < 3; ++c)
-                rgb[3 * (j * width + i) + c] = colors[k][c];
+                rgb[3 * (j * width + i) + c] = color[c];
         }
+}
+
+void gt_pattern_stripes(unsigned char *rgb, int size, int stripe) {
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i)
+            for (int c = 0; c < 3; ++c)
+                rgb[3 * (j * size + i) + c] = (i / stripe) & 1 ? slate[c] : cream[c];
 }

@@ -23,6 +23,12 @@ void gt_pattern_palette4(unsigned char rgb[4 * 4 * 3]);
  * the colours, so a swapped component order (GL_BGR) or a one-channel format shows. */
 void gt_pattern_tiles(unsigned char *rgb, int width, int height, int tile);
 
+/* size x size: stripes stripe texels wide, cream and slate blue, across s only (every row is
+ * the same). On a floor they run towards the horizon: along the direction a grazing view
+ * squeezes there is no detail, so an anisotropic filter keeps them sharp where an isotropic
+ * one, sized by the squeezed direction, blurs them to grey. */
+void gt_pattern_stripes(unsigned char *rgb, int size, int stripe);
+
 #ifdef __cplusplus
 }
 #endif
