@@ -2,7 +2,7 @@
  * demo makes, so the demo's GL state changes by exactly one token while its reference() does
  * not. GT_SWAP="CLASS FROM TO" (hex tokens) with CLASS one of
  *   WRAP (glTexParameter WRAP_S, _T, _R), MAG (MAG_FILTER), MIN (MIN_FILTER),
- *   ENV (glTexEnv GL_TEXTURE_ENV_MODE),
+ *   ENV (glTexEnv GL_TEXTURE_ENV_MODE), HINT (glHint's mode),
  *   GLU_IFMT, GLU_FORMAT, GLU_TYPE (gluBuild2DMipmaps' internal format, format, type),
  *   TEX_IFMT, TEX_FORMAT, TEX_TYPE (glTexImage2D's; GLU's own uploads go through it too),
  *   ENABLE (glEnable/glDisable of a texture target), PRIM (glBegin), MATRIX (glMatrixMode);
@@ -140,6 +140,11 @@ void glEnable(GLenum cap) {
 void glDisable(GLenum cap) {
     REAL(void, "glDisable", (GLenum));
     real(texture_target(cap) ? token("ENABLE", cap) : cap);
+}
+
+void glHint(GLenum target, GLenum mode) {
+    REAL(void, "glHint", (GLenum, GLenum));
+    real(target, token("HINT", mode));
 }
 
 void glBegin(GLenum mode) {

@@ -1,14 +1,15 @@
 #!/usr/bin/env bash
 # Changing any token a demo passes to GL, and not its reference, must make the demo's snapshot
-# test fail. A first run with the shim in LOG mode records every token the demo passes per
-# class (see token_swap_shim.c) and renders the unchanged variants. Then for every token used
-# and every other token of its class, the shim rewrites the demo's calls and the demo's
-# --all-variants run must fail verification ("caught"). Only tokens the demo uses are tried.
-# A change that alters no pixel of any variant is reported as "no effect" (no verifier can see
-# it: GL_DECAL and GL_REPLACE on an RGB texture, a min filter in a magnified scene); one that
-# alters pixels the verifier accepts, or raises a GL error, is "MISSED" and fails the test.
-# Swaps never make GL read past the client's image: formats only lose components, types
-# keep their size.
+# test fail. A first run with the shim in LOG mode records every token the demo passes, per
+# class and variant (see token_swap_shim.c), and renders the unchanged variants. Then every
+# token used is changed to every other token of its class, in the GL calls only: first in the
+# first variant that passes it, alone; if that one still passes, in all variants at once. Some
+# variant that passed unchanged must then fail verification ("caught"). Only tokens the demo
+# uses are tried. A change that alters no pixel of any variant is reported as "no effect" (no
+# verifier can see it: GL_DECAL and GL_REPLACE on an RGB texture, a min filter in a magnified
+# scene, a hint Mesa ignores); one that alters pixels the verifier accepts, or raises a GL
+# error, is "MISSED" and fails the test. Swaps never make GL read past the client's image:
+# formats only lose components, types keep their size.
 # usage: token_swap_test.sh SHIM.so DEMO_EXE WORKDIR
 set -uo pipefail
 shim=$1 exe=$2 work=$3
@@ -21,6 +22,7 @@ declare -A class_tokens=(
   [MAG]="0x2600 0x2601"                       # NEAREST LINEAR
   [MIN]="0x2600 0x2601 0x2700 0x2701 0x2702 0x2703" # ... NEAREST_MIPMAP_NEAREST .. LINEAR_MIPMAP_LINEAR
   [ENV]="0x2100 0x1E01 0x2101 0x0BE2 0x0104"  # MODULATE REPLACE DECAL BLEND ADD
+  [HINT]="0x1100 0x1101 0x1102"               # DONT_CARE FASTEST NICEST
   [ENABLE]="0x0DE0 0x0DE1 0x806F 0x8513"      # TEXTURE_1D _2D _3D _CUBE_MAP
   [PRIM]="0x0004 0x0005 0x0006 0x0007 0x0009" # TRIANGLES _STRIP _FAN QUADS POLYGON
   [MATRIX]="0x1700 0x1701 0x1702"             # MODELVIEW PROJECTION TEXTURE
