@@ -28,8 +28,14 @@ function(gltexlab_add_demo_tests demo golden fixture)
   foreach(driver IN LISTS drivers)
     foreach(backend IN LISTS backends)
       set(name snapshot.${demo}.${backend}.${driver})
+      # A demo whose reference depends on the driver (glGenerateMipmap's chain is each
+      # driver's own) keeps that driver's golden images in GOLDEN_DIR/DRIVER.
+      set(goldens ${golden})
+      if(IS_DIRECTORY ${golden}/${driver})
+        set(goldens ${golden}/${driver})
+      endif()
       set(run $<TARGET_FILE:${demo}> --headless --all-variants --backend ${backend}
-        --out-dir ${out}/${demo}/${backend}-${driver} --references ${golden})
+        --out-dir ${out}/${demo}/${backend}-${driver} --references ${goldens})
       if("${demo} ${driver}" IN_LIST _defect_keys)
         set(run bash ${CMAKE_CURRENT_SOURCE_DIR}/expect_failures.sh
           ${CMAKE_CURRENT_SOURCE_DIR}/expected_failures.txt ${run})
