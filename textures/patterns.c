@@ -43,3 +43,14 @@ void gt_pattern_stripes(unsigned char *rgb, int size, int stripe) {
             for (int c = 0; c < 3; ++c)
                 rgb[3 * (j * size + i) + c] = (i / stripe) & 1 ? slate[c] : cream[c];
 }
+
+void gt_pattern_grid(unsigned char *rgb, int width, int height, int cell) {
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            unsigned char *p = rgb + 3 * (j * width + i);
+            const int line = i % cell == 0 || j % cell == 0;
+            p[0] = line ? 20 : (unsigned char)(255 * i / (width - 1));
+            p[1] = line ? 20 : (unsigned char)(255 * j / (height - 1));
+            p[2] = line ? 20 : 160;
+        }
+}

@@ -29,6 +29,11 @@ void gt_pattern_tiles(unsigned char *rgb, int width, int height, int tile);
  * one, sized by the squeezed direction, blurs them to grey. */
 void gt_pattern_stripes(unsigned char *rgb, int size, int stripe);
 
+/* width x height (any size, a non-power-of-two one too): red ramps up along s, green along t,
+ * over blue 160, with a dark one-texel grid line every cell texels. Resampled to another size
+ * (gluBuild2DMipmaps' power of two) the lines smear unevenly; kept, they stay one texel. */
+void gt_pattern_grid(unsigned char *rgb, int width, int height, int cell);
+
 #ifdef __cplusplus
 }
 #endif
