@@ -39,7 +39,8 @@ static void quad(int k, gt_ref_vertex v[4]) {
     static const int corner[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
     for (int c = 0; c < 4; ++c)
         v[c] = (gt_ref_vertex){{8 + k * (W + 8) + corner[c][0] * W, 8 + corner[c][1] * H, 0, 1},
-                               {1, 1, 1, 1}, {{corner[c][0], corner[c][1], 0, 1}}};
+                               {1, 1, 1, 1},
+                               {{corner[c][0], corner[c][1], 0, 1}}};
 }
 
 /* The bound texture's levels as GL reports them, and what they hold against the image. */
@@ -52,7 +53,8 @@ static void print_levels(const char *how) {
         if (w == 0) break;
         printf(" %dx%d", w, h);
     }
-    printf("; %ld texels, %+.1f%% of the image's %d\n", texels, 100.0 * texels / (W * H) - 100, W * H);
+    printf("; %ld texels, %+.1f%% of the image's %d\n", texels, 100.0 * texels / (W * H) - 100,
+           W * H);
 }
 
 static void init(void) {

@@ -18,8 +18,9 @@
 
 enum { INTERP, FILTER, TILT };
 static const gt_choice interps[] = {{"affine", 1}, {"perspective", 0}};
-static const gt_choice filters[] = {
-    {"nearest", GL_NEAREST}, {"linear", GL_LINEAR}, {"linear_mipmap_linear", GL_LINEAR_MIPMAP_LINEAR}};
+static const gt_choice filters[] = {{"nearest", GL_NEAREST},
+                                    {"linear", GL_LINEAR},
+                                    {"linear_mipmap_linear", GL_LINEAR_MIPMAP_LINEAR}};
 static const double tilts[] = {60, 30};
 static const gt_option options[] = {
     {"interp", 'i', "right square: s, t interpolated", GT_TOKENS(interps)},
@@ -44,7 +45,8 @@ static void square(int side, double tilt, gt_ref_vertex v[6]) {
     const double c = cos(tilt * 3.14159265358979 / 180), s = sin(tilt * 3.14159265358979 / 180);
     for (int k = 0; k < 6; ++k) {
         const double u = 2.0 * corner[k][0] - 1, w = 2.0 * corner[k][1] - 1;
-        v[k] = (gt_ref_vertex){{side * 1.15 + u, w * c, -2.5 - w * s, 1}, {1, 1, 1, 1},
+        v[k] = (gt_ref_vertex){{side * 1.15 + u, w * c, -2.5 - w * s, 1},
+                               {1, 1, 1, 1},
                                {{corner[k][0], corner[k][1], 0, 1}}};
     }
 }

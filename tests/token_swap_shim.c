@@ -76,7 +76,7 @@ static unsigned token(const char *cls, unsigned value) {
 }
 
 /* The real function behind name (the POSIX idiom for a function pointer from dlsym). */
-#define REAL(type, name, args)                                                                    \
+#define REAL(type, name, args)                                                                     \
     static type(*real) args;                                                                       \
     if (!real) *(void **)&real = dlsym(RTLD_NEXT, name)
 
@@ -114,17 +114,18 @@ void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
 
 GLint gluBuild2DMipmaps(GLenum target, GLint internal_format, GLsizei width, GLsizei height,
                         GLenum format, GLenum type, const void *data) {
-    REAL(GLint, "gluBuild2DMipmaps", (GLenum, GLint, GLsizei, GLsizei, GLenum, GLenum, const void *));
+    REAL(GLint, "gluBuild2DMipmaps",
+         (GLenum, GLint, GLsizei, GLsizei, GLenum, GLenum, const void *));
     return real(target, (GLint)token("GLU_IFMT", (unsigned)internal_format), width, height,
                 token("GLU_FORMAT", format), token("GLU_TYPE", type), data);
 }
 
-void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei width,
-                  GLsizei height, GLint border, GLenum format, GLenum type, const void *data) {
+void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height,
+                  GLint border, GLenum format, GLenum type, const void *data) {
     REAL(void, "glTexImage2D",
          (GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, const void *));
-    real(target, level, (GLint)token("TEX_IFMT", (unsigned)internal_format), width, height,
-         border, token("TEX_FORMAT", format), token("TEX_TYPE", type), data);
+    real(target, level, (GLint)token("TEX_IFMT", (unsigned)internal_format), width, height, border,
+         token("TEX_FORMAT", format), token("TEX_TYPE", type), data);
 }
 
 static int texture_target(GLenum cap) {

@@ -26,12 +26,13 @@ void gt_pattern_palette4(unsigned char rgb[4 * 4 * 3]) {
 static const unsigned char cream[3] = {240, 228, 196}, slate[3] = {44, 70, 140};
 
 void gt_pattern_tiles(unsigned char *rgb, int width, int height, int tile) {
-    static const unsigned char grout[3] = {60, 40, 30};
+    static const unsigned char grout_color[3] = {60, 40, 30};
     for (int j = 0; j < height; ++j)
         for (int i = 0; i < width; ++i) {
-            const unsigned char *color = i % tile == tile - 1 || j % tile == tile - 1 ? grout
-                                         : (i / tile + j / tile) & 1           ? slate
-                                                                               : cream;
+            const int grout = i % tile == tile - 1 || j % tile == tile - 1;
+            const unsigned char *color = grout                       ? grout_color
+                                         : (i / tile + j / tile) & 1 ? slate
+                                                                     : cream;
             for (int c = 0; c < 3; ++c)
                 rgb[3 * (j * width + i) + c] = color[c];
         }
