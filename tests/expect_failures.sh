@@ -8,7 +8,7 @@ set -uo pipefail
 list=$1 exe=$2
 shift 2
 "$exe" "$@"
-out= prev=
+out='' prev=''
 for a in "$@"; do [ "$prev" = --out-dir ] && out=$a; prev=$a; done
 name=$(basename "$exe") driver=${GALLIUM_DRIVER:-llvmpipe}
 expected=$(awk -v d="$name" -v r="$driver" '$1 == d && $2 == r { print $3 }' "$list")

@@ -106,7 +106,7 @@ try() { # try CLASS FROM TO FRAME
   k=$((k + 1)) d=$work/$k
   # shellcheck disable=SC2086 # the --set words split on purpose
   GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim" "$exe" --headless --verify \
-    ${variant_sets[$frame]} --out "$d.png" --references "$work/none" >"$d.log" 2>&1
+    ${variant_sets[$frame]} --out "$d.png" --references "$work/none" </dev/null >"$d.log" 2>&1
   rm -f "$d.png"
   if grep -q 'pixels outside the bound' "$d.log"; then
     caught=$((caught + 1))
@@ -114,7 +114,7 @@ try() { # try CLASS FROM TO FRAME
     return
   fi
   GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim" "$exe" --headless \
-    --all-variants --out-dir "$d" --references "$work/none" >"$d.log" 2>&1
+    --all-variants --out-dir "$d" --references "$work/none" </dev/null >"$d.log" 2>&1
   local same=1 n; n=$(newly_failing "$d/report.csv")
   for f in "${variant_stems[@]}"; do cmp -s "$d/$f.png" "$work/base/$f.png" || same=0; done
   rm -rf "$d"
@@ -135,9 +135,9 @@ while read -r cls from; do
   # The first variant that passes FROM and passes unchanged; frame 0 may be init(), whose
   # state every variant inherits, so without one any variant that passes unchanged will do.
   frame=${ok_frames[0]}
-  for f in $(awk -v c="$cls" -v t="$from" '$1 == c && $2 == t { print $3 }' "$work/used"); do
+  while read -r f; do
     [ "${variant_ok[$f]:-0}" = 1 ] && { frame=$f; break; }
-  done
+  done < <(awk -v c="$cls" -v t="$from" '$1 == c && $2 == t { print $3 }' "$work/used")
   tos=$(targets "$cls" "$from")
   if [ -z "$tos" ]; then
     uncovered=$((uncovered + 1)); echo "UNCOVERED  $cls $from: no token to change it to"; continue
