@@ -78,8 +78,11 @@ label=$(head -2 "$work/render/report.csv" | tail -1 | awk -F, '{print $2}')
 echo "not a png" >"$work/corrupt/$stem.png"
 "$exe" --headless --all-variants --out-dir "$work/render3" --references "$work/corrupt" >"$work/out" 2>&1
 rc=$?
+# Variants a Mesa defect makes fail on this driver (expected_failures.txt) fail here too.
+defects=$(awk -v d="$(basename "$exe")" -v r="${GALLIUM_DRIVER:-llvmpipe}" -v s="$stem" \
+  '$1 == d && $2 == r && $3 != s' "$(dirname "$0")/expected_failures.txt" | wc -l)
 if [ $rc -eq 1 ] && grep -qF "FAIL $label: golden: unreadable: " "$work/out" && grep -qF "$stem.png" "$work/out" &&
-   grep -q " $((variants - 1))/$variants  pass" "$work/out"; then
+   grep -qE " $((variants - 1 - defects))/$variants +pass" "$work/out"; then
   echo "ok: corrupt golden -> $(grep 'unreadable' "$work/out")"; passes=$((passes + 1))
 else
   echo "FAIL: corrupt golden image (rc $rc):"; cat "$work/out"; failures=$((failures + 1))
