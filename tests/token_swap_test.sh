@@ -22,7 +22,7 @@ name=$(basename "$exe")
 recorder="$(dirname "$shim")/libtoken_record_shim.so"
 recorded="$work/recorded"
 if [ -f "$recorder" ]; then
-  GT_RECORD_LOG="$recorded" LD_PRELOAD="$recorder" \
+  GT_RECORD_LOG="$recorded" LD_PRELOAD="$recorder${LD_PRELOAD:+:$LD_PRELOAD}" \
     "$exe" --headless --all-variants --out-dir "$work/record" --references "$work/none" >/dev/null 2>&1
 fi
 uses() { # uses CLASS TOKEN: the demo passes TOKEN in CLASS, or the recorder cannot tell
@@ -84,7 +84,7 @@ targets() { # targets CLASS FROM
 }
 
 # The unchanged run: every variant, with the shim recording tokens per frame (= variant).
-GT_SWAP=LOG GT_SWAP_LOG="$work/used" LD_PRELOAD="$shim" "$exe" --headless --all-variants \
+GT_SWAP=LOG GT_SWAP_LOG="$work/used" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless --all-variants \
   --out-dir "$work/base" --references "$work/none" >"$work/base.log" 2>&1
 # Variant k (a frame): its --set arguments, its file stem, and whether it passes unchanged
 # (outside = 0, no GL error). Only those can show a change; the others must be Mesa defects
@@ -122,7 +122,7 @@ try() { # try CLASS FROM TO FRAME
   local cls=$1 from=$2 to=$3 frame=$4 d f
   k=$((k + 1)) d=$work/$k
   # shellcheck disable=SC2086 # the --set words split on purpose
-  GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim" "$exe" --headless --verify \
+  GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless --verify \
     ${variant_sets[$frame]} --out "$d.png" --references "$work/none" </dev/null >"$d.log" 2>&1
   rm -f "$d.png"
   if grep -q 'pixels outside the bound' "$d.log"; then
@@ -130,7 +130,7 @@ try() { # try CLASS FROM TO FRAME
     echo "caught     $cls $from -> $to: $(grep -o '[0-9]* pixels outside the bound' "$d.log") (${variant_sets[$frame]:-default})"
     return
   fi
-  GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim" "$exe" --headless \
+  GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless \
     --all-variants --out-dir "$d" --references "$work/none" </dev/null >"$d.log" 2>&1
   local same=1 n; n=$(newly_failing "$d/report.csv")
   for f in "${variant_stems[@]}"; do cmp -s "$d/$f.png" "$work/base/$f.png" || same=0; done
@@ -210,7 +210,7 @@ strict() { awk -v d="$name" '$1 == "strict" { for (i = 2; i <= NF; ++i) if ($i =
 no_effect=0
 try_recorded() { # try_recorded CLASS FROM TO
   k=$((k + 1))
-  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim" \
+  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
     "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
   local rc=$? swaps
   swaps=$(cat "$work/swaps" 2>/dev/null || echo 0)
@@ -239,7 +239,7 @@ listed_equivalent() {
 equivalent=0
 try_equivalent() {
   k=$((k + 1))
-  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim" \
+  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
     "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
   local f differ=0
   for f in "$work/record"/*.png; do
@@ -286,7 +286,7 @@ try_cube_wraps() {
 outside_sum() { awk -F, 'FNR > 1 { s += $9 } END { print s + 0 }' "$1/report.csv" 2>/dev/null || echo 0; }
 try_cube() { # the WRAP swap, on cube maps, on softpipe
   k=$((k + 1))
-  GT_SWAP="WRAP $1 $2" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim" \
+  GT_SWAP="WRAP $1 $2" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
     "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
   local rc=$? swaps outside
   swaps=$(cat "$work/swaps" 2>/dev/null || echo 0)
