@@ -149,3 +149,15 @@ if(SHELLCHECK)
     ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh)
   set_tests_properties(unit.shellcheck.driver PROPERTIES LABELS unit)
 endif()
+
+# --- How tight the bounds are (docs/reference.md) ---------------------------------------------
+# snapshot: each latitude constant needed by a Mesa render and a GL state perturbed just beyond
+# it rejected, on both drivers; tests/latitude_sweep.sh patches each constant x4 and x0.5.
+add_executable(gl_latitude_tests gl_latitude_test.cpp)
+target_link_libraries(gl_latitude_tests PRIVATE gltexlab_backends GTest::gtest_main)
+target_compile_options(gl_latitude_tests PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME snapshot.gl_latitude.${driver} COMMAND gl_latitude_tests)
+  set_tests_properties(snapshot.gl_latitude.${driver} PROPERTIES
+    ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
+endforeach()

@@ -277,8 +277,9 @@ ColorRange sample_anisotropic_range(const Texture &tex, const Sampler &sampler, 
         const Level &level = tex.level(l);
         for (int k = 0; k < count; ++k)
             jacobians[k] = level_jacobian(candidates[k], base, level);
-        const glm::dvec2 radius(kEwaCutoffScale + kSubTexel + 4 * coord_error.x * level.width,
-                                kEwaCutoffScale + kSubTexel + 4 * coord_error.y * level.height);
+        const double reach = kReconstructionRadius * kEwaCutoffScale + kSubTexel;
+        const glm::dvec2 radius(reach + 4 * coord_error.x * level.width,
+                                reach + 4 * coord_error.y * level.height);
         include(r,
                 footprint_hull(level, smp, texel_position(level, raw), jacobians, count, radius));
         if (clamped != raw)

@@ -27,7 +27,7 @@
 //    kLodPrecision, bias and clamps, kMipWeightPrecision (lod.hpp);
 //  - levels floor(lambda_lo) .. ceil(lambda_hi) of a mipmapped min filter (whatever the mip
 //    filter: the spec says nothing about levels under anisotropy), the base level otherwise;
-//  - R = kappa (reconstruction radius: bilinear reads centers within Chebyshev distance 1,
+//  - R = kappa * kReconstructionRadius (bilinear reads centers within Chebyshev distance 1,
 //    Heckbert's unit filter adds 1 in quadrature, <= 1 in sum) + kSubTexel + 4 * coordinate
 //    error (center off by e, each derivative difference by 2e, times |w| <= 1 in 2 dims);
 //    kappa = sqrt(1024 / 1023): Mesa's 1024-entry weight table keeps r^2 < 1024 / 1023;
@@ -106,6 +106,9 @@ ColorRange sample_anisotropic_range(const Texture &tex, const Sampler &smp, glm:
 
 // kappa above: Mesa's weight table accepts r^2 < 1024 / 1023.
 extern const double kEwaCutoffScale;
+// The reconstruction filter's reach R / kappa above, in texels: bilinear reads centres within
+// Chebyshev distance 1; Heckbert's unit filter adds 1 in quadrature, at most 1 in sum.
+constexpr double kReconstructionRadius = 1.0;
 // At most this many derivative candidates (projective.hpp gives 5).
 constexpr int kMaxCandidates = 8;
 
