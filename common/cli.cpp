@@ -27,6 +27,8 @@ std::string usage(const gt_demo &demo) {
         "  --out-dir DIR           where --all-variants writes images and report.csv\n"
         "  --references DIR        golden images (default " GT_REFERENCE_DIR "/NAME)\n"
         "  --update-references     accept renders that pass the reference as golden\n"
+        "  --no-golden             verify against the reference only (golden images are at\n"
+        "                          the default size)\n"
         "  --mutate-gl NAME=VALUE  draw with VALUE but verify against the declared one\n"
         "  --mutation-test         every one-option change must fail verification\n"
         "  --describe              print the options and keys\n\n"
@@ -92,6 +94,8 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
             s.references = value();
         else if (a == "--update-references")
             s.update_references = true;
+        else if (a == "--no-golden")
+            s.no_golden = true;
         else if (a == "--describe")
             s.describe = true;
         else if (a == "--help" || a == "-h")
@@ -100,7 +104,8 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
             throw UsageError(a +
                              ": unknown option; valid: --headless --backend --size --set "
                              "--frames --out --verify --all-variants --out-dir --references "
-                             "--update-references --mutate-gl --mutation-test --describe --help");
+                             "--update-references --no-golden --mutate-gl --mutation-test --describe "
+                             "--help");
     }
     // Validate the assignments now, so a typo fails before any context is made.
     Choices scratch = default_choices(demo);
@@ -114,6 +119,8 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
     if (s.all_variants && s.out_dir.empty()) throw UsageError("--all-variants needs --out-dir DIR");
     if (s.update_references && !s.all_variants)
         throw UsageError("--update-references goes with --all-variants");
+    if (s.update_references && s.no_golden)
+        throw UsageError("--update-references and --no-golden exclude each other");
     if (batch && (!s.sets.empty() || !s.out.empty()))
         throw UsageError("--set and --out name one variant; --all-variants renders them all");
     return s;

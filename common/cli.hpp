@@ -22,6 +22,7 @@ struct Settings {
     std::string out_dir;
     std::string references; // golden images of this demo
     bool update_references = false;
+    bool no_golden = false; // verify against the reference only (e.g. at another --size)
     bool describe = false;
     bool help = false;
 };

@@ -142,8 +142,10 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
             r.has_diff = true;
         }
     }
-    if (s.mutation_test) {
-        r.golden_ok = true; // the mutation test asks only whether the reference notices
+    if (s.mutation_test || s.no_golden) {
+        // The mutation test asks only whether the reference notices; --no-golden renders at a
+        // size the golden images were not made at.
+        r.golden_ok = true;
     } else {
         const std::string golden = s.references + "/" + r.stem + ".png";
         if (s.update_references && r.verdict.pass()) {

@@ -7,7 +7,26 @@
 #   unit.cli.DEMO                       bad command lines get one clear line
 #   window.DEMO                         a real window reacts to every key as headless says
 #   snapshot.DEMO.determinism           the same bytes over runs and thread counts
+#   snapshot.DEMO.size_WxH.DRIVER       every variant at two more sizes, against the reference
 # FIXTURE, if not empty, is a fixture the golden images come from.
+
+# The two more framebuffer sizes every demo is verified at, chosen so that pixel centres land
+# on texel centres and edges; only against the reference (--no-golden: the golden images are
+# at the default size). GLTEXLAB_EXTRA_SIZES_DEMO for a demo whose texture is known, else the
+# default: odd sizes, whose middle column and row lie on the centre of anything drawn
+# symmetrically (a texel edge for a quad over an even number of texels) and on the quad's
+# diagonal, and whose 2x2 quads straddle it.
+set(GLTEXLAB_EXTRA_SIZES 97x61 61x97)
+# 32 texels across (four periods of 8): 3 pixels each, every pixel centre a texel centre or a
+# third of a texel off; 97x61: the middle column and row on the edge at texcoord 0.5.
+set(GLTEXLAB_EXTRA_SIZES_wrap_modes 96x96 97x61)
+# 4 texels across: 3 pixels each; 97x61 as above (texcoord 0.5 is the edge between texels 1 and 2).
+set(GLTEXLAB_EXTRA_SIZES_magnification 12x12 97x61)
+# Variants a Mesa defect makes fail at a size, GLTEXLAB_EXPECTED_FAILURES_DEMO_WxH_DRIVER (stems):
+# they must fail, the rest of the demo pass. softpipe's GL_LINEAR under GL_MIRRORED_REPEAT at
+# a texel centre of a mirrored copy reads the next texel (docs/mesa_defects.md); 3 pixels per
+# texel puts a pixel centre on every texel centre.
+set(GLTEXLAB_EXPECTED_FAILURES_wrap_modes_96x96_softpipe wrap-mirrored_repeat_filter-linear)
 function(gltexlab_add_demo_tests demo golden fixture)
   add_test(NAME unit.link_order.${demo}
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${demo}> -P ${CMAKE_CURRENT_SOURCE_DIR}/link_order.cmake)
@@ -30,6 +49,20 @@ function(gltexlab_add_demo_tests demo golden fixture)
     set(name snapshot.${demo}.mutations.${driver})
     add_test(NAME ${name} COMMAND ${demo} --headless --mutation-test)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
+  endforeach()
+  if(DEFINED GLTEXLAB_EXTRA_SIZES_${demo})
+    set(sizes ${GLTEXLAB_EXTRA_SIZES_${demo}})
+  else()
+    set(sizes ${GLTEXLAB_EXTRA_SIZES})
+  endif()
+  foreach(size IN LISTS sizes)
+    foreach(driver IN LISTS drivers)
+      set(name snapshot.${demo}.size_${size}.${driver})
+      add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_size_test.sh
+        $<TARGET_FILE:${demo}> ${size} ${out}/${demo}/size-${size}-${driver}
+        ${GLTEXLAB_EXPECTED_FAILURES_${demo}_${size}_${driver}})
+      set_tests_properties(${name} PROPERTIES ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
+    endforeach()
   endforeach()
   add_test(NAME snapshot.${demo}.token_swaps COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/token_swap_test.sh
     $<TARGET_FILE:token_swap_shim> $<TARGET_FILE:${demo}> ${out}/token-swaps-${demo})
