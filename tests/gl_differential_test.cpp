@@ -6,6 +6,7 @@
 // reference only, and the GL render must fall outside those bounds: the bounds are tight
 // enough to tell the states apart.
 #include "backend.hpp"
+#include "ref/mipmap.hpp"
 #include "gl_state.hpp"
 #include "random_tiles.hpp"
 #include "ref/filter.hpp"
@@ -14,6 +15,7 @@
 #include "verify.hpp"
 
 #include <GL/gl.h>
+#include <GL/glext.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -293,6 +295,272 @@ TEST(Differential, GlRendersLieInsideTheBoundsAndWrongStatesOutside) {
         EXPECT_GT(t.detected, 0) << mutation;
     }
     EXPECT_EQ(outside, 0);
+}
+
+// ---- Adversarial coordinates -----------------------------------------------------------------
+// Where implementations break: pixel centres exactly on texel centres and texel edges, lambda
+// exactly 0 (the mag/min switch), 0.5 (NEAREST_MIPMAP_*'s level boundary) and integers (LINEAR
+// mipmaps' boundaries), in every wrap copy (negative, mirrored, far right), on POT and NPOT
+// sizes, with q = 1, a constant q != 1 and a q varying along the tile, for 1D, 2D and 3D
+// textures (cube maps: gl_adversarial_cube_tests). The coordinates are exact in
+// the reference's double arithmetic; GL's float planes land within its latitude of them, which
+// is the point: a NEAREST lookup on an edge may read either texel, and nothing else.
+
+struct AdversarialCase {
+    std::shared_ptr<gt::ref::Texture> texture;
+    Sampler sampler;
+    gt::ref::ProjectiveMap map;
+    int x0 = 0, y0 = 0;
+    std::string what;
+};
+
+// A texture of target (1D, 2D or 3D) with independent random RGBA texels on every level down to
+// 1 (floor halving).
+std::shared_ptr<gt::ref::Texture> random_texture_of(std::mt19937 &rng, int target, int w, int h,
+                                                    int d) {
+    auto tex = std::make_shared<gt::ref::Texture>();
+    tex->target = target;
+    tex->base_format = GL_RGBA;
+    tex->faces.resize(1);
+    for (;;) {
+        std::vector<std::uint8_t> data(static_cast<size_t>(w) * h * d * 4);
+        for (auto &b : data)
+            b = static_cast<std::uint8_t>(rng() & 255);
+        tex->faces[0].push_back(gt::ref::make_level(w, h, d, GL_RGBA, data.data()));
+        if (w == 1 && h == 1 && d == 1) break;
+        w = std::max(1, w / 2), h = std::max(1, h / 2), d = std::max(1, d / 2);
+    }
+    return tex;
+}
+
+// Texel-space steps per pixel and what they give exactly: kind 0 half a texel (lambda = -1,
+// pixel centres alternately on texel centres and edges), 1 one texel (lambda = 0), 2 two
+// (lambda = 1), 3 the diagonal (1, 1) / (-1, 1) (rho = sqrt 2: lambda = 0.5, 2D and 3D only).
+enum Kind { half_texel, one_texel, two_texels, diagonal, kinds };
+const char *const kKindNames[kinds] = {"lambda -1", "lambda 0", "lambda 1", "lambda 0.5"};
+
+// q: 0 none (q = 1), 1 constant 2, 2 constant 1/2, 3 varying along y (adversarial_map).
+const char *const kQNames[4] = {"q = 1", "q = 2", "q = 1/2", "q varying along y"};
+
+gt::ref::ProjectiveMap adversarial_map(std::mt19937 &rng, Kind kind, int q_kind, glm::ivec3 size,
+                                       int dims, int x0, int y0) {
+    const double step[3] = {0.5, 1, 2};
+    // Start in a negative copy (2 periods left of 0) at a texel centre or an edge, so the tile
+    // crosses 0 and the mirrored copies.
+    glm::dvec3 start;
+    for (int a = 0; a < 3; ++a)
+        start[a] = -2.0 * size[a] + (rng() % 2 ? 0.5 : 0.0) + static_cast<int>(rng() % 3);
+    // u(x, y) in texels at pixel centre (x + 0.5, y + 0.5), then divided by the size.
+    glm::dvec3 ux(0.0), uy(0.0);
+    if (kind == diagonal) {
+        ux = {1, 1, 0};
+        uy = {-1, 1, 1};
+    } else {
+        ux = {step[kind], 0, step[kind]};
+        uy = {0, step[kind], 0};
+    }
+    gt::ref::ProjectiveMap m;
+    glm::dvec3 *planes[3] = {&m.s, &m.t, &m.r};
+    for (int a = 0; a < dims; ++a) {
+        const double c = start[a] - ux[a] * (x0 + 0.5) - uy[a] * (y0 + 0.5);
+        *planes[a] = glm::dvec3(ux[a], uy[a], c) / static_cast<double>(size[a]);
+    }
+    if (dims < 2) m.t = {0, 0, 0.5};
+    double q_const = 1;
+    if (q_kind == 1) q_const = 2;
+    if (q_kind == 2) q_const = 0.5;
+    if (q_kind == 3) {
+        // Q = (y - y0 + 1) / 8 at the pixel centres and S, T, R the affine planes / 8: s = u /
+        // (y - y0 + 1), exact on the rows where that is a power of two, projective between.
+        for (glm::dvec3 *p : {&m.s, &m.t, &m.r})
+            *p *= 0.125;
+        m.q = {0, 1.0 / 8, (0.5 - y0) / 8};
+        return m;
+    }
+    for (glm::dvec3 *p : {&m.s, &m.t, &m.r})
+        *p *= q_const;
+    m.q = {0, 0, q_const};
+    return m;
+}
+
+std::vector<AdversarialCase> adversarial_cases(std::mt19937 &rng) {
+    const int targets[3] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D};
+    std::vector<AdversarialCase> cases(kTilesPerSide * kTilesPerSide);
+    for (size_t k = 0; k < cases.size(); ++k) {
+        AdversarialCase &c = cases[k];
+        c.x0 = static_cast<int>(k % kTilesPerSide) * kTile;
+        c.y0 = static_cast<int>(k / kTilesPerSide) * kTile;
+        // Every combination of target, kind and q comes round: 3 x 4 x 4 = 48 in turn.
+        const int target = targets[k % 3];
+        const int dims = target == GL_TEXTURE_1D ? 1 : target == GL_TEXTURE_3D ? 3 : 2;
+        Kind kind = static_cast<Kind>((k / 3) % kinds);
+        if (kind == diagonal && dims == 1) kind = one_texel;
+        const int q_kind = static_cast<int>((k / 12) % 4);
+        // POT or NPOT, per axis; 3D stays small.
+        auto side = [&](int max_pot) {
+            return rng() % 2 ? 1 << (1 + rng() % max_pot) : 3 + static_cast<int>(rng() % 11);
+        };
+        const int w = side(dims == 3 ? 3 : 5);
+        const int h = dims >= 2 ? side(dims == 3 ? 3 : 5) : 1;
+        const int d = dims == 3 ? side(2) : 1;
+        c.texture = random_texture_of(rng, target, w, h, d);
+        Sampler &s = c.sampler;
+        s.wrap_s = random_wrap(rng);
+        s.wrap_t = random_wrap(rng);
+        s.wrap_r = random_wrap(rng);
+        s.min_filter = pick(rng, kMinFilters);
+        s.mag_filter = pick(rng, kMagFilters);
+        s.border = Color(unorm8(rng), unorm8(rng), unorm8(rng), unorm8(rng));
+        // A bias of a multiple of 1/2 keeps lambda on a boundary.
+        const double biases[4] = {0, 0, 0.5, -0.5};
+        s.lod_bias = pick(rng, biases);
+        c.map = adversarial_map(rng, kind, q_kind, {w, h, d}, dims, c.x0, c.y0);
+        c.what = gt::ref::token_name(target) + " " + std::to_string(w) + "x" + std::to_string(h) +
+                 "x" + std::to_string(d) + ", " + kKindNames[kind] + ", " + kQNames[q_kind];
+    }
+    return cases;
+}
+
+// glTexImage1D/2D/3D of every level of tex.
+void upload(const gt::ref::Texture &tex) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    for (int l = 0; l < tex.level_count(); ++l) {
+        const gt::ref::Level &level = tex.level(l);
+        const gt::ref::ClientImage image = gt::ref::client_image_of(level, tex.base_format);
+        const void *p = image.bytes.data();
+        if (tex.target == GL_TEXTURE_1D)
+            glTexImage1D(GL_TEXTURE_1D, l, GL_RGBA, level.width, 0, GL_RGBA, GL_UNSIGNED_BYTE, p);
+        else if (tex.target == GL_TEXTURE_3D)
+            glTexImage3D(GL_TEXTURE_3D, l, GL_RGBA, level.width, level.height, level.depth, 0,
+                         GL_RGBA, GL_UNSIGNED_BYTE, p);
+        else
+            glTexImage2D(GL_TEXTURE_2D, l, GL_RGBA, level.width, level.height, 0, GL_RGBA,
+                         GL_UNSIGNED_BYTE, p);
+    }
+}
+
+gt::Image render_adversarial(const std::vector<AdversarialCase> &cases, gt::HeadlessContext &ctx) {
+    gt::gl_window_coordinates(kSize, kSize);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    std::vector<GLuint> names(cases.size());
+    glGenTextures(static_cast<GLsizei>(names.size()), names.data());
+    for (size_t k = 0; k < cases.size(); ++k) {
+        const AdversarialCase &c = cases[k];
+        const GLenum target = static_cast<GLenum>(c.texture->target);
+        glBindTexture(target, names[k]);
+        upload(*c.texture);
+        gt::gl_apply_sampler(target, c.sampler);
+        glEnable(target);
+        gt::gl_draw_projective_quad(c.map, c.x0, c.y0, kTile, kTile);
+        glDisable(target);
+    }
+    gt::Image image = ctx.read_pixels();
+    glDeleteTextures(static_cast<GLsizei>(names.size()), names.data());
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    return image;
+}
+
+// Mesa 22.3.6 softpipe's wrap_linear_mirror_repeat (sp_tex_sample.c), in a mirrored copy
+// (floor(s) odd), takes u = (1 - frac(s)) size + 1/2, texels floor(u) and floor(u) - 1, and
+// the second's weight frac(1 - u). Where the mirrored coordinate is exactly a texel centre n +
+// 1/2, u = n + 1 and that weight is frac(-n) = 0 where it should be 1: it returns texel n + 1
+// instead of n (docs/mesa_defects.md). Whether pixel (x, y) of c may meet that: some axis under
+// GL_MIRRORED_REPEAT in a mirrored copy within 1e-3 texel of a texel centre on some level (the
+// coordinates of NPOT sizes are not floats: a superset of where softpipe's floats land).
+bool softpipe_mirror_centre(const AdversarialCase &c, int x, int y) {
+    const glm::dvec3 str = c.map.at(x + 0.5, y + 0.5);
+    const int wraps[3] = {c.sampler.wrap_s, c.sampler.wrap_t, c.sampler.wrap_r};
+    for (int a = 0; a < c.texture->dimensions(); ++a) {
+        if (wraps[a] != GL_MIRRORED_REPEAT || !(static_cast<long>(std::floor(str[a])) & 1))
+            continue;
+        for (int l = 0; l < c.texture->level_count(); ++l) {
+            const gt::ref::Level &level = c.texture->level(l);
+            const int size = a == 0 ? level.width : a == 1 ? level.height : level.depth;
+            const double m = (1 - (str[a] - std::floor(str[a]))) * size - 0.5;
+            if (std::abs(m - std::round(m)) < 1e-3) return true;
+        }
+    }
+    return false;
+}
+
+TEST(Differential, AdversarialCoordinatesLieInsideTheBounds) {
+    auto ctx = gt::make_egl_context(false);
+    ctx->resize(kSize, kSize);
+    on_llvmpipe = gt::gl_renderer().find("llvmpipe") != std::string::npos;
+    std::mt19937 rng(20260601);
+    const std::vector<AdversarialCase> cases = adversarial_cases(rng);
+    const gt::Image image = render_adversarial(cases, *ctx);
+    gt::ref::Expectation e(kSize, kSize);
+    for (const AdversarialCase &c : cases)
+        gt::ref::expect_projective(e, c.texture, c.sampler, c.map, c.x0, c.y0, kTile, kTile);
+    gt::Image mask;
+    const gt::Verdict v = gt::verify(e, image, &mask);
+    long defect = 0, unexplained = 0;
+    for (const AdversarialCase &c : cases) {
+        int n = 0;
+        for (int y = c.y0; y < c.y0 + kTile; ++y)
+            for (int x = c.x0; x < c.x0 + kTile; ++x) {
+                if (!(mask.pixel(x, y)[0] == 255 && mask.pixel(x, y)[1] == 0)) continue;
+                if (!on_llvmpipe && softpipe_mirror_centre(c, x, y))
+                    ++defect; // the known softpipe defect, caught
+                else
+                    ++n;
+            }
+        unexplained += n;
+        if (n)
+            ADD_FAILURE() << n << " pixels outside the bounds: " << c.what << ", wrap "
+                          << gt::ref::token_name(c.sampler.wrap_s) << "/"
+                          << gt::ref::token_name(c.sampler.wrap_t) << "/"
+                          << gt::ref::token_name(c.sampler.wrap_r) << ", min "
+                          << gt::ref::token_name(c.sampler.min_filter) << ", mag "
+                          << gt::ref::token_name(c.sampler.mag_filter) << ", bias "
+                          << c.sampler.lod_bias << ", tile (" << c.x0 << ", " << c.y0 << ")";
+    }
+    std::printf("%zu adversarial cases: %ld pixels outside the bounds, %ld of them softpipe's "
+                "GL_MIRRORED_REPEAT texel-centre defect\n",
+                cases.size(), v.outside, defect);
+    EXPECT_EQ(unexplained, 0);
+    // The verifier still catches the defect (it is there to be caught: a fixed softpipe makes
+    // this fail, and the exemption can go).
+    if (on_llvmpipe) {
+        EXPECT_EQ(v.outside, 0);
+    } else {
+        EXPECT_GT(defect, 0);
+    }
+}
+
+// The defect's minimal reproduction: a 4x1 texture 10 20 30 40, GL_LINEAR, GL_MIRRORED_REPEAT,
+// s = 1.375: the mirrored coordinate is (1 - 0.375) * 4 = 2.5, texel 2's centre, so GL must
+// return 30. softpipe returns 40 (texel 3), and the verifier rejects it; llvmpipe returns 30.
+TEST(Differential, SoftpipeMirroredRepeatLinearAtATexelCentre) {
+    auto ctx = gt::make_egl_context(false);
+    ctx->resize(kTile, kTile);
+    on_llvmpipe = gt::gl_renderer().find("llvmpipe") != std::string::npos;
+    const std::uint8_t texels[4 * 4] = {10, 10, 10, 255, 20, 20, 20, 255,
+                                        30, 30, 30, 255, 40, 40, 40, 255};
+    auto tex = std::make_shared<gt::ref::Texture>(
+        gt::ref::make_texture(GL_TEXTURE_2D, GL_RGBA, gt::ref::make_level(4, 1, 1, GL_RGBA, texels)));
+    Sampler s;
+    s.wrap_s = s.wrap_t = GL_MIRRORED_REPEAT;
+    s.min_filter = s.mag_filter = GL_LINEAR;
+    gt::ref::ProjectiveMap map;
+    map.s = {0, 0, 1.375};
+    map.t = {0, 0, 0.5};
+    const gt::GlTile tile{tex.get(), &s, &map, 0, 0, kTile, kTile};
+    const gt::Image image = gt::gl_render_tiles({tile}, kTile, kTile, *ctx);
+    gt::ref::Expectation e(kTile, kTile);
+    gt::ref::expect_projective(e, tex, s, map, 0, 0, kTile, kTile);
+    const gt::Verdict v = gt::verify(e, image);
+    EXPECT_EQ(e.ideal(3, 3)[0], 30.0);
+    if (on_llvmpipe) {
+        EXPECT_EQ(image.pixel(3, 3)[0], 30);
+        EXPECT_TRUE(v.pass()) << v.reason();
+    } else {
+        EXPECT_EQ(image.pixel(3, 3)[0], 40) << "softpipe's defect fixed? docs/mesa_defects.md";
+        EXPECT_EQ(v.outside, kTile * kTile) << v.reason();
+    }
 }
 
 } // namespace
