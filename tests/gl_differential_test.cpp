@@ -12,6 +12,8 @@
 #include "ref/filter.hpp"
 #include "ref/gl_tokens.hpp"
 #include "ref/projective.hpp"
+#include "ref/cube_map.hpp"
+#include "ref/scene.hpp"
 #include "verify.hpp"
 
 #include <GL/gl.h>
@@ -302,7 +304,7 @@ TEST(Differential, GlRendersLieInsideTheBoundsAndWrongStatesOutside) {
 // exactly 0 (the mag/min switch), 0.5 (NEAREST_MIPMAP_*'s level boundary) and integers (LINEAR
 // mipmaps' boundaries), in every wrap copy (negative, mirrored, far right), on POT and NPOT
 // sizes, with q = 1, a constant q != 1 and a q varying along the tile, for 1D, 2D and 3D
-// textures (cube maps: gl_adversarial_cube_tests). The coordinates are exact in
+// textures (cube maps: AdversarialCubeDirections below). The coordinates are exact in
 // the reference's double arithmetic; GL's float planes land within its latitude of them, which
 // is the point: a NEAREST lookup on an edge may read either texel, and nothing else.
 
@@ -560,6 +562,317 @@ TEST(Differential, SoftpipeMirroredRepeatLinearAtATexelCentre) {
     } else {
         EXPECT_EQ(image.pixel(3, 3)[0], 40) << "softpipe's defect fixed? docs/mesa_defects.md";
         EXPECT_EQ(v.outside, kTile * kTile) << v.reason();
+    }
+}
+
+// ---- Adversarial cube map directions ---------------------------------------------------------
+// Quads whose directions r, affine across each 16x16 tile (w = 1), put pixel centres exactly on
+// a face's texel centres and edges (face coordinates (sc / |ma| + 1) / 2 with |ma| = 1 and sc,
+// tc dyadic on POT faces) with lambda exactly -1, 0 and 1, on every face, and tiles that run
+// across a face edge (|sc| = |ma| on a line: a tie) and through a cube corner. Drawn through
+// the reference's Scene (cube maps are looked up by direction). softpipe's cube LOD depends on
+// the direction's length (docs/reference.md): there only GL_NEAREST or GL_LINEAR for both
+// filters (no LOD at all), but GL_REPEAT too, which only softpipe honours on cube maps.
+
+struct CubeCase {
+    std::shared_ptr<gt::ref::Texture> texture;
+    gt::ref::SceneState state;
+    glm::dvec3 r[4]; // at the tile's corners (x0, y0), (x0 + 16, y0), (+16, +16), (x0, +16)
+    int x0 = 0, y0 = 0;
+    std::string what;
+};
+
+std::shared_ptr<gt::ref::Texture> random_cube(std::mt19937 &rng, int size) {
+    auto tex = std::make_shared<gt::ref::Texture>();
+    tex->target = GL_TEXTURE_CUBE_MAP;
+    tex->base_format = GL_RGBA;
+    tex->faces.resize(6);
+    for (int f = 0; f < 6; ++f)
+        for (int n = size;; n /= 2) {
+            std::vector<std::uint8_t> data(static_cast<size_t>(n) * n * 4);
+            for (auto &b : data)
+                b = static_cast<std::uint8_t>(rng() & 255);
+            tex->faces[f].push_back(gt::ref::make_level(n, n, 1, GL_RGBA, data.data()));
+            if (n == 1) break;
+        }
+    return tex;
+}
+
+std::vector<CubeCase> cube_cases(std::mt19937 &rng, bool mipmaps) {
+    constexpr int kPerSide = 16;
+    std::vector<CubeCase> cases(kPerSide * kPerSide);
+    // llvmpipe clamps cube map faces to their edges whatever the wrap modes (docs/
+    // mesa_defects.md, LlvmpipeIgnoresCubeMapWrapModes): REPEAT on softpipe only.
+    const int wraps[2] = {GL_CLAMP_TO_EDGE, mipmaps ? GL_CLAMP_TO_EDGE : GL_REPEAT};
+    const int flat_filters[2] = {GL_NEAREST, GL_LINEAR};
+    for (size_t k = 0; k < cases.size(); ++k) {
+        CubeCase &c = cases[k];
+        c.x0 = static_cast<int>(k % kPerSide) * kTile;
+        c.y0 = static_cast<int>(k / kPerSide) * kTile;
+        const int n = 1 << (2 + rng() % 3); // faces 4, 8 or 16
+        c.texture = random_cube(rng, n);
+        gt::ref::SceneUnit &u = c.state.units[0];
+        u.enabled = true;
+        u.texture = c.texture;
+        u.env.mode = GL_REPLACE;
+        u.sampler.wrap_s = u.sampler.wrap_t = u.sampler.wrap_r = pick(rng, wraps);
+        u.sampler.min_filter = mipmaps ? pick(rng, kMinFilters) : pick(rng, flat_filters);
+        u.sampler.mag_filter = mipmaps ? pick(rng, kMagFilters) : u.sampler.min_filter;
+        // Face f's major axis a = f / 2 with sign; sc and tc along the other two axes, in face
+        // texels: step texels per pixel (lambda = log2 step), starting on a centre or an edge.
+        const int face = static_cast<int>(k % 6), axis = face / 2;
+        const double sign = face % 2 ? -1 : 1;
+        const int kind = static_cast<int>((k / 6) % 4);
+        const double steps[4] = {0.5, 1, 2, 1};
+        const double step = steps[kind];
+        // kind 3: a tile twice as wide in face coordinates as the face, centred on an edge:
+        // sc from -2 to 2 crosses |sc| = |ma| = 1 (and, with tc, a corner).
+        const double start = kind == 3 ? -16.0 * 2 / n + (rng() % 2 ? 0.5 : 0) * 2 / n
+                                       : (rng() % 2 ? 0.5 : 0.0) + static_cast<int>(rng() % 2);
+        auto face_coord = [&](double x, double y, int which) {
+            // Texels from the tile's corner, then sc or tc in [-1, 1] (= 2 u / n - 1).
+            const double texels = kind == 3 ? (which ? y : x) * 4.0 / kTile * n / 2 / 2
+                                            : start + step * (which ? y : x) - 0.5 * step;
+            const double u0 = kind == 3 ? start * n / 2 + texels : texels;
+            return 2 * u0 / n - (kind == 3 ? 0 : 1);
+        };
+        for (int v = 0; v < 4; ++v) {
+            const double x = (v == 1 || v == 2) ? kTile : 0, y = v >= 2 ? kTile : 0;
+            glm::dvec3 r(0.0);
+            r[axis] = sign;
+            r[(axis + 1) % 3] = face_coord(x, y, 0);
+            r[(axis + 2) % 3] = face_coord(x, y, 1);
+            c.r[v] = r;
+        }
+        const char *kinds[4] = {"lambda -1", "lambda 0", "lambda 1", "across a face edge"};
+        c.what = "cube " + std::to_string(n) + ", face " + std::to_string(face) + ", " +
+                 kinds[kind] + ", min " + gt::ref::token_name(u.sampler.min_filter) + ", mag " +
+                 gt::ref::token_name(u.sampler.mag_filter) + ", wrap " +
+                 gt::ref::token_name(u.sampler.wrap_s);
+    }
+    return cases;
+}
+
+// A reference gap these cases found (docs/reference.md, "Found by the adversarial cases"):
+// implementations share the LOD across a 2x2 quad, and for a cube map the quad's LOD depends on
+// which pixel it is computed at, since the face mapping's Jacobian depends on r (and the face):
+// llvmpipe takes the quad's first pixel's. The Scene evaluates the Jacobian at each pixel's own
+// r only. Whether GL's value at (x, y) lies inside the bounds once the LOD may come from any
+// pixel of the quad, each on its own face(s): then the pixel is that gap, not a new failure.
+bool inside_quad_shared_cube_lod(const CubeCase &c, const gt::Image &image, int x, int y) {
+    auto r_at = [&](double px, double py) { // affine over the tile
+        const double fx = (px - c.x0) / kTile, fy = (py - c.y0) / kTile;
+        return c.r[0] + fx * (c.r[1] - c.r[0]) + fy * (c.r[3] - c.r[0]);
+    };
+    const glm::dvec3 dx = (c.r[1] - c.r[0]) / double(kTile), dy = (c.r[3] - c.r[0]) / double(kTile);
+    const Sampler &smp = c.state.units[0].sampler;
+    const int n = c.texture->level(smp.base_level).width;
+    std::vector<gt::ref::TexelDerivatives> d;
+    for (int q = 0; q < 4; ++q) {
+        const glm::dvec3 rq = r_at((x & ~1) + q % 2 + 0.5, (y & ~1) + q / 2 + 0.5);
+        for (int f : gt::ref::cube_face_candidates(rq)) {
+            const gt::ref::CubeFaceDerivatives j = gt::ref::cube_face_derivatives(f, rq, dx, dy);
+            d.push_back(gt::ref::texel_derivatives({j.d_dx, 0}, {j.d_dy, 0}, 2, {n, n, 1}));
+        }
+    }
+    const gt::ref::LodRange lod = gt::ref::lambda_range(d.data(), static_cast<int>(d.size()), smp);
+    const glm::dvec3 r = r_at(x + 0.5, y + 0.5);
+    for (int f : gt::ref::cube_face_candidates(r)) {
+        const gt::ref::CubeFaceCoord fc = gt::ref::cube_face_coord(f, r);
+        const gt::ref::ColorRange range = gt::ref::sample_lod_range(
+            *c.texture, smp, f, {fc.s, fc.t, 0}, lod.lo, lod.hi, glm::dvec3(1e-6));
+        bool in = true;
+        for (int ch = 0; ch < 4; ++ch)
+            in = in && image.pixel(x, y)[ch] >= range.lo[ch] - 1e-9 &&
+                 image.pixel(x, y)[ch] <= range.hi[ch] + 1e-9;
+        if (in) return true;
+    }
+    return false;
+}
+
+TEST(Differential, AdversarialCubeDirectionsLieInsideTheBounds) {
+    constexpr int kCubeFrame = 16 * kTile;
+    auto ctx = gt::make_egl_context(false);
+    ctx->resize(kCubeFrame, kCubeFrame);
+    on_llvmpipe = gt::gl_renderer().find("llvmpipe") != std::string::npos;
+    std::mt19937 rng(20260602);
+    const std::vector<CubeCase> cases = cube_cases(rng, /*mipmaps=*/on_llvmpipe);
+    // GL: each tile a GL_QUADS with its own cube map, directions as glTexCoord3d.
+    gt::gl_window_coordinates(kCubeFrame, kCubeFrame);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    std::vector<GLuint> names(cases.size());
+    glGenTextures(static_cast<GLsizei>(names.size()), names.data());
+    auto scene = std::make_shared<gt::ref::Scene>(gt::ref::Viewport{0, 0, kCubeFrame, kCubeFrame},
+                                                  Color(0.0));
+    for (size_t k = 0; k < cases.size(); ++k) {
+        const CubeCase &c = cases[k];
+        glBindTexture(GL_TEXTURE_CUBE_MAP, names[k]);
+        for (int f = 0; f < 6; ++f)
+            for (int l = 0; l < c.texture->level_count(); ++l) {
+                const gt::ref::Level &level = c.texture->level(l, f);
+                const gt::ref::ClientImage image = gt::ref::client_image_of(level, GL_RGBA);
+                glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+                glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(f), l, GL_RGBA,
+                             level.width, level.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                             image.bytes.data());
+            }
+        gt::gl_apply_sampler(GL_TEXTURE_CUBE_MAP, c.state.units[0].sampler);
+        const int xs[4] = {c.x0, c.x0 + kTile, c.x0 + kTile, c.x0};
+        const int ys[4] = {c.y0, c.y0, c.y0 + kTile, c.y0 + kTile};
+        glBegin(GL_QUADS);
+        gt::ref::RasterVertex v[4];
+        for (int i = 0; i < 4; ++i) {
+            glTexCoord3d(c.r[i].x, c.r[i].y, c.r[i].z);
+            glVertex2i(xs[i], ys[i]);
+            v[i].clip = {2.0 * xs[i] / kCubeFrame - 1, 2.0 * ys[i] / kCubeFrame - 1, 0, 1};
+            for (int a = 0; a < 4; ++a)
+                v[i].attr[gt::ref::kColorAttribute + a] = 255;
+            for (int a = 0; a < 3; ++a)
+                v[i].attr[gt::ref::texcoord_attribute(0) + a] = c.r[i][a];
+            v[i].attr[gt::ref::texcoord_attribute(0) + 3] = 1;
+        }
+        glEnd();
+        scene->add_quad(v, c.state);
+    }
+    glDisable(GL_TEXTURE_CUBE_MAP);
+    const gt::Image image = ctx->read_pixels();
+    glDeleteTextures(static_cast<GLsizei>(names.size()), names.data());
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    gt::ref::Expectation e(kCubeFrame, kCubeFrame);
+    e.set_model(0, 0, kCubeFrame, kCubeFrame, scene);
+    gt::Image mask;
+    const gt::Verdict v = gt::verify(e, image, &mask);
+    long unexplained = 0, shared_lod = 0;
+    for (const CubeCase &c : cases) {
+        int n = 0;
+        for (int y = c.y0; y < c.y0 + kTile; ++y)
+            for (int x = c.x0; x < c.x0 + kTile; ++x) {
+                if (!(mask.pixel(x, y)[0] == 255 && mask.pixel(x, y)[1] == 0)) continue;
+                if (inside_quad_shared_cube_lod(c, image, x, y))
+                    ++shared_lod;
+                else
+                    ++n;
+            }
+        unexplained += n;
+        if (n)
+            ADD_FAILURE() << n << " pixels outside the bounds: " << c.what << ", tile (" << c.x0
+                          << ", " << c.y0 << ")";
+        if (n && dump_failures) {
+            // r is bilinear in the corners' values (affine: the tile is a parallelogram).
+            auto r_at = [&](double px, double py) {
+                const double fx = (px - c.x0) / kTile, fy = (py - c.y0) / kTile;
+                return (1 - fx) * (1 - fy) * c.r[0] + fx * (1 - fy) * c.r[1] + fx * fy * c.r[2] +
+                       (1 - fx) * fy * c.r[3];
+            };
+            for (int y = c.y0; y < c.y0 + kTile; ++y)
+                for (int x = c.x0; x < c.x0 + kTile; ++x) {
+                    const bool out = mask.pixel(x, y)[0] == 255 && mask.pixel(x, y)[1] == 0;
+                    glm::u8vec4 lo, hi;
+                    e.byte_bounds(x, y, lo, hi);
+                    const glm::dvec3 r = r_at(x + 0.5, y + 0.5);
+                    std::printf("(%d,%d)%s r (%.4f %.4f %.4f) face %d GL %d ideal %.1f [%d..%d]\n",
+                                x - c.x0, y - c.y0, out ? " OUT" : "", r.x, r.y, r.z,
+                                gt::ref::select_cube_face(r).face, image.pixel(x, y)[0],
+                                e.ideal(x, y)[0], lo[0], hi[0]);
+                }
+        }
+    }
+    std::printf("%zu adversarial cube cases: %ld pixels outside the bounds, %ld of them inside "
+                "once the quad's LOD may come from any of its pixels\n",
+                cases.size(), v.outside, shared_lod);
+    EXPECT_EQ(unexplained, 0);
+    // The gap is there to be closed (in the Scene's cube lookup): then this fails and the
+    // classification can go.
+    if (on_llvmpipe) {
+        EXPECT_GT(shared_lod, 0) << "the Scene accepts a quad-shared cube LOD now?";
+    }
+}
+
+// llvmpipe clamps a cube map's faces to their edges whatever GL_TEXTURE_WRAP_S/T say, where
+// GL 2.1 (section 3.8.6: the face's s, t are then looked up "using the rules given in sections
+// 3.8.7 through 3.8.9", seamless filtering being a later extension) applies them. Reproduction:
+// a 4x4 cube map whose face +X has column 3 at 200 and the rest 0, GL_REPEAT, GL_LINEAR, the
+// direction (1, 0, -15/16): face (s, t) = (31/32, 1/2), u = 3.875, so LINEAR blends texel 3
+// (weight 5/8) with texel 4 = texel 0 under REPEAT: 125. llvmpipe writes 200, what
+// GL_CLAMP_TO_EDGE gives; softpipe 125. The verifier rejects llvmpipe's render (kept as an
+// expected failure) and accepts it against GL_CLAMP_TO_EDGE.
+TEST(Differential, LlvmpipeIgnoresCubeMapWrapModes) {
+    auto ctx = gt::make_egl_context(false);
+    ctx->resize(kTile, kTile);
+    on_llvmpipe = gt::gl_renderer().find("llvmpipe") != std::string::npos;
+    auto tex = std::make_shared<gt::ref::Texture>();
+    tex->target = GL_TEXTURE_CUBE_MAP;
+    tex->base_format = GL_RGBA;
+    tex->faces.resize(6);
+    for (int f = 0; f < 6; ++f) {
+        std::vector<std::uint8_t> data(4 * 4 * 4, 0);
+        for (int j = 0; j < 4; ++j)
+            for (int c = 0; c < 4; ++c)
+                data[(j * 4 + 3) * 4 + c] = f == 0 ? 200 : 0;
+        for (int j = 0; j < 16; ++j)
+            data[j * 4 + 3] = 255; // opaque
+        tex->faces[f].push_back(gt::ref::make_level(4, 4, 1, GL_RGBA, data.data()));
+    }
+    gt::ref::SceneState state;
+    gt::ref::SceneUnit &u = state.units[0];
+    u.enabled = true;
+    u.texture = tex;
+    u.env.mode = GL_REPLACE;
+    u.sampler.wrap_s = u.sampler.wrap_t = u.sampler.wrap_r = GL_REPEAT;
+    u.sampler.min_filter = u.sampler.mag_filter = GL_LINEAR;
+    const glm::dvec3 r(1, 0, -15.0 / 16);
+    gt::gl_window_coordinates(kTile, kTile);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    GLuint name = 0;
+    glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_CUBE_MAP, name);
+    for (int f = 0; f < 6; ++f) {
+        const gt::ref::ClientImage image = gt::ref::client_image_of(tex->level(0, f), GL_RGBA);
+        glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(f), 0, GL_RGBA, 4, 4, 0,
+                     GL_RGBA, GL_UNSIGNED_BYTE, image.bytes.data());
+    }
+    gt::gl_apply_sampler(GL_TEXTURE_CUBE_MAP, u.sampler);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    glEnable(GL_TEXTURE_CUBE_MAP);
+    glTexCoord3d(r.x, r.y, r.z);
+    glRecti(0, 0, kTile, kTile);
+    glDisable(GL_TEXTURE_CUBE_MAP);
+    const gt::Image image = ctx->read_pixels();
+    glDeleteTextures(1, &name);
+    auto verdict = [&](int wrap) {
+        gt::ref::SceneState s = state;
+        s.units[0].sampler.wrap_s = s.units[0].sampler.wrap_t = s.units[0].sampler.wrap_r = wrap;
+        auto scene =
+            std::make_shared<gt::ref::Scene>(gt::ref::Viewport{0, 0, kTile, kTile}, Color(0.0));
+        gt::ref::RasterVertex v[4];
+        const int xs[4] = {0, kTile, kTile, 0}, ys[4] = {0, 0, kTile, kTile};
+        for (int i = 0; i < 4; ++i) {
+            v[i].clip = {2.0 * xs[i] / kTile - 1, 2.0 * ys[i] / kTile - 1, 0, 1};
+            for (int a = 0; a < 4; ++a)
+                v[i].attr[gt::ref::kColorAttribute + a] = 255;
+            for (int a = 0; a < 3; ++a)
+                v[i].attr[gt::ref::texcoord_attribute(0) + a] = r[a];
+            v[i].attr[gt::ref::texcoord_attribute(0) + 3] = 1;
+        }
+        scene->add_quad(v, s);
+        gt::ref::Expectation e(kTile, kTile);
+        e.set_model(0, 0, kTile, kTile, scene);
+        return gt::verify(e, image);
+    };
+    const gt::Verdict repeat = verdict(GL_REPEAT), clamp = verdict(GL_CLAMP_TO_EDGE);
+    if (on_llvmpipe) {
+        EXPECT_EQ(image.pixel(8, 8)[0], 200) << "llvmpipe honours cube map wrap modes now? "
+                                                 "docs/mesa_defects.md";
+        EXPECT_EQ(repeat.outside, kTile * kTile);
+        EXPECT_TRUE(clamp.pass()) << clamp.reason();
+    } else {
+        EXPECT_EQ(image.pixel(8, 8)[0], 125);
+        EXPECT_TRUE(repeat.pass()) << repeat.reason();
+        EXPECT_EQ(clamp.outside, kTile * kTile);
     }
 }
 
