@@ -194,3 +194,18 @@ TEST(CubeMap, DerivativesMatchFiniteDifferencesOnEveryFace) {
         }
     }
 }
+
+TEST(CubeMap, FacesWithinTheErrorWidenTheTies) {
+    // With no error, exactly the ties.
+    for (const glm::dvec3 r : {glm::dvec3(5, -1, 2), glm::dvec3(-3, 3, -3), glm::dvec3(0, 0, 0),
+                               glm::dvec3(2, 0, -2), glm::dvec3(0, -1, 0)})
+        EXPECT_EQ(cube_faces_within(r, glm::dvec3(0.0)), cube_face_candidates(r));
+    // A component within the error of the major one may take over, with either sign it can
+    // have; one that cannot reach it never.
+    EXPECT_EQ(cube_faces_within({1, 0.95, 0}, glm::dvec3(0.03)), (std::vector<int>{kPosX, kPosY}));
+    EXPECT_EQ(cube_faces_within({1, 0.9, 0}, glm::dvec3(0.03)), std::vector<int>{kPosX});
+    EXPECT_EQ(cube_faces_within({1, 0.01, 0}, glm::dvec3(0.02)), std::vector<int>{kPosX});
+    // r within the error of 0: every face (the Scene's r = 0 used to select none).
+    EXPECT_EQ(cube_faces_within({1e-9, 0, -1e-9}, glm::dvec3(1e-8)).size(), 6u);
+    EXPECT_EQ(cube_faces_within({0, 0, 0}, glm::dvec3(1e-12)).size(), 6u);
+}

@@ -61,15 +61,24 @@ CubeFaceCoord cube_face_coord(int face, glm::dvec3 r) {
     return c;
 }
 
-std::vector<int> cube_face_candidates(glm::dvec3 r) {
-    const double largest = std::fmax(std::fabs(r.x), std::fmax(std::fabs(r.y), std::fabs(r.z)));
+std::vector<int> cube_faces_within(glm::dvec3 r, glm::dvec3 error) {
+    const glm::dvec3 m = glm::abs(r);
+    const double major = std::fmax(m.x, std::fmax(m.y, m.z));
+    const double worst = std::fmax(error.x, std::fmax(error.y, error.z));
     std::vector<int> faces;
     for (int axis = 0; axis < 3; ++axis) {
-        if (std::fabs(r[axis]) != largest) continue;
-        if (r[axis] > 0 || largest == 0) faces.push_back(2 * axis);
-        if (r[axis] < 0 || largest == 0) faces.push_back(2 * axis + 1);
+        // This axis is the major one for some r' within error of r only if it can reach the
+        // largest magnitude: its own error up, the largest's down.
+        if (m[axis] + error[axis] + worst < major) continue;
+        // Either sign the component may take; a zero component of the tied magnitude 0 both.
+        if (r[axis] + error[axis] >= 0) faces.push_back(2 * axis);
+        if (r[axis] - error[axis] <= 0) faces.push_back(2 * axis + 1);
     }
     return faces;
+}
+
+std::vector<int> cube_face_candidates(glm::dvec3 r) {
+    return cube_faces_within(r, glm::dvec3(0.0));
 }
 
 CubeFaceCoord select_cube_face(glm::dvec3 r) {

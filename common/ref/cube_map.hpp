@@ -33,6 +33,12 @@ CubeFaceCoord cube_face_coord(int face, glm::dvec3 r);
 // gives all six faces (and NaN coordinates).
 std::vector<int> cube_face_candidates(glm::dvec3 r);
 
+// The faces that r' may select for any r' within error (per component) of r: every face whose
+// axis can reach the largest magnitude, with each sign the component can take (the spec's ties
+// widened by the coordinates' error). With error 0, cube_face_candidates; r within error of 0
+// gives all six (their face coordinates are NaN where ma = 0: sample_lod_range's hull).
+std::vector<int> cube_faces_within(glm::dvec3 r, glm::dvec3 error);
+
 // The first candidate (x over y over z, as softpipe): the reference's one deterministic choice.
 CubeFaceCoord select_cube_face(glm::dvec3 r);
 

@@ -36,19 +36,6 @@ glm::ivec3 base_size(const Texture &tex, const Sampler &smp, int face = 0) {
     return {l.width, l.height, l.depth};
 }
 
-// Faces whose axis is within the coordinates' error of the major one: either may be chosen.
-std::vector<int> cube_faces_within(const glm::dvec3 &r, const glm::dvec3 &error) {
-    const glm::dvec3 m = glm::abs(r);
-    const double major = std::max({m.x, m.y, m.z});
-    std::vector<int> faces;
-    for (int axis = 0; axis < 3; ++axis) {
-        if (m[axis] + error[axis] + std::max({error.x, error.y, error.z}) < major) continue;
-        if (r[axis] + error[axis] >= 0 && m[axis] > 0) faces.push_back(2 * axis);
-        if (r[axis] - error[axis] <= 0 && m[axis] > 0) faces.push_back(2 * axis + 1);
-    }
-    return faces;
-}
-
 // One cube face's (s, t, 0) and the texel derivatives there from r's (exact or finite).
 struct FaceLookup {
     glm::dvec3 st;
