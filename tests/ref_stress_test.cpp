@@ -6,9 +6,12 @@
 #include "ref/gl_tokens.hpp"
 #include "ref/precision.hpp"
 #include "ref/sampling.hpp"
+#include "ref/texgen.hpp"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 using namespace gt::ref;
@@ -193,4 +196,54 @@ TEST(Stress, FastIdealOfManyPointsEqualsOnePointAtATime) {
                     }
     }
     EXPECT_GT(kernel_cases, 0);
+}
+
+// Where GL leaves the result unspecified (a cube map's r = 0, a sphere map's singular
+// reflection: NaN coordinates; rho = 0 or infinite), the reference's ideal and bounds stay
+// finite: any texel of the levels the filters read, their middle as the ideal.
+TEST(Stress, NoNanOrInfWhereGlLeavesTheResultUnspecified) {
+    std::mt19937 rng(5);
+    const Texture tex = *gt::random_tiles::random_mip_texture(rng, GL_RGBA, 8, 8);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double inf = std::numeric_limits<double>::infinity();
+    for (int min_filter : gt::random_tiles::kMinFilters)
+        for (int wrap : kWraps) {
+            Sampler smp;
+            smp.min_filter = min_filter;
+            smp.wrap_s = smp.wrap_t = wrap;
+            smp.border = Color(10, 20, 30, 40);
+            for (const glm::dvec3 str : {glm::dvec3(nan, 0.5, 0), glm::dvec3(0.5, nan, 0),
+                                         glm::dvec3(nan, nan, 0)})
+                for (double lambda : {nan, -inf, 0.0, inf}) {
+                    const Color v = sample_lod(tex, smp, 0, str, lambda);
+                    const ColorRange r = sample_lod_range(tex, smp, 0, str, lambda, lambda);
+                    for (int c = 0; c < 4; ++c) {
+                        ASSERT_TRUE(std::isfinite(v[c]) && std::isfinite(r.lo[c]) &&
+                                    std::isfinite(r.hi[c]));
+                        ASSERT_LE(r.lo[c], v[c]);
+                        ASSERT_GE(r.hi[c], v[c]);
+                    }
+                }
+            // Finite coordinates with rho = 0 (lambda -inf before the clamps) or inf.
+            for (double rho : {0.0, inf}) {
+                const double lambda = lambda_from_rho(rho, smp);
+                const Color v = sample_lod(tex, smp, 0, {0.3, 0.7, 0}, lambda);
+                for (int c = 0; c < 4; ++c)
+                    ASSERT_TRUE(std::isfinite(v[c])) << rho;
+            }
+        }
+    // The sphere map toward its singular reflection (0, 0, -1): finite and inside [0, 1] while
+    // m > 0, NaN at the singular direction itself (texgen.hpp), which the above covers. Below
+    // |(rx, ry)| ~ 1e-154 the squares underflow and m is 0 too (Mesa's float does so below
+    // ~1e-19): NaN again, and the same hull.
+    for (int k = 1; k <= 1000; k += 37)
+        for (double e : {1e-3, 1e-8, 1e-15, 1e-150}) {
+            const glm::dvec3 r(e * std::cos(k), e * std::sin(k), -1 + e * e / 2);
+            if (e * e == 0) continue;
+            const glm::dvec2 st = sphere_map_from_reflection(r);
+            ASSERT_TRUE(std::isfinite(st.x) && std::isfinite(st.y)) << e;
+            ASSERT_GE(st.x, 0);
+            ASSERT_LE(st.x, 1);
+        }
+    EXPECT_TRUE(std::isnan(sphere_map_from_reflection({0, 0, -1}).x));
 }

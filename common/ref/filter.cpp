@@ -126,9 +126,46 @@ LevelChoice choose_levels(const Texture &tex, const Sampler &smp, double lambda)
     return {filter, d1, d1 + 1, x - d1};
 }
 
+namespace {
+// A NaN coordinate or lambda: a cube map's r = 0 (every face ties, table 3.21 divides by 0) or
+// a sphere map's singular reflection (texgen.hpp). GL 2.1 section 2.1.1 leaves a division by
+// zero's result unspecified; Mesa turns it into some texel position. So any texel of any level
+// the min and mag filters may read, or the border colour, conforms: their hull.
+bool undefined_lookup(glm::dvec3 str, int dims, double lambda_lo, double lambda_hi) {
+    bool nan = std::isnan(lambda_lo) || std::isnan(lambda_hi);
+    for (int a = 0; a < dims; ++a)
+        nan = nan || std::isnan(str[a]);
+    return nan;
+}
+ColorRange hull_of_levels(const Texture &tex, const Sampler &smp, int face) {
+    const int last = is_mipmapped(smp.min_filter) ? last_mip_level(tex, smp) : smp.base_level;
+    ColorRange r{Color(HUGE_VAL), Color(-HUGE_VAL)};
+    for (int l = smp.base_level; l <= last; ++l)
+        for (const Texel &t : tex.level(l, face).texels)
+            include(r, Color(t));
+    const int wraps[3] = {smp.wrap_s, smp.wrap_t, smp.wrap_r};
+    for (int a = 0; a < tex.dimensions(); ++a)
+        if (wraps[a] == GL_CLAMP_TO_BORDER || wraps[a] == GL_CLAMP) {
+            ColorRange b{smp.border, smp.border};
+            for (int k = 0; k < 4; ++k) {
+                b.lo[k] -= float_color_latitude(smp.border[k]);
+                b.hi[k] += float_color_latitude(smp.border[k]);
+            }
+            include(r, b);
+        }
+    return r;
+}
+} // namespace
+
 Color sample_lod(const Texture &tex, const Sampler &sampler, int face, glm::dvec3 str,
                  double lambda) {
     const Sampler smp = with_texel_border(tex, sampler);
+    if (undefined_lookup(str, tex.dimensions(), lambda, lambda)) {
+        // No value is the spec's: the middle of the conforming ones keeps the verifier's fast
+        // path (a byte within 0.5 of the ideal passes) sound.
+        const ColorRange h = hull_of_levels(tex, smp, face);
+        return (h.lo + h.hi) * 0.5;
+    }
     const LevelChoice c = choose_levels(tex, smp, lambda);
     const int dims = tex.dimensions();
     const Color a = filter_level(tex.level(c.level_a, face), smp, dims, c.filter, str);
@@ -142,6 +179,7 @@ ColorRange sample_lod_range_unrounded(const Texture &tex, const Sampler &sampler
                                       glm::dvec3 coord_error) {
     const Sampler smp = with_texel_border(tex, sampler);
     const int dims = tex.dimensions(), base = smp.base_level;
+    if (undefined_lookup(str, dims, lambda_lo, lambda_hi)) return hull_of_levels(tex, smp, face);
     const double c = magnification_switch(smp);
     ColorRange r{Color(HUGE_VAL), Color(-HUGE_VAL)};
     auto level_range = [&](int level, int filter) {

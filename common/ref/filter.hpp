@@ -41,7 +41,10 @@ struct LevelChoice {
 };
 LevelChoice choose_levels(const Texture &tex, const Sampler &smp, double lambda);
 
-// The spec's value at (s, t, r) of face (0 unless a cube map) at level of detail lambda.
+// The spec's value at (s, t, r) of face (0 unless a cube map) at level of detail lambda. A NaN
+// coordinate or lambda (a cube map's r = 0, a sphere map's singular reflection: GL leaves the
+// result unspecified) may give any texel of the levels the filters read or the border: the
+// range below is their hull, the value its middle.
 Color sample_lod(const Texture &tex, const Sampler &smp, int face, glm::dvec3 str, double lambda);
 
 // Every value a conforming implementation may produce for any lambda in [lambda_lo, lambda_hi]
