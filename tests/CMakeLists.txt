@@ -161,3 +161,16 @@ foreach(driver IN LISTS drivers)
   set_tests_properties(snapshot.gl_latitude.${driver} PROPERTIES
     ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
 endforeach()
+
+# stress: numerical stress against Mesa on both drivers (far coordinates, extreme LOD, grazing
+# angles, bias, 1x1 and 8192-wide textures, NPOT through GLU, cube edges and r = 0); each run
+# writes its sweep tables, which tests/stress_report.sh gathers into docs/stress_report.md.
+add_executable(gl_stress_tests gl_stress_test.cpp)
+target_link_libraries(gl_stress_tests PRIVATE gltexlab_backends gltexlab_random_tiles
+  GTest::gtest_main)
+target_compile_options(gl_stress_tests PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME stress.gl_stress.${driver} COMMAND gl_stress_tests)
+  set_tests_properties(stress.gl_stress.${driver} PROPERTIES LABELS stress
+    ENVIRONMENT "GALLIUM_DRIVER=${driver};GT_STRESS_REPORT=${out}/stress-${driver}.md")
+endforeach()
