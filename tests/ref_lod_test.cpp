@@ -322,12 +322,19 @@ TEST(BadInput, AnIncompleteTextureIsCaughtEvenWithAKnownSampler) {
     EXPECT_THROW(e.set_texture_sample(1, 0, one, smp, {0.5, 0.5, 0}, &d, 1), std::invalid_argument);
 }
 
-TEST(BadInput, ANonFiniteCoordinateIsAnErrorNotAnIndex) {
+TEST(BadInput, AHugeCoordinateIsAnErrorNotAnIndexAndNaNAnyTexel) {
     const Texture tex = uniform_levels(4, 4, {10, 20, 30});
-    EXPECT_THROW(sample_lod(tex, with_min(GL_LINEAR), 0, {std::nan(""), 0.5, 0}, 0.5),
-                 std::invalid_argument);
     EXPECT_THROW(sample_lod(tex, with_min(GL_NEAREST), 0, {1e300, 0.5, 0}, 0.5),
                  std::invalid_argument);
+    // NaN (0 / 0: a cube map's r = 0, a sphere map's singular reflection) is GL's unspecified
+    // result (GL 2.1 section 2.1.1): any texel of the levels read, the ideal their middle.
+    const ColorRange r = sample_lod_range(tex, with_min(GL_LINEAR_MIPMAP_LINEAR), 0,
+                                          {std::nan(""), 0.5, 0}, 0.5, 0.5);
+    EXPECT_EQ(r.lo.r, 10 - kFramebufferRounding);
+    EXPECT_EQ(r.hi.r, 30 + kFramebufferRounding);
+    EXPECT_EQ(sample_lod(tex, with_min(GL_LINEAR_MIPMAP_LINEAR), 0, {std::nan(""), 0.5, 0}, 0.5).r,
+              20);
+    EXPECT_EQ(sample_lod(tex, with_min(GL_LINEAR), 0, {std::nan(""), 0.5, 0}, 0.5).r, 10);
 }
 
 TEST(Formats, IntensityReadsIEverywhereAndSoDoesItsBorder) {
