@@ -1,7 +1,7 @@
 // llvmpipe's texture sampling arithmetic, step by step as gallivm builds it (Mesa 22.3.6); each
 // function names the code it follows. Every float operation rounds once, as llvmpipe's do: the
-// steps llvmpipe fuses (lp_build_fmuladd on FMA hardware) call std::fma, and the others must
-// not be contracted (the project's x86-64 flags enable no FMA instructions, so GCC cannot).
+// steps llvmpipe fuses (lp_build_fmuladd) go through llvmpipe_arithmetic.hpp's fmuladd, and the
+// others must not be contracted (the project builds with -ffp-contract=off).
 #include "llvmpipe_profile.hpp"
 
 #include "filter.hpp"
@@ -15,17 +15,6 @@
 namespace gt::ref::llvmpipe {
 
 // ---- primitives -----------------------------------------------------------------------------
-
-FixedCoordinate fixed_coordinate(float u_times_256) {
-    // lp_build_iround (cvtps2dq, round to nearest even), then "subtract 0.5 (add -128)".
-    const int c = static_cast<int>(std::nearbyint(u_times_256)) - 128;
-    return {c >> 8, c & 255};
-}
-
-int lerp8(int weight, int a, int b) {
-    const int product = (weight * ((b - a) * 128) + 16384) >> 15; // pmulhrsw
-    return (a + (product & 255)) & 255;                           // both masked to 8 bits
-}
 
 namespace {
 std::uint32_t float_bits(float x) {
@@ -186,11 +175,6 @@ QuadLod quad_lod(const Texture &tex, const Sampler &smp, float rho_squared) {
 
 // ---- texture coordinates --------------------------------------------------------------------
 
-float Plane::at(int x, int y) const {
-    // lp_bld_interp.c interp_attrib_linear: two lp_build_fmuladd, fused on FMA hardware.
-    return std::fma(dady, static_cast<float>(y), std::fma(dadx, static_cast<float>(x), a0));
-}
-
 glm::vec2 TexcoordPlanes::st(int x, int y) const {
     // The projector: lp_build_rcp (a float division 1 / q), then one product per coordinate.
     const float inverse_q = 1.0f / q.at(x, y);
@@ -206,22 +190,9 @@ TexcoordPlanes planes_from_map(const ProjectiveMap &map) {
 }
 
 TexcoordPlanes planes_from_triangle(const glm::vec2 position[3], const glm::vec4 texcoord[3]) {
-    // lp_state_setup.c init_args and calc_coef4, one float rounding per operation.
-    const glm::vec2 &v0 = position[0], &v1 = position[1], &v2 = position[2];
-    const float x0_center = v0.x - 0.5f, y0_center = v0.y - 0.5f;
-    const float dx01 = v0.x - v1.x, dy01 = v0.y - v1.y;
-    const float dx20 = v2.x - v0.x, dy20 = v2.y - v0.y;
-    const float e = dx01 * dy20, f = dy01 * dx20;
-    const float ooa = 1.0f / (e - f);
-    const float dx20_ooa = dx20 * ooa, dy20_ooa = dy20 * ooa;
-    const float dx01_ooa = dx01 * ooa, dy01_ooa = dy01 * ooa;
     auto coefficients = [&](int c) {
-        const float a0 = texcoord[0][c], a1 = texcoord[1][c], a2 = texcoord[2][c];
-        const float da01 = a0 - a1, da20 = a2 - a0;
-        const float dadx = da01 * dy20_ooa - da20 * dy01_ooa;
-        const float dady = da20 * dx01_ooa - da01 * dx20_ooa;
-        const float at_v0 = dadx * x0_center + dady * y0_center;
-        return Plane{a0 - at_v0, dadx, dady};
+        const float value[3] = {texcoord[0][c], texcoord[1][c], texcoord[2][c]};
+        return plane_from_triangle(position, value);
     };
     return {coefficients(0), coefficients(1), coefficients(3)};
 }
@@ -398,11 +369,7 @@ glm::vec4 soa_texel(const Level &level, const Sampler &smp, const glm::vec4 &bor
     return glm::vec4(level.at(i, j)) * scale;
 }
 
-// lp_build_lerp on floats: lp_build_mad(w, b - a, a), fused.
-float lerp_float(float w, float a, float b) {
-    return std::fma(w, b - a, a);
-}
-glm::vec4 lerp_float(float w, const glm::vec4 &a, const glm::vec4 &b) {
+glm::vec4 lerp_float4(float w, const glm::vec4 &a, const glm::vec4 &b) {
     return {lerp_float(w, a.x, b.x), lerp_float(w, a.y, b.y), lerp_float(w, a.z, b.z),
             lerp_float(w, a.w, b.w)};
 }
@@ -427,7 +394,7 @@ glm::vec4 soa_filter(const Level &level, SoaFilter filter, glm::vec2 st, glm::bv
     const glm::vec4 b = soa_texel(level, smp, border, u.i1, v.i0);
     const glm::vec4 c = soa_texel(level, smp, border, u.i0, v.i1);
     const glm::vec4 d = soa_texel(level, smp, border, u.i1, v.i1);
-    return lerp_float(v.weight, lerp_float(u.weight, a, b), lerp_float(u.weight, c, d));
+    return lerp_float4(v.weight, lerp_float4(u.weight, a, b), lerp_float4(u.weight, c, d));
 }
 
 // The fragment's float color to the RGBA8 framebuffer (lp_build_conv, float to unorm8):
@@ -535,7 +502,7 @@ Color sample_soa(const Texture &tex, const Sampler &smp, const DerivedState &d,
     glm::vec4 c = soa_filter(tex.level(lod.level0), filter, st, pot, smp, border);
     if (mip_lerp && lod.weight > 0.0f) {
         const glm::vec4 c1 = soa_filter(tex.level(lod.level1), filter, st, pot, smp, border);
-        c = lerp_float(lod.weight, c, c1);
+        c = lerp_float4(lod.weight, c, c1);
     }
     return Color(unorm8(c.r), unorm8(c.g), unorm8(c.b), unorm8(c.a));
 }

@@ -7,6 +7,7 @@
 // section 3.8.8-3.8.9 (filter.hpp), which are what the tests check.
 #pragma once
 
+#include "llvmpipe_arithmetic.hpp"
 #include "projective.hpp"
 #include "sampling.hpp"
 #include "texture.hpp"
@@ -15,19 +16,7 @@
 
 namespace gt::ref::llvmpipe {
 
-// ---- Fixed-point bilinear filtering (lp_bld_sample_aos.c, lp_build_lerp in lp_bld_arit.c) ---
-
-// u * 256 (u in texels, as a float product) to 8.8 fixed point: c = lrint(u * 256) - 128, the
-// texel left of the sample c >> 8 (arithmetic shift: floor), its weight to the right c & 255.
-struct FixedCoordinate {
-    int texel;
-    int weight;
-};
-FixedCoordinate fixed_coordinate(float u_times_256);
-
-// The 8-bit lerp a + ((w * (b - a) * 128 + 16384) >> 15) (pmulhrsw on the weight and the delta
-// shifted left by 7), w in [0, 255]; exact to the byte llvmpipe computes.
-int lerp8(int weight, int a, int b);
+// ---- Fixed-point bilinear filtering: fixed_coordinate and lerp8 (llvmpipe_arithmetic.hpp) ----
 
 // ---- Level of detail (lp_bld_sample.c lp_build_lod_selector, lp_bld_arit.c) ----------------
 
@@ -55,12 +44,7 @@ QuadLod quad_lod(const Texture &tex, const Sampler &smp, float rho_squared);
 
 // ---- Texture coordinates (lp_state_setup.c, lp_bld_interp.c) -----------------------------
 
-// One attribute as llvmpipe interpolates it: a0 is its value at window (0.5, 0.5), and pixel
-// (x, y) gets fma(dady, y, fma(dadx, x, a0)) in float.
-struct Plane {
-    float a0 = 0, dadx = 0, dady = 0;
-    float at(int x, int y) const;
-};
+// Each attribute a Plane (llvmpipe_arithmetic.hpp).
 struct TexcoordPlanes {
     Plane s, t, q;
     // (s, t) = (S, T) * (1 / Q), the reciprocal and the products rounded to float (TXP).
