@@ -286,9 +286,7 @@ ColorRange sample_anisotropic_range(const Texture &tex, const Sampler &sampler, 
             include(r, footprint_hull(level, smp, texel_position(level, clamped), jacobians, count,
                                       radius));
     }
-    const double slack = kLinearArithmetic + kMipLerpArithmetic + kFramebufferRounding;
-    r.lo -= slack;
-    r.hi += slack;
+    r = widened(r, kLinearArithmetic + kMipLerpArithmetic + kFramebufferRounding);
     if (sampler.max_anisotropy < 2) {
         // N rounds to 1 (Mesa truncates it): the isotropic filter is honoring it too.
         const LodRange l = lambda_range(candidates, count, sampler);

@@ -188,11 +188,8 @@ Color sample(const Level &tex, const Sampler &smp, int filter, double s, double 
 }
 
 ColorRange sample_range(const Level &tex, const Sampler &smp, int filter, double s, double t) {
-    ColorRange r = filter_level_range(tex, smp, 2, filter, {s, t, 0});
-    const double slack = kFramebufferRounding + filter_arithmetic(filter);
-    r.lo -= slack;
-    r.hi += slack;
-    return r;
+    return widened(filter_level_range(tex, smp, 2, filter, {s, t, 0}),
+                   kFramebufferRounding + filter_arithmetic(filter));
 }
 
 double magnification_switch(const Sampler &smp) {
