@@ -151,6 +151,11 @@ if(SHELLCHECK)
 endif()
 
 # --- How tight the bounds are (docs/reference.md) ---------------------------------------------
+# unit: the coordinate latitude against llvmpipe's modelled setup and interpolation.
+add_executable(ref_latitude_tests ref_latitude_test.cpp)
+target_link_libraries(ref_latitude_tests PRIVATE gltexlab_random_tiles GTest::gtest_main)
+target_compile_options(ref_latitude_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_latitude_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
 # snapshot: each latitude constant needed by a Mesa render and a GL state perturbed just beyond
 # it rejected, on both drivers; tests/latitude_sweep.sh patches each constant x4 and x0.5.
 add_executable(gl_latitude_tests gl_latitude_test.cpp)

@@ -72,9 +72,9 @@ build_and_test() { # prints "latitude_failures|other_failures" (test names, or "
   fi
   local lat oth
   lat=$(cd "$scratch/build" && ctest -R "$latitude_re" --output-on-failure 2>&1 |
-    sed -n 's/^ *[0-9]* - \(.*\) (Failed).*/\1/p' | sed 's/^snapshot\.//' | paste -sd' ' -)
+    sed -n 's/^[[:space:]]*[0-9]* - \(.*\) (Failed).*/\1/p' | sed 's/^snapshot\.//' | paste -sd' ' -)
   oth=$(cd "$scratch/build" && ctest -R "$others_re" -j 2 2>&1 |
-    sed -n 's/^ *[0-9]* - \(.*\) (Failed).*/\1/p' | sed 's/^snapshot\.//' | paste -sd' ' -)
+    sed -n 's/^[[:space:]]*[0-9]* - \(.*\) (Failed).*/\1/p' | sed 's/^snapshot\.//' | paste -sd' ' -)
   echo "${lat:--}|${oth:--}"
 }
 
