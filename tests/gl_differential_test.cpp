@@ -6,13 +6,13 @@
 // reference only, and the GL render must fall outside those bounds: the bounds are tight
 // enough to tell the states apart.
 #include "backend.hpp"
-#include "ref/mipmap.hpp"
 #include "gl_state.hpp"
 #include "random_tiles.hpp"
+#include "ref/cube_map.hpp"
 #include "ref/filter.hpp"
 #include "ref/gl_tokens.hpp"
+#include "ref/mipmap.hpp"
 #include "ref/projective.hpp"
-#include "ref/cube_map.hpp"
 #include "ref/scene.hpp"
 #include "verify.hpp"
 
@@ -542,8 +542,8 @@ TEST(Differential, SoftpipeMirroredRepeatLinearAtATexelCentre) {
     on_llvmpipe = gt::gl_renderer().find("llvmpipe") != std::string::npos;
     const std::uint8_t texels[4 * 4] = {10, 10, 10, 255, 20, 20, 20, 255,
                                         30, 30, 30, 255, 40, 40, 40, 255};
-    auto tex = std::make_shared<gt::ref::Texture>(
-        gt::ref::make_texture(GL_TEXTURE_2D, GL_RGBA, gt::ref::make_level(4, 1, 1, GL_RGBA, texels)));
+    auto tex = std::make_shared<gt::ref::Texture>(gt::ref::make_texture(
+        GL_TEXTURE_2D, GL_RGBA, gt::ref::make_level(4, 1, 1, GL_RGBA, texels)));
     Sampler s;
     s.wrap_s = s.wrap_t = GL_MIRRORED_REPEAT;
     s.min_filter = s.mag_filter = GL_LINEAR;
@@ -866,7 +866,7 @@ TEST(Differential, LlvmpipeIgnoresCubeMapWrapModes) {
     const gt::Verdict repeat = verdict(GL_REPEAT), clamp = verdict(GL_CLAMP_TO_EDGE);
     if (on_llvmpipe) {
         EXPECT_EQ(image.pixel(8, 8)[0], 200) << "llvmpipe honours cube map wrap modes now? "
-                                                 "docs/mesa_defects.md";
+                                                "docs/mesa_defects.md";
         EXPECT_EQ(repeat.outside, kTile * kTile);
         EXPECT_TRUE(clamp.pass()) << clamp.reason();
     } else {

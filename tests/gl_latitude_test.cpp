@@ -224,9 +224,8 @@ TEST_F(Latitude, LlvmpipesLog2NeedsTheLodPrecision) {
     std::vector<Tile> tiles;
     for (int e : {1, 3, 5}) {
         const double ds_dx = std::sqrt(std::ldexp(1.0, e) / std::log(2.0)) / 64;
-        tiles.push_back({tex, nearest_mipmap_linear(), [ds_dx](int x0, int) {
-                             return s_ramp(0.125, ds_dx, 0.5, x0);
-                         }});
+        tiles.push_back({tex, nearest_mipmap_linear(),
+                         [ds_dx](int x0, int) { return s_ramp(0.125, ds_dx, 0.5, x0); }});
     }
     const auto r = run(tiles, tiles);
     print("log2", r);
@@ -321,8 +320,7 @@ TEST_F(Latitude, LlvmpipesRoundingsNeedEveryArithmeticLatitude) {
         EXPECT_NEAR(r[1].ideal, 200.0128, 1e-3);
         // The llvmpipe profile predicts both bytes (llvmpipe_profile.hpp).
         for (size_t k = 0; k < tiles.size(); ++k)
-            EXPECT_EQ(gt::ref::llvmpipe::sample(*tex, tiles[k].sampler, map(0, 0), 8, 8)[0],
-                      202.0);
+            EXPECT_EQ(gt::ref::llvmpipe::sample(*tex, tiles[k].sampler, map(0, 0), 8, 8)[0], 202.0);
     }
 }
 
@@ -349,9 +347,7 @@ TEST_F(Latitude, TexelsOneStepOffUnderLinearAreRejected) {
 // / 256, exact in both drivers): 100.625 allowed to [99.62, 101.63]; the levels drawn one step
 // up give 101.625, written 102.
 TEST_F(Latitude, LevelsOneStepOffBetweenMipLevelsAreRejected) {
-    auto levels = [](int a) {
-        return constant_levels([a](int l) { return l == 1 ? a + 1 : a; });
-    };
+    auto levels = [](int a) { return constant_levels([a](int l) { return l == 1 ? a + 1 : a; }); };
     auto map = [](int, int) { return constant_map(0.3, 0.3); };
     const Sampler s = fixed_lod(nearest_mipmap_linear(), 0.625);
     const Tile declared{levels(100), s, map};
@@ -362,7 +358,8 @@ TEST_F(Latitude, LevelsOneStepOffBetweenMipLevelsAreRejected) {
     EXPECT_EQ(r[1].outside, 0);
 }
 
-// ---- kSubTexel -------------------------------------------------------------------------------------
+// ---- kSubTexel
+// -------------------------------------------------------------------------------------
 
 // (b) NEAREST on columns alternating 0 and 255 (4 texels), every pixel 1.25/256 texel beside
 // the edge between texels k - 1 and k: only texel k is allowed (kSubTexel = 1/256, the
@@ -373,9 +370,7 @@ TEST_F(Latitude, ShiftsBeyondTheSubTexelLatitudeAreRejected) {
     const auto tex = texture_of({level_of(4, 4, [](int i, int) { return i % 2 ? 255 : 0; })});
     Sampler nearest;
     nearest.min_filter = nearest.mag_filter = GL_NEAREST;
-    auto at = [](double u) {
-        return [u](int, int) { return constant_map(u / 4, 0.5); };
-    };
+    auto at = [](double u) { return [u](int, int) { return constant_map(u / 4, 0.5); }; };
     const double d = 1.25 / 256, shift = 1.5 / 256;
     const std::vector<Tile> declared = {
         {tex, nearest, at(2 + d)}, {tex, nearest, at(1 - d)}, {tex, nearest, at(2 + d)}};
@@ -394,8 +389,8 @@ TEST_F(Latitude, ShiftsBeyondTheSubTexelLatitudeAreRejected) {
 // 64-texel texture, ProjectiveMap::coordinate_error is (2 kPlaneEvaluation + kDivision) |s| =
 // 17 * 2^-23 * 4095 s-units = 34 ulps of s (2^-12, 1/64 texel), plus kSubTexel (1/4 ulp):
 // 34.24 ulps either way. A pixel 35 ulps right of the edge between texel 63 (255) and 0 (0)
-// may read texels 0 and 1 (both 0), not 63. s is a float there and the planes are constant, so both drivers
-// read exactly the s drawn (a0 = s, no rounding; q = 1).
+// may read texels 0 and 1 (both 0), not 63. s is a float there and the planes are constant, so both
+// drivers read exactly the s drawn (a0 = s, no rounding; q = 1).
 constexpr double kFarEdge = 4095.0; // u = 64 * 4095: texel 0 to its right, 63 to its left
 constexpr double kFarUlp = 1.0 / 4096;
 // Texel 63 (mod 4: 3) white, 0 to 2 black: the interval around u = 35/64 reaches texel 1 on the
@@ -404,15 +399,14 @@ std::shared_ptr<Texture> far_texture() {
     return texture_of({level_of(64, 1, [](int i, int) { return i % 4 == 3 ? 255 : 0; })});
 }
 
-std::vector<TileResult> far_shift(const std::function<std::vector<TileResult>(
-                                      const std::vector<Tile> &, const std::vector<Tile> &)> &run,
-                                  double shift_ulps) {
+std::vector<TileResult>
+far_shift(const std::function<std::vector<TileResult>(const std::vector<Tile> &,
+                                                      const std::vector<Tile> &)> &run,
+          double shift_ulps) {
     const auto tex = far_texture();
     Sampler nearest;
     nearest.min_filter = nearest.mag_filter = GL_NEAREST;
-    auto at = [](double s) {
-        return [s](int, int) { return constant_map(s, 0.5); };
-    };
+    auto at = [](double s) { return [s](int, int) { return constant_map(s, 0.5); }; };
     const double s = kFarEdge + 35 * kFarUlp;
     const Tile declared{tex, nearest, at(s)};
     const std::vector<Tile> drawn = {{tex, nearest, at(s - shift_ulps * kFarUlp)}, declared};
@@ -437,11 +431,12 @@ TEST_F(Latitude, ShiftsBeyondThePlaneEvaluationLatitudeAreRejected) {
     EXPECT_EQ(r[1].outside, 0);
 }
 
-// ---- scenes: raster.hpp's snapping and float interpolation, texenv.hpp's latitude ----------------
+// ---- scenes: raster.hpp's snapping and float interpolation, texenv.hpp's latitude
+// ----------------
 
 struct SceneQuad {
-    glm::dvec2 lo, hi;          // window coordinates
-    glm::dvec4 color{255.0};    // 8-bit units, every corner
+    glm::dvec2 lo, hi;               // window coordinates
+    glm::dvec4 color{255.0};         // 8-bit units, every corner
     glm::dvec4 texcoord{0, 0, 0, 1}; // every corner: constant
 };
 
@@ -545,7 +540,7 @@ TEST_F(LatitudeScene, VerticesBeyondTheSnappingLatitudeAreRejected) {
     const auto r = run_scene(declared, drawn, 3);
     print("snapping", r);
     EXPECT_EQ(r[0].outside, kTile); // the right column of the tile
-    EXPECT_EQ(r[1].outside, kTile);     // its top row
+    EXPECT_EQ(r[1].outside, kTile); // its top row
     EXPECT_EQ(r[2].outside, 0);
 }
 
@@ -588,7 +583,8 @@ SceneSetup texenv_scene(int mode, int texel0, int texel1, double color0, double 
     u.env.mode = mode;
     for (int k = 0; k < 2; ++k) {
         s.quads.push_back(tile_quad(k));
-        const double c = 255.0 * static_cast<double>(static_cast<float>((k ? color1 : color0) / 255));
+        const double c =
+            255.0 * static_cast<double>(static_cast<float>((k ? color1 : color0) / 255));
         s.quads[k].color = {c, c, c, 255};
         s.quads[k].texcoord = {k ? 0.75 : 0.25, 0.5, 0, 1};
     }
@@ -736,7 +732,8 @@ TEST_F(LatitudeClear, ColoursBeyondTheFloatColourLatitudeAreRejected) {
 TEST_F(LatitudeClear, FramebufferRoundingIsNeededAndOneStepOffIsRejected) {
     std::vector<Clear> clears;
     for (int k : {10, 100, 200})
-        clears.push_back({static_cast<float>((k + 0.49) / 255), static_cast<float>((k + 0.49) / 255)});
+        clears.push_back(
+            {static_cast<float>((k + 0.49) / 255), static_cast<float>((k + 0.49) / 255)});
     const size_t needs = clears.size();
     for (int k : {10, 100, 200})
         clears.push_back({static_cast<float>(k / 255.0), static_cast<float>((k + 1) / 255.0)});

@@ -74,8 +74,7 @@ class ReportEnvironment : public ::testing::Environment {
             for (const Row &r : s.rows) {
                 char line[512];
                 std::snprintf(line, sizeof line, "| %s | %ld | %ld | %ld | %.2f | %.2f |\n",
-                              r.what.c_str(), r.pixels, r.outside, r.non_finite, r.worst,
-                              r.width);
+                              r.what.c_str(), r.pixels, r.outside, r.non_finite, r.worst, r.width);
                 out << line;
             }
             out << "\n";
@@ -86,8 +85,8 @@ const auto *const kReport = ::testing::AddGlobalTestEnvironment(new ReportEnviro
 
 // Verifies `region` of image against the model over it; the model is asked directly too, for
 // non-finite ideals or bounds (the Expectation would turn them into bytes).
-Row check(const std::string &what, const gt::ref::PixelModel &model, const gt::Image &image,
-          int x0, int y0, int w, int h) {
+Row check(const std::string &what, const gt::ref::PixelModel &model, const gt::Image &image, int x0,
+          int y0, int w, int h) {
     Row r;
     r.what = what;
     for (int y = y0; y < y0 + h; ++y)
@@ -182,13 +181,20 @@ std::shared_ptr<gt::ref::Texture> random_rgba(std::mt19937 &rng, int w, int h) {
 
 const char *short_name(int token) {
     switch (token) {
-    case GL_REPEAT: return "REPEAT";
-    case GL_MIRRORED_REPEAT: return "MIRRORED_REPEAT";
-    case GL_NEAREST: return "NEAREST";
-    case GL_LINEAR: return "LINEAR";
-    case GL_NEAREST_MIPMAP_NEAREST: return "NEAREST_MIPMAP_NEAREST";
-    case GL_LINEAR_MIPMAP_LINEAR: return "LINEAR_MIPMAP_LINEAR";
-    default: return "?";
+    case GL_REPEAT:
+        return "REPEAT";
+    case GL_MIRRORED_REPEAT:
+        return "MIRRORED_REPEAT";
+    case GL_NEAREST:
+        return "NEAREST";
+    case GL_LINEAR:
+        return "LINEAR";
+    case GL_NEAREST_MIPMAP_NEAREST:
+        return "NEAREST_MIPMAP_NEAREST";
+    case GL_LINEAR_MIPMAP_LINEAR:
+        return "LINEAR_MIPMAP_LINEAR";
+    default:
+        return "?";
     }
 }
 
@@ -215,8 +221,8 @@ TEST_F(Stress, FarFromTheOrigin) {
                 const double off = std::ldexp(1.0, k);
                 t.map = ramp(off + 0.3, 1.0 / 32, off + 0.55, 1.0 / 32, x0_of(i, per_row),
                              y0_of(i, per_row));
-                t.what = "2^" + std::to_string(k) + " " + short_name(wrap) + " " +
-                         short_name(filter);
+                t.what =
+                    "2^" + std::to_string(k) + " " + short_name(wrap) + " " + short_name(filter);
                 tiles.push_back(t);
             }
     record("Texture coordinates far from the origin",
@@ -241,8 +247,8 @@ TEST_F(Stress, ExtremeMinificationAndMagnification) {
             t.sampler.min_filter = filter;
             t.sampler.mag_filter = filter == GL_NEAREST_MIPMAP_NEAREST ? GL_NEAREST : GL_LINEAR;
             const double texels_per_pixel = std::ldexp(1.0, m);
-            t.map = ramp(0.37, texels_per_pixel / 8192, 0.4, 0.0, x0_of(i, per_row),
-                         y0_of(i, per_row));
+            t.map =
+                ramp(0.37, texels_per_pixel / 8192, 0.4, 0.0, x0_of(i, per_row), y0_of(i, per_row));
             t.what = "2^" + std::to_string(m) + " texels a pixel, " + short_name(filter);
             tiles.push_back(t);
         }
@@ -337,8 +343,9 @@ TEST_F(Stress, OneByOneTextures) {
                          (scale < 1 ? " magnified" : " minified");
                 tiles.push_back(t);
             }
-    record("1x1 textures", "Every wrap mode and min filter, 8 pixels a texel and 8 texels a "
-                           "pixel (border colour (200, 30, 90, 255)).",
+    record("1x1 textures",
+           "Every wrap mode and min filter, 8 pixels a texel and 8 texels a "
+           "pixel (border colour (200, 30, 90, 255)).",
            run(tiles, per_row));
 }
 
@@ -364,15 +371,16 @@ TEST_F(Stress, NpotThroughGlu) {
             const gt::ref::Level &base = t.texture->level(0);
             t.map = ramp(0.11, 3.0 / base.width, 0.23, 2.0 / base.height, x0_of(i, per_row),
                          y0_of(i, per_row));
-            t.what = std::to_string(w) + "x" + std::to_string(h) + " (GLU: " +
-                     std::to_string(base.width) + "x" + std::to_string(base.height) + "), " +
-                     short_name(filter);
+            t.what = std::to_string(w) + "x" + std::to_string(h) +
+                     " (GLU: " + std::to_string(base.width) + "x" + std::to_string(base.height) +
+                     "), " + short_name(filter);
             tiles.push_back(t);
             images.push_back(std::move(data));
         }
     // GL builds the chain itself: the tiles' textures are uploaded by gluBuild2DMipmaps, not
     // from the reference's levels, so draw them here.
-    const int w = per_row * kTile, h = static_cast<int>((tiles.size() + per_row - 1) / per_row) * kTile;
+    const int w = per_row * kTile,
+              h = static_cast<int>((tiles.size() + per_row - 1) / per_row) * kTile;
     ctx_->resize(w, h);
     gt::gl_window_coordinates(w, h);
     glClearColor(0, 0, 0, 0);
@@ -398,8 +406,8 @@ TEST_F(Stress, NpotThroughGlu) {
     std::vector<Row> rows;
     for (size_t k = 0; k < tiles.size(); ++k) {
         const gt::ref::ProjectiveTexture model(tiles[k].texture, tiles[k].sampler, tiles[k].map);
-        rows.push_back(check(tiles[k].what, model, image, x0_of(k, per_row), y0_of(k, per_row),
-                             kTile, kTile));
+        rows.push_back(
+            check(tiles[k].what, model, image, x0_of(k, per_row), y0_of(k, per_row), kTile, kTile));
     }
     record("NPOT images through GLU",
            "gluBuild2DMipmaps of random NPOT images (GLU resamples to its nearest power of two), "
@@ -428,11 +436,15 @@ TEST_F(Stress, CubeEdgesCornersAndTheZeroVector) {
         glm::dvec3 r;
     };
     const Direction directions[] = {
-        {"edge +X/+Y", {1, 1, 0.3}},      {"edge -X/+Z", {-1, 0.2, 1}},
-        {"edge +Y/-Z", {0.4, 1, -1}},     {"corner (1, 1, 1)", {1, 1, 1}},
-        {"corner (-1, 1, -1)", {-1, 1, -1}}, {"corner (-1, -1, -1)", {-1, -1, -1}},
+        {"edge +X/+Y", {1, 1, 0.3}},
+        {"edge -X/+Z", {-1, 0.2, 1}},
+        {"edge +Y/-Z", {0.4, 1, -1}},
+        {"corner (1, 1, 1)", {1, 1, 1}},
+        {"corner (-1, 1, -1)", {-1, 1, -1}},
+        {"corner (-1, -1, -1)", {-1, -1, -1}},
         {"near corner (1, 1, 1 - 2^-20)", {1, 1, 1 - std::ldexp(1.0, -20)}},
-        {"zero vector", {0, 0, 0}},       {"tiny (2^-60, 0, 0)", {std::ldexp(1.0, -60), 0, 0}},
+        {"zero vector", {0, 0, 0}},
+        {"tiny (2^-60, 0, 0)", {std::ldexp(1.0, -60), 0, 0}},
         {"huge (2^60, 1, 1)", {std::ldexp(1.0, 60), 1, 1}},
     };
     const int per_row = 5;
@@ -468,7 +480,8 @@ TEST_F(Stress, CubeEdgesCornersAndTheZeroVector) {
             glTexCoord3d(r.x, r.y, r.z);
             glRecti(x0, y0, x0 + kTile, y0 + kTile);
             gt::ref::RasterVertex v[4];
-            const int xs[4] = {x0, x0 + kTile, x0 + kTile, x0}, ys[4] = {y0, y0, y0 + kTile, y0 + kTile};
+            const int xs[4] = {x0, x0 + kTile, x0 + kTile, x0},
+                      ys[4] = {y0, y0, y0 + kTile, y0 + kTile};
             for (int i = 0; i < 4; ++i) {
                 v[i].clip = {2.0 * xs[i] / w - 1, 2.0 * ys[i] / h - 1, 0, 1};
                 for (int a = 0; a < 4; ++a)

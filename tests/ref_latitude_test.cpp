@@ -37,8 +37,8 @@ TEST(CoordinateLatitude, CoversLlvmpipesSetupAndInterpolation) {
                     const glm::vec2 st = llvmpipe::planes_at(quad, x, y).st(x, y);
                     const glm::dvec3 exact = quad.map.at(x + 0.5, y + 0.5);
                     const glm::dvec3 e = quad.map.coordinate_error(x + 0.5, y + 0.5);
-                    const double used = std::max(std::abs(st.x - exact.x) / e.x,
-                                                 std::abs(st.y - exact.y) / e.y);
+                    const double used =
+                        std::max(std::abs(st.x - exact.x) / e.x, std::abs(st.y - exact.y) / e.y);
                     ASSERT_LE(used, 1.0) << "pixel (" << x << ", " << y << ") offset " << off;
                     worst = std::max(worst, used);
                 }

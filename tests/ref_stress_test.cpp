@@ -212,8 +212,8 @@ TEST(Stress, NoNanOrInfWhereGlLeavesTheResultUnspecified) {
             smp.min_filter = min_filter;
             smp.wrap_s = smp.wrap_t = wrap;
             smp.border = Color(10, 20, 30, 40);
-            for (const glm::dvec3 str : {glm::dvec3(nan, 0.5, 0), glm::dvec3(0.5, nan, 0),
-                                         glm::dvec3(nan, nan, 0)})
+            for (const glm::dvec3 str :
+                 {glm::dvec3(nan, 0.5, 0), glm::dvec3(0.5, nan, 0), glm::dvec3(nan, nan, 0)})
                 for (double lambda : {nan, -inf, 0.0, inf}) {
                     const Color v = sample_lod(tex, smp, 0, str, lambda);
                     const ColorRange r = sample_lod_range(tex, smp, 0, str, lambda, lambda);

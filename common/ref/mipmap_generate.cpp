@@ -136,7 +136,9 @@ Texel sample_llvmpipe(const Level &src, const Tap &tx, const Tap &ty, const Tap 
         auto row = [&](int j, int k) {
             return llvmpipe::lerp8(tx.weight8, src.at(tx.i0, j, k)[c], src.at(tx.i1, j, k)[c]);
         };
-        auto slice = [&](int k) { return llvmpipe::lerp8(ty.weight8, row(ty.i0, k), row(ty.i1, k)); };
+        auto slice = [&](int k) {
+            return llvmpipe::lerp8(ty.weight8, row(ty.i0, k), row(ty.i1, k));
+        };
         out[c] = static_cast<std::uint8_t>(llvmpipe::lerp8(tz.weight8, slice(tz.i0), slice(tz.i1)));
     }
     return out;
@@ -184,9 +186,9 @@ Texel sample_softpipe(const Level &src, const Tap &tx, const Tap &ty, const Tap 
             v[f] = unorm8_to_float(src.at(at[f].x, at[f].y, at[f].z)[c]);
         // lerp_3d: x, then y, then z.
         const float z0 = softpipe_lerp(ty.weight, softpipe_lerp(tx.weight, v[0], v[1]),
-                                    softpipe_lerp(tx.weight, v[2], v[3]));
+                                       softpipe_lerp(tx.weight, v[2], v[3]));
         const float z1 = softpipe_lerp(ty.weight, softpipe_lerp(tx.weight, v[4], v[5]),
-                                    softpipe_lerp(tx.weight, v[6], v[7]));
+                                       softpipe_lerp(tx.weight, v[6], v[7]));
         out[c] = float_to_ubyte(softpipe_lerp(tz.weight, z0, z1));
     }
     return out;
