@@ -6,7 +6,7 @@
 # it is then accepted); halved, a render that needs it falls outside, where one can
 # (docs/reference.md, "How tight the bounds are", keeps the table and the notes).
 #
-# usage: tests/latitude_sweep.sh [--scratch DIR] [--out FILE] [--factors "4 0.5"] [NAME...]
+# usage: tests/latitude_sweep.sh [--scratch DIR] [--out FILE] [--factors "4 2 0.5"] [NAME...]
 #   NAME: only these constants (default: all of the table below)
 #   --scratch DIR  where the copy and its build live (default: $TMPDIR/gltexlab-latitude-sweep;
 #                  kept between runs, so a second run rebuilds little)
@@ -16,7 +16,7 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd -P)
 scratch=${TMPDIR:-/tmp}/gltexlab-latitude-sweep
 out=""
-factors="4 0.5"
+factors="4 2 0.5"
 names=()
 while [ $# -gt 0 ]; do
   case $1 in
@@ -84,7 +84,7 @@ latitude_cases() {
   for d in llvmpipe softpipe; do
     local f
     f=$(cd "$scratch/build" && GALLIUM_DRIVER=$d ./tests/gl_latitude_tests 2>&1 |
-      sed -n 's/^\[  FAILED  \] \([A-Za-z]*\.[A-Za-z]*\) (.*/\1/p' | sed 's/^[A-Za-z]*\.//' |
+      sed -n 's/^\[  FAILED  \] \([A-Za-z0-9_]*\.[A-Za-z0-9_]*\) (.*/\1/p' | sed 's/^[A-Za-z]*\.//' |
       paste -sd',' -)
     [ -n "$f" ] && cases+="$d: $f; "
   done
@@ -112,7 +112,10 @@ for entry in "${constants[@]}"; do
       cell="build failed"
     else
       cell=""
-      [ "$lat" != "-" ] && cell="$(latitude_cases)"
+      if [ "$lat" != "-" ]; then
+        cell="$(latitude_cases)"
+        [ -n "$cell" ] || cell="$lat"
+      fi
       [ "$oth" != "-" ] && cell="${cell:+$cell; }also $oth"
       [ -n "$cell" ] || cell="all pass"
     fi
