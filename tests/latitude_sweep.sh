@@ -58,8 +58,16 @@ others_re='^snapshot\.(gl_(differential|anisotropic|float_color|texenv|raster|sc
 
 mkdir -p "$scratch/src"
 echo "latitude_sweep: copying the tree to $scratch/src" >&2
+# Only files that differ are copied, with a fresh time, so the scratch build rebuilds exactly
+# what changed (tar would keep the tree's older times, and a stale patched object would stay).
+rm -rf "$scratch/new" && mkdir -p "$scratch/new"
 (cd "$root" && git ls-files -z -co --exclude-standard | tar --null -T - -cf -) |
-  tar -xf - -C "$scratch/src"
+  tar -xf - -C "$scratch/new"
+(cd "$scratch/new" && find . -type f -print0) | while IFS= read -r -d '' f; do
+  if ! cmp -s "$scratch/new/$f" "$scratch/src/$f"; then
+    mkdir -p "$(dirname "$scratch/src/$f")" && cp "$scratch/new/$f" "$scratch/src/$f"
+  fi
+done
 if [ ! -f "$scratch/build/build.ninja" ]; then
   cmake -S "$scratch/src" -B "$scratch/build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     >"$scratch/configure.log" 2>&1 || { cat "$scratch/configure.log" >&2; exit 1; }
@@ -92,6 +100,7 @@ latitude_cases() {
 }
 
 table="| constant | what | x${factors// / | x} |"$'\n'"|---|---|$(for _ in $factors; do printf -- '---|'; done)"$'\n'
+if [ -n "$out" ]; then printf '%s' "$table" >"$out"; fi # rows follow as they finish
 echo "latitude_sweep: baseline build" >&2
 baseline=$(build_and_test)
 [ "$baseline" = "-|-" ] || echo "latitude_sweep: the unpatched tree fails: $baseline" >&2
@@ -123,8 +132,8 @@ for entry in "${constants[@]}"; do
     cp "$root/$file" "$scratch/src/$file"
   done
   table+="$row"$'\n'
+  if [ -n "$out" ]; then printf '%s\n' "$row" >>"$out"; fi
 done
 # Leave the scratch build unpatched for the next run.
 build_and_test >/dev/null
 printf '%s' "$table"
-if [ -n "$out" ]; then printf '%s' "$table" >"$out"; fi
