@@ -224,3 +224,32 @@ gtest_discover_tests(env_patterns_tests TEST_PREFIX unit. PROPERTIES LABELS unit
 add_test(NAME unit.shader_errors.bump_mapping COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_error_test.sh
   $<TARGET_FILE:bump_mapping> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors)
 set_tests_properties(unit.shader_errors.bump_mapping PROPERTIES LABELS unit)
+# --- How tight the bounds are (docs/reference.md) ---------------------------------------------
+# unit: the coordinate latitude against llvmpipe's modelled setup and interpolation.
+add_executable(ref_latitude_tests ref_latitude_test.cpp)
+target_link_libraries(ref_latitude_tests PRIVATE gltexlab_random_tiles GTest::gtest_main)
+target_compile_options(ref_latitude_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_latitude_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+# snapshot: each latitude constant needed by a Mesa render and a GL state perturbed just beyond
+# it rejected, on both drivers; tests/latitude_sweep.sh patches each constant x4 and x0.5.
+add_executable(gl_latitude_tests gl_latitude_test.cpp)
+target_link_libraries(gl_latitude_tests PRIVATE gltexlab_backends GTest::gtest_main)
+target_compile_options(gl_latitude_tests PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME snapshot.gl_latitude.${driver} COMMAND gl_latitude_tests)
+  set_tests_properties(snapshot.gl_latitude.${driver} PROPERTIES
+    ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
+endforeach()
+
+# stress: numerical stress against Mesa on both drivers (far coordinates, extreme LOD, grazing
+# angles, bias, 1x1 and 8192-wide textures, NPOT through GLU, cube edges and r = 0); each run
+# writes its sweep tables, which tests/stress_report.sh gathers into docs/stress_report.md.
+add_executable(gl_stress_tests gl_stress_test.cpp)
+target_link_libraries(gl_stress_tests PRIVATE gltexlab_backends gltexlab_random_tiles
+  GTest::gtest_main)
+target_compile_options(gl_stress_tests PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME stress.gl_stress.${driver} COMMAND gl_stress_tests)
+  set_tests_properties(stress.gl_stress.${driver} PROPERTIES LABELS stress
+    ENVIRONMENT "GALLIUM_DRIVER=${driver};GT_STRESS_REPORT=${out}/stress-${driver}.md")
+endforeach()
