@@ -39,6 +39,13 @@ set(GLTEXLAB_EXTRA_SIZES_magnification 12x12 97x61)
 # a texel centre of a mirrored copy reads the next texel (docs/mesa_defects.md); 3 pixels per
 # texel puts a pixel centre on every texel centre.
 set(GLTEXLAB_EXPECTED_FAILURES_wrap_modes_96x96_softpipe wrap-mirrored_repeat_filter-linear)
+# The default-size defects (expected_failures.txt, tests/CMakeLists.txt) show at the extra sizes
+# too, measured per size: llvmpipe's uncapped anisotropy (N = 16 happens to stay inside at 61x97)
+# and softpipe's cube-map LOD, which ignores the face projection.
+set(GLTEXLAB_EXPECTED_FAILURES_anisotropic_97x61_llvmpipe aniso-2 aniso-16)
+set(GLTEXLAB_EXPECTED_FAILURES_anisotropic_61x97_llvmpipe aniso-2)
+set(GLTEXLAB_EXPECTED_FAILURES_cube_map_97x61_softpipe faces-uploaded faces-rendered)
+set(GLTEXLAB_EXPECTED_FAILURES_cube_map_61x97_softpipe faces-uploaded faces-rendered)
 function(gltexlab_add_demo_tests demo golden fixture)
   add_test(NAME unit.link_order.${demo}
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${demo}> -P ${CMAKE_CURRENT_SOURCE_DIR}/link_order.cmake)
