@@ -22,6 +22,7 @@ pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenImageIO CONFIG REQUIRED)
+find_package(ZLIB REQUIRED) # image.cpp checks a PNG's compressed data itself
 # Debian 12's OpenImageIO config names /usr/include/opencv4 as an include directory although
 # nothing of OpenImageIO's public API needs OpenCV; CMake rejects a missing path. Keep only the
 # directories that exist rather than install OpenCV for nothing.

@@ -18,7 +18,7 @@ target_compile_options(gltexlab_ref PUBLIC -ffp-contract=off)
 # Image files and verification against the reference: no GL either.
 add_library(gltexlab_verify STATIC image.cpp verify.cpp reference_views.cpp)
 target_include_directories(gltexlab_verify PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(gltexlab_verify PUBLIC gltexlab_ref OpenImageIO::OpenImageIO)
+target_link_libraries(gltexlab_verify PUBLIC gltexlab_ref OpenImageIO::OpenImageIO ZLIB::ZLIB)
 target_compile_options(gltexlab_verify PRIVATE ${GLTEXLAB_WARNINGS})
 
 # Headless contexts. Order matters (see the top-level CMakeLists): OSMesa first, then GLU,

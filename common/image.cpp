@@ -3,6 +3,8 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <zlib.h>
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -181,6 +183,60 @@ std::string chunk_type(const std::uint8_t *p) {
     return t;
 }
 
+// Inflates the IDAT stream into a small scratch buffer and counts the bytes: "" when it is one
+// complete zlib stream of exactly `raw` bytes, else what is wrong with it. Done here so that a
+// damaged stream is named in our one line, never in libpng's own message on stderr.
+std::string inflate_check(const std::vector<std::pair<const std::uint8_t *, std::uint32_t>> &chunks,
+                          double raw) {
+    z_stream z{};
+    if (inflateInit(&z) != Z_OK) return "cannot be checked (zlib: inflateInit failed)";
+    std::uint8_t scratch[1 << 14];
+    double produced = 0;
+    size_t next = 0; // the next chunk to feed
+    std::string why;
+    for (;;) {
+        if (z.avail_in == 0 && next < chunks.size()) {
+            z.next_in = const_cast<std::uint8_t *>(chunks[next].first);
+            z.avail_in = chunks[next++].second;
+        }
+        z.next_out = scratch;
+        z.avail_out = sizeof scratch;
+        const int rc = inflate(&z, Z_NO_FLUSH);
+        produced += static_cast<double>(sizeof scratch - z.avail_out);
+        char text[160];
+        if (produced > raw) {
+            snprintf(text, sizeof text, "holds more than the %.0f bytes its header describes", raw);
+            why = text;
+        } else if (rc == Z_STREAM_END) {
+            bool trailing = z.avail_in > 0;
+            for (size_t c = next; c < chunks.size(); ++c) trailing = trailing || chunks[c].second > 0;
+            if (trailing) {
+                why = "has bytes after its end";
+            } else if (produced < raw) {
+                snprintf(text, sizeof text, "holds %.0f of the %.0f bytes its header describes",
+                         produced, raw);
+                why = text;
+            }
+        } else if (rc == Z_BUF_ERROR || (rc == Z_OK && z.avail_in == 0 && next == chunks.size() &&
+                                         z.avail_out != 0)) {
+            if (z.avail_in == 0 && next == chunks.size()) {
+                snprintf(text, sizeof text, "ends early (%.0f of %.0f bytes)", produced, raw);
+                why = text;
+            } else {
+                continue; // zlib wants more input or more room: feed it
+            }
+        } else if (rc != Z_OK) {
+            why = std::string("is damaged (zlib: ") +
+                  (z.msg ? z.msg : "error " + std::to_string(rc)) + ")";
+        } else {
+            continue;
+        }
+        break;
+    }
+    inflateEnd(&z);
+    return why;
+}
+
 struct PngHeader {
     int width, height, channels;
 };
@@ -249,6 +305,7 @@ PngHeader check_png_header(const std::string &name, const std::uint8_t *data, si
     // Every chunk whole and its CRC right, up to IEND: a cut or damaged file is said to be
     // one here rather than by libpng (which prints its own line on stderr).
     double idat = 0;
+    std::vector<std::pair<const std::uint8_t *, std::uint32_t>> idat_chunks;
     size_t at = 8;
     for (bool end = false; !end;) {
         if (at + 12 > size)
@@ -261,7 +318,10 @@ PngHeader check_png_header(const std::string &name, const std::uint8_t *data, si
         if (crc32(data + at + 4, 4 + length) != be32(data + at + 8 + length))
             fail("is a corrupt PNG (its " + chunk_type(data + at + 4) + " chunk at byte " +
                  std::to_string(at) + " fails its CRC)");
-        if (std::memcmp(data + at + 4, "IDAT", 4) == 0) idat += length;
+        if (std::memcmp(data + at + 4, "IDAT", 4) == 0) {
+            idat += length;
+            idat_chunks.push_back({data + at + 8, length});
+        }
         end = std::memcmp(data + at + 4, "IEND", 4) == 0;
         at += 12 + static_cast<size_t>(length);
     }
@@ -272,6 +332,8 @@ PngHeader check_png_header(const std::string &name, const std::uint8_t *data, si
     if (raw > 1032.0 * idat + 1032.0)
         fail("claims " + claimed + " pixels (" + megabytes(raw) + ") but holds " + megabytes(idat) +
              " of image data: truncated or corrupt");
+    if (const std::string why = inflate_check(idat_chunks, raw); !why.empty())
+        fail("is a corrupt PNG (its compressed image data " + why + ")");
     return {static_cast<int>(w), static_cast<int>(h), channels};
 }
 

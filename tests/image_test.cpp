@@ -94,10 +94,6 @@ std::string be32(std::uint32_t v) {
     return {static_cast<char>(v >> 24), static_cast<char>(v >> 16), static_cast<char>(v >> 8),
             static_cast<char>(v)};
 }
-std::uint32_t be32_of(const std::string &s, size_t at) {
-    const auto *p = reinterpret_cast<const unsigned char *>(s.data() + at);
-    return static_cast<std::uint32_t>(p[0]) << 24 | p[1] << 16 | p[2] << 8 | p[3];
-}
 std::string chunk(const std::string &type, const std::string &data) {
     return be32(static_cast<std::uint32_t>(data.size())) + type + data + be32(crc32(type + data));
 }
@@ -265,14 +261,37 @@ TEST(ImageRead, TheFileOfAnyFailureIsNamed) {
     damaged[500] ^= 0x20;
     EXPECT_EQ(read_error(damaged),
               p + ": is a corrupt PNG (its IDAT chunk at byte 33 fails its CRC)");
-    // Damage inside the compressed data with a CRC to match: OpenImageIO's reason, on one line.
-    std::string inflated = png(64, 64, 8, 6, 100);
-    inflated[33 + 8 + 1] = 0x7f; // a zlib header whose check bits fail
-    const std::string data = inflated.substr(33 + 8, be32_of(inflated, 33));
-    inflated.replace(33 + 8 + data.size(), 4, be32(crc32("IDAT" + data)));
-    const std::string e = read_error(inflated);
-    EXPECT_EQ(e.rfind(p + ": ", 0), 0u) << e;
-    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+    // Damage inside the compressed data, each with a CRC to match: named by the reader itself,
+    // one line, and nothing from libpng on stderr.
+    auto with_idat = [&](const std::string &zdata) {
+        const std::string ihdr = be32(64) + be32(64) + '\x08' + '\x06' + std::string(3, '\0');
+        return "\x89PNG\r\n\x1a\n" + chunk("IHDR", ihdr) + chunk("IDAT", zdata) + chunk("IEND", "");
+    };
+    const std::string raw(64 * (1 + 64 * 4), '\0');
+    const std::string good = zlib_stored(raw);
+    const std::string corrupt = p + ": is a corrupt PNG (its compressed image data ";
+    std::string bad_header = good;
+    bad_header[1] = 0x7f; // zlib header check bits fail
+    std::string bad_block = good;
+    bad_block[2] = 0x06; // block type 3, reserved
+    std::string bad_adler = good;
+    bad_adler[bad_adler.size() - 1] ^= 1;
+    const std::string short_raw(raw.size() - 1, '\0');
+    ::testing::internal::CaptureStderr();
+    EXPECT_EQ(read_error(with_idat(bad_header)), corrupt + "is damaged (zlib: incorrect header check))");
+    EXPECT_EQ(read_error(with_idat(bad_block)), corrupt + "is damaged (zlib: invalid block type))");
+    EXPECT_EQ(read_error(with_idat(bad_adler)),
+              corrupt + "is damaged (zlib: incorrect data check))");
+    // Cut 100 bytes: the 4-byte Adler-32 and the last 96 stored bytes.
+    EXPECT_EQ(read_error(with_idat(good.substr(0, good.size() - 100))),
+              corrupt + "ends early (16352 of 16448 bytes))");
+    EXPECT_EQ(read_error(with_idat(zlib_stored(short_raw))),
+              corrupt + "holds 16447 of the 16448 bytes its header describes)");
+    EXPECT_EQ(read_error(with_idat(zlib_stored(raw + "x"))),
+              corrupt + "holds more than the 16448 bytes its header describes)");
+    EXPECT_EQ(read_error(with_idat(good + "junk")), corrupt + "has bytes after its end)");
+    EXPECT_EQ(read_error(with_idat(good)), ""); // the same stream whole reads
+    EXPECT_EQ(::testing::internal::GetCapturedStderr(), "");
     EXPECT_EQ(error_of([&] { read_png(dir / "missing.png"); }),
               (dir / "missing.png") + ": cannot open: No such file or directory");
     EXPECT_EQ(error_of([&] { read_png(dir.path.string()); }),

@@ -13,7 +13,7 @@ function(gltexlab_fuzz_target name)
   target_include_directories(${name} PRIVATE ${common} ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images")
   target_compile_options(${name} PRIVATE ${GLTEXLAB_WARNINGS})
-  target_link_libraries(${name} PRIVATE OpenImageIO::OpenImageIO)
+  target_link_libraries(${name} PRIVATE OpenImageIO::OpenImageIO ZLIB::ZLIB)
 endfunction()
 
 set(png_sources fuzz_png.cpp ${common}/image.cpp)
