@@ -653,43 +653,6 @@ std::vector<CubeCase> cube_cases(std::mt19937 &rng, bool mipmaps) {
     return cases;
 }
 
-// A reference gap these cases found (docs/reference.md, "Found by the adversarial cases"):
-// implementations share the LOD across a 2x2 quad, and for a cube map the quad's LOD depends on
-// which pixel it is computed at, since the face mapping's Jacobian depends on r (and the face):
-// llvmpipe takes the quad's first pixel's. The Scene evaluates the Jacobian at each pixel's own
-// r only. Whether GL's value at (x, y) lies inside the bounds once the LOD may come from any
-// pixel of the quad, each on its own face(s): then the pixel is that gap, not a new failure.
-bool inside_quad_shared_cube_lod(const CubeCase &c, const gt::Image &image, int x, int y) {
-    auto r_at = [&](double px, double py) { // affine over the tile
-        const double fx = (px - c.x0) / kTile, fy = (py - c.y0) / kTile;
-        return c.r[0] + fx * (c.r[1] - c.r[0]) + fy * (c.r[3] - c.r[0]);
-    };
-    const glm::dvec3 dx = (c.r[1] - c.r[0]) / double(kTile), dy = (c.r[3] - c.r[0]) / double(kTile);
-    const Sampler &smp = c.state.units[0].sampler;
-    const int n = c.texture->level(smp.base_level).width;
-    std::vector<gt::ref::TexelDerivatives> d;
-    for (int q = 0; q < 4; ++q) {
-        const glm::dvec3 rq = r_at((x & ~1) + q % 2 + 0.5, (y & ~1) + q / 2 + 0.5);
-        for (int f : gt::ref::cube_face_candidates(rq)) {
-            const gt::ref::CubeFaceDerivatives j = gt::ref::cube_face_derivatives(f, rq, dx, dy);
-            d.push_back(gt::ref::texel_derivatives({j.d_dx, 0}, {j.d_dy, 0}, 2, {n, n, 1}));
-        }
-    }
-    const gt::ref::LodRange lod = gt::ref::lambda_range(d.data(), static_cast<int>(d.size()), smp);
-    const glm::dvec3 r = r_at(x + 0.5, y + 0.5);
-    for (int f : gt::ref::cube_face_candidates(r)) {
-        const gt::ref::CubeFaceCoord fc = gt::ref::cube_face_coord(f, r);
-        const gt::ref::ColorRange range = gt::ref::sample_lod_range(
-            *c.texture, smp, f, {fc.s, fc.t, 0}, lod.lo, lod.hi, glm::dvec3(1e-6));
-        bool in = true;
-        for (int ch = 0; ch < 4; ++ch)
-            in = in && image.pixel(x, y)[ch] >= range.lo[ch] - 1e-9 &&
-                 image.pixel(x, y)[ch] <= range.hi[ch] + 1e-9;
-        if (in) return true;
-    }
-    return false;
-}
-
 TEST(Differential, AdversarialCubeDirectionsLieInsideTheBounds) {
     constexpr int kCubeFrame = 16 * kTile;
     auto ctx = gt::make_egl_context(false);
@@ -745,18 +708,13 @@ TEST(Differential, AdversarialCubeDirectionsLieInsideTheBounds) {
     e.set_model(0, 0, kCubeFrame, kCubeFrame, scene);
     gt::Image mask;
     const gt::Verdict v = gt::verify(e, image, &mask);
-    long unexplained = 0, shared_lod = 0;
+    long outside = 0;
     for (const CubeCase &c : cases) {
         int n = 0;
         for (int y = c.y0; y < c.y0 + kTile; ++y)
-            for (int x = c.x0; x < c.x0 + kTile; ++x) {
-                if (!(mask.pixel(x, y)[0] == 255 && mask.pixel(x, y)[1] == 0)) continue;
-                if (inside_quad_shared_cube_lod(c, image, x, y))
-                    ++shared_lod;
-                else
-                    ++n;
-            }
-        unexplained += n;
+            for (int x = c.x0; x < c.x0 + kTile; ++x)
+                n += mask.pixel(x, y)[0] == 255 && mask.pixel(x, y)[1] == 0;
+        outside += n;
         if (n)
             ADD_FAILURE() << n << " pixels outside the bounds: " << c.what << ", tile (" << c.x0
                           << ", " << c.y0 << ")";
@@ -780,15 +738,12 @@ TEST(Differential, AdversarialCubeDirectionsLieInsideTheBounds) {
                 }
         }
     }
-    std::printf("%zu adversarial cube cases: %ld pixels outside the bounds, %ld of them inside "
-                "once the quad's LOD may come from any of its pixels\n",
-                cases.size(), v.outside, shared_lod);
-    EXPECT_EQ(unexplained, 0);
-    // The gap is there to be closed (in the Scene's cube lookup): then this fails and the
-    // classification can go.
-    if (on_llvmpipe) {
-        EXPECT_GT(shared_lod, 0) << "the Scene accepts a quad-shared cube LOD now?";
-    }
+    std::printf("%zu adversarial cube cases: %ld pixels outside the bounds\n", cases.size(),
+                outside);
+    // The LOD is shared across each 2x2 quad and the face mapping's Jacobian depends on r and
+    // the face: the Scene takes candidates from every pixel of the quad through each of its
+    // faces. With only the pixel's own (the Scene before), 3 pixels on llvmpipe fell outside.
+    EXPECT_EQ(outside, 0);
 }
 
 // llvmpipe clamps a cube map's faces to their edges whatever GL_TEXTURE_WRAP_S/T say, where

@@ -36,10 +36,10 @@ glm::ivec3 base_size(const Texture &tex, const Sampler &smp, int face = 0) {
     return {l.width, l.height, l.depth};
 }
 
-// One cube face's (s, t, 0) and the texel derivatives there from r's (exact or finite).
+// One cube face's (s, t, 0) and the texel derivatives GL may use there.
 struct FaceLookup {
     glm::dvec3 st;
-    TexelDerivatives d[5];
+    TexelDerivatives d[5 * 4 * 6];
     int count;
     glm::dvec3 error;
 };
@@ -49,14 +49,20 @@ FaceLookup face_lookup(const SceneUnit &u, int face, const UnitCoordinates &c) {
     const CubeFaceCoord fc = cube_face_coord(face, c.str);
     f.st = {fc.s, fc.t, 0};
     // The derivatives of r, exact or the quad's finite differences of r, through the face
-    // mapping's Jacobian at this pixel (cube_map.hpp), as llvmpipe's cube lookup does. Finite
-    // differences of the face coordinates themselves would be meaningless across a face edge.
+    // mapping's Jacobian (cube_map.hpp), as llvmpipe's cube lookup does. Finite differences of
+    // the face coordinates themselves would be meaningless across a face edge. GL shares one
+    // LOD across the 2x2 quad (llvmpipe computes it at the quad's first pixel, through that
+    // pixel's face), and the Jacobian depends on r and the face: so every pixel of the quad,
+    // through each face it may select, gives candidates (all faces are the same size).
     TexelDerivatives dr[5];
-    f.count = quad_derivative_candidates(c.d_dx, c.d_dy, c.quad.data(), 3, {1, 1, 1}, dr);
-    for (int k = 0; k < f.count; ++k) {
-        const CubeFaceDerivatives d = cube_face_derivatives(face, c.str, dr[k].dx, dr[k].dy);
-        f.d[k] = texel_derivatives({d.d_dx, 0}, {d.d_dy, 0}, 2, size);
-    }
+    const int n = quad_derivative_candidates(c.d_dx, c.d_dy, c.quad.data(), 3, {1, 1, 1}, dr);
+    f.count = 0;
+    for (const glm::dvec3 &r : c.quad)
+        for (int quad_face : cube_faces_within(r, c.error))
+            for (int k = 0; k < n; ++k) {
+                const CubeFaceDerivatives d = cube_face_derivatives(quad_face, r, dr[k].dx, dr[k].dy);
+                f.d[f.count++] = texel_derivatives({d.d_dx, 0}, {d.d_dy, 0}, 2, size);
+            }
     // s = (sc / |ma| + 1) / 2: an error e in each component moves s by at most
     // (e + |s c| e / |ma|) / (2 |ma|) (first order; the errors are tiny).
     const double ma = std::abs(fc.ma), e = std::max({c.error.x, c.error.y, c.error.z});
