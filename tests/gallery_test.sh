@@ -171,5 +171,40 @@ rm "$o/bad/x-fail.diff.png"
 dom "$html" 1500 "$work/dom-broken.html"
 check "a deleted image is caught (data-broken-images=1)" grep -q 'data-broken-images="1"' "$work/dom-broken.html"
 
+# Listed Mesa defects (an expected-failure list, as tests/expected_failures.txt): a listed variant
+# failing with pixels outside its bounds is an expected failure, not a failure; the same variant
+# failing otherwise (a GL error, no pixel outside), an unlisted one, or another driver's listing
+# still fails.
+known=$work/known
+mkdir -p "$known/out/defect" "$known/reference_images"
+printf '%s\n%s\n%s\n' "$header" \
+  'defect,n=2,egl,llvmpipe,FAIL,98,1.5,30,141,missing,3,1,2,n-2,141 pixels outside the bound' \
+  'defect,n=4,egl,llvmpipe,pass,1,0.1,60,0,missing,3,1,2,n-4,' >"$known/out/defect/report.csv"
+echo 'exit 0' >"$known/out/defect/status"
+printf '# demo driver stem reason\ndefect llvmpipe n-2 the anisotropy is never capped\n' >"$known/list"
+gallery_known() { # gallery_known LIST DRIVER: rc and summary of a run over the fixture
+  (cd "$known" && "$report" run --out out --references reference_images --driver "$2" \
+    --expected-failures "$1" defect) >"$work/known.txt" 2>&1
+}
+gallery_known "$known/list" llvmpipe
+rc=$?
+want='1 demo, 2 variants: 1 pass, 0 fail, 1 expected failure (Mesa defects, tests/expected_failures.txt)'
+if [ $rc -eq 0 ] && grep -qF "$want" "$work/known.txt"; then ok "a listed defect: rc 0, $(cat "$work/known.txt")"
+else bad "a listed defect (rc $rc, want 0): $(cat "$work/known.txt"); want: $want"; fi
+check "a listed defect: the page title says pass" grep -qF '<h1>gltexlab run: <span class="pass">pass</span></h1>' "$known/out/index.html"
+check "a listed defect: its row names the defect" \
+  grep -qF '<div class="expected">expected failure: Mesa defect, the anisotropy is never capped</div>' "$known/out/index.html"
+check "a listed defect: report.md lists it apart" grep -qF '## Expected failures (Mesa defects)' "$known/out/report.md"
+gallery_known "$known/list" softpipe
+rc=$?
+if [ $rc -eq 1 ] && grep -qF '1 pass, 1 fail' "$work/known.txt"; then ok "listed for llvmpipe, failing on softpipe: a failure"
+else bad "listed for llvmpipe, failing on softpipe (rc $rc, want 1): $(cat "$work/known.txt")"; fi
+sed -i 's/,141,missing,3,1,2,n-2,141 pixels outside the bound/,0,missing,3,1,2,n-2,GL_INVALID_ENUM in glTexParameter/' \
+  "$known/out/defect/report.csv"
+gallery_known "$known/list" llvmpipe
+rc=$?
+if [ $rc -eq 1 ] && grep -qF '1 pass, 1 fail' "$work/known.txt"; then ok "a listed variant failing with a GL error: a failure"
+else bad "a listed variant failing with a GL error (rc $rc, want 1): $(cat "$work/known.txt")"; fi
+
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

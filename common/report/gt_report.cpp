@@ -183,6 +183,9 @@ struct Row {
     double max_error = NAN, mean_error = NAN, psnr = NAN;
     double render_ms = NAN, reference_ms = NAN, verify_ms = NAN;
     bool pass() const { return result == "pass"; }
+    // The Mesa defect (tests/expected_failures.txt) this failing row is kept for, or "".
+    std::string known_defect;
+    bool counts_as_failure() const { return !pass() && known_defect.empty(); }
 };
 
 struct Demo {
@@ -199,7 +202,11 @@ struct Demo {
 
     int failed_rows() const {
         return static_cast<int>(std::count_if(rows.begin(), rows.end(),
-                                              [](const Row &r) { return !r.pass(); }));
+                                              [](const Row &r) { return r.counts_as_failure(); }));
+    }
+    int expected_rows() const {
+        return static_cast<int>(std::count_if(rows.begin(), rows.end(),
+                                              [](const Row &r) { return !r.known_defect.empty(); }));
     }
     bool crashed() const { return has_status && signaled; }
     // A problem of the demo as a whole (not of one variant): its kind ("crashed", "failed",
@@ -357,6 +364,12 @@ struct Run {
         for (const auto &d : demos) n += d.failed_rows();
         return n;
     }
+    int expected() const { // failing rows that are listed Mesa defects
+        int n = 0;
+        for (const auto &d : demos) n += d.expected_rows();
+        return n;
+    }
+    int passed() const { return variants() - failed() - expected(); }
     int crashed() const {
         return static_cast<int>(
             std::count_if(demos.begin(), demos.end(), [](const Demo &d) { return d.crashed(); }));
@@ -400,11 +413,36 @@ std::string time_text(double ms) {
 }
 
 // One line: what ran, how many variants passed and failed, and every demo that did not finish.
+// Failing rows that tests/expected_failures.txt lists for this driver ("DEMO DRIVER STEM
+// REASON"), and that fail the way a defect does (pixels outside the bounds, nothing else), are
+// Mesa defects kept as expected failures: shown as such, not counted as failures.
+void mark_known_defects(Run &run, const std::string &list) {
+    std::ifstream in(list);
+    if (!in) throw std::runtime_error(list + ": cannot open the expected-failure list");
+    std::string line;
+    while (std::getline(in, line)) {
+        std::istringstream words(line);
+        std::string demo, driver, stem, reason;
+        if (!(words >> demo >> driver >> stem) || demo[0] == '#') continue;
+        std::getline(words >> std::ws, reason);
+        if (driver != run.driver) continue;
+        for (auto &d : run.demos)
+            for (auto &r : d.rows)
+                if (d.name == demo && r.stem == stem && !r.pass() &&
+                    std::atol(r.outside.c_str()) > 0 &&
+                    r.reason.find("pixels outside the bound") != std::string::npos)
+                    r.known_defect = reason.empty() ? "listed" : reason;
+    }
+}
+
 std::string summary_line(const Run &run) {
     std::string s = plural(static_cast<int>(run.demos.size()), "demo", "demos") + ", " +
                     plural(run.variants(), "variant", "variants") + ": " +
-                    std::to_string(run.variants() - run.failed()) + " pass, " +
-                    std::to_string(run.failed()) + " fail";
+                    std::to_string(run.passed()) + " pass, " + std::to_string(run.failed()) +
+                    " fail";
+    if (run.expected() > 0)
+        s += ", " + plural(run.expected(), "expected failure", "expected failures") +
+             " (Mesa defects, tests/expected_failures.txt)";
     std::map<std::string, std::vector<std::string>> by_kind;
     for (const auto &d : run.demos) {
         const auto t = d.trouble();
@@ -429,8 +467,9 @@ void write_markdown(const Run &run, std::ostream &o) {
     o << "| | |\n|---|---|\n";
     o << "| demos | " << run.demos.size() << " |\n";
     o << "| variants | " << run.variants() << " |\n";
-    o << "| passed | " << run.variants() - run.failed() << " |\n";
+    o << "| passed | " << run.passed() << " |\n";
     o << "| failed | " << run.failed() << " |\n";
+    o << "| expected failures (Mesa defects) | " << run.expected() << " |\n";
     o << "| crashed demos | " << run.crashed() << " |\n";
     o << "| worst error | "
       << (w.second ? fixed(w.second->max_error, 2) + "/255 (" + md(w.first->name) + " " +
@@ -448,13 +487,23 @@ void write_markdown(const Run &run, std::ostream &o) {
             const std::string p = d.problem();
             if (!p.empty()) o << "- **" << md(d.name) << "**: " << md(p) << "\n";
             for (const auto &r : d.rows) {
-                if (r.pass()) continue;
+                if (!r.counts_as_failure()) continue;
                 std::string why = r.reason.empty() ? "(no reason given)" : r.reason;
                 if (r.golden != "ok" && !r.golden.empty() && r.golden != "not compared")
                     why += "; golden: " + r.golden;
                 o << "- **" << md(d.name) << "** " << md(r.variant) << ": " << md(why) << "\n";
             }
         }
+        o << "\n";
+    }
+
+    if (run.expected() > 0) {
+        o << "## Expected failures (Mesa defects)\n\n";
+        for (const auto &d : run.demos)
+            for (const auto &r : d.rows)
+                if (!r.known_defect.empty())
+                    o << "- **" << md(d.name) << "** " << md(r.variant) << ": " << md(r.known_defect)
+                      << "; " << md(r.reason) << "\n";
         o << "\n";
     }
 
@@ -466,7 +515,8 @@ void write_markdown(const Run &run, std::ostream &o) {
         for (const auto &r : d.rows) {
             // "ok" only where a golden image was compared; every other state by its name.
             const std::string golden = r.golden.empty() ? "-" : r.golden;
-            o << "| " << md(d.name) << " | " << md(r.variant) << " | " << r.result << " | "
+            o << "| " << md(d.name) << " | " << md(r.variant) << " | "
+              << (r.known_defect.empty() ? r.result : "expected FAIL") << " | "
               << fixed(r.max_error, 2) << " | " << fixed(r.mean_error, 3) << " | "
               << fixed(r.psnr, 1) << " | " << md(r.outside.empty() ? "-" : r.outside) << " | "
               << md(golden) << " | " << fixed(r.render_ms, 1) << " |\n";
@@ -481,7 +531,7 @@ void write_markdown(const Run &run, std::ostream &o) {
 const char *kStyle = R"CSS(
 body{font-family:"DejaVu Sans",sans-serif;background:#1e1e1e;color:#e8e8e8;margin:16px}
 h1{font-size:22px;margin:0 0 12px}h2{font-size:18px;margin:24px 0 8px}
-a{color:#8cf}.pass{color:#7d7}.fail{color:#f77;font-weight:bold}
+a{color:#8cf}.pass{color:#7d7}.fail{color:#f77;font-weight:bold}.expected{color:#fc6}
 table.summary{border-collapse:collapse;margin-bottom:12px}
 table.summary th,table.summary td{text-align:left;padding:2px 12px 2px 0;vertical-align:top}
 table.summary th{color:#aaa;font-weight:normal}
@@ -545,15 +595,19 @@ struct Gallery {
     }
 
     void row(const Demo &d, const Row *r, const std::string &stem) {
-        const bool failed = !r || !r->pass();
+        const bool failed = !r || r->counts_as_failure();
         const std::string label = d.name + " " + (r ? r->variant : stem);
         o << "<div class=\"row" << (failed ? " failed" : "") << "\" id=\""
           << html(id_of("v-" + d.name + "-" + stem)) << "\" data-stem=\"" << html(stem) << "\">\n";
         o << "<div class=\"label\"><div class=\"variant\">" << html(r ? r->variant : stem)
           << "</div><div>" << html(d.name) << "</div>";
         if (r) {
-            o << "<div class=\"" << (r->pass() ? "pass" : "fail") << "\">" << html(r->result)
-              << "</div>";
+            if (!r->known_defect.empty())
+                o << "<div class=\"expected\">expected failure: Mesa defect, "
+                  << html(r->known_defect) << "</div>";
+            else
+                o << "<div class=\"" << (r->pass() ? "pass" : "fail") << "\">" << html(r->result)
+                  << "</div>";
             o << "<div>max error " << fixed(r->max_error, 2) << "/255, mean "
               << fixed(r->mean_error, 3) << ", PSNR " << fixed(r->psnr, 1) << " dB</div>";
             o << "<div>outside the bound: " << html(r->outside.empty() ? "-" : r->outside)
@@ -599,8 +653,10 @@ struct Gallery {
         };
         item("demos", std::to_string(run.demos.size()));
         item("variants", std::to_string(run.variants()));
-        item("passed", std::to_string(run.variants() - run.failed()));
+        item("passed", std::to_string(run.passed()));
         item("failed", std::to_string(run.failed()), run.failed() > 0);
+        if (run.expected() > 0)
+            item("expected failures (Mesa defects)", std::to_string(run.expected()));
         std::string crashed = std::to_string(run.crashed());
         for (const auto &d : run.demos)
             if (d.crashed()) crashed += (crashed.find(':') == std::string::npos ? ": " : ", ") +
@@ -626,7 +682,7 @@ struct Gallery {
                     o << "<li><a href=\"#" << html(id_of("d-" + d.name)) << "\">" << html(d.name)
                       << "</a>: <span class=\"fail\">" << html(p) << "</span></li>\n";
                 for (const auto &r : d.rows)
-                    if (!r.pass())
+                    if (r.counts_as_failure())
                         o << "<li><a href=\"#" << html(id_of("v-" + d.name + "-" + r.stem))
                           << "\">" << html(d.name + " " + r.variant) << "</a>: "
                           << html(r.reason.empty() ? "golden: " + r.golden : r.reason)
@@ -643,14 +699,23 @@ struct Gallery {
         for (const Demo *d : order) {
             o << "<section class=\"demo\" id=\"" << html(id_of("d-" + d->name)) << "\">\n<h2>"
               << html(d->name) << " <span class=\"" << (d->ok() ? "pass" : "fail") << "\">"
-              << (d->rows.size() - d->failed_rows()) << "/" << d->rows.size()
-              << " pass</span></h2>\n";
+              << (d->rows.size() - d->failed_rows() - d->expected_rows()) << "/" << d->rows.size()
+              << " pass"
+              << (d->expected_rows() ? ", " + plural(d->expected_rows(), "expected failure",
+                                                      "expected failures")
+                                     : std::string())
+              << "</span></h2>\n";
             const std::string p = d->problem();
             if (!p.empty()) o << "<p class=\"problem\">" << html(p) << "</p>\n";
             std::vector<const Row *> rows;
             for (const auto &r : d->rows) rows.push_back(&r);
             std::stable_sort(rows.begin(), rows.end(),
-                             [](const Row *a, const Row *b) { return !a->pass() && b->pass(); });
+                             [](const Row *a, const Row *b) {
+                                 auto rank = [](const Row *r) {
+                                     return r->counts_as_failure() ? 0 : r->pass() ? 2 : 1;
+                                 };
+                                 return rank(a) < rank(b);
+                             });
             for (const std::string &stem : d->unreported_stems) row(*d, nullptr, stem);
             for (const Row *r : rows) row(*d, r, r->stem);
             o << "</section>\n";
@@ -673,6 +738,7 @@ void write_atomically(const fs::path &path, const std::string &text) {
 int cmd_run(const std::vector<std::string> &args) {
     Run run;
     bool have_out = false, have_refs = false;
+    std::string expected_list;
     for (size_t i = 0; i < args.size(); ++i) {
         const std::string &a = args[i];
         auto value = [&]() -> std::string {
@@ -691,6 +757,8 @@ int cmd_run(const std::vector<std::string> &args) {
             run.driver = value();
         } else if (a == "--mesa") {
             run.mesa = value();
+        } else if (a == "--expected-failures") {
+            expected_list = value();
         } else if (a == "--total-ms") {
             const std::string v = value();
             run.total_ms = number(v);
@@ -698,7 +766,7 @@ int cmd_run(const std::vector<std::string> &args) {
                 throw UsageError("--total-ms '" + v + "': expected a number of milliseconds");
         } else if (!a.empty() && a[0] == '-') {
             throw UsageError(a + ": unknown option; valid: --out --references --backend --driver "
-                                 "--mesa --total-ms");
+                                 "--mesa --total-ms --expected-failures");
         } else {
             Demo d;
             d.name = a;
@@ -715,6 +783,7 @@ int cmd_run(const std::vector<std::string> &args) {
         read_rows(d, dir);
         find_unreported(d, dir);
     }
+    if (!expected_list.empty()) mark_known_defects(run, expected_list);
     std::ostringstream mdtext, htmltext;
     write_markdown(run, mdtext);
     Gallery{run, htmltext}.write();
