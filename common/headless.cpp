@@ -13,6 +13,8 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -136,14 +138,20 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     r.reference_ms = ms_since(t0);
     if (!expect) return r;
     t0 = Clock::now();
-    r.verdict = verify(expect->impl, image);
+    // GT_VERIFY_STOP_AT_FIRST=1 (the token-change test) and --mutation-test need only know
+    // whether a pixel is outside; a noticed change would otherwise pay for bounds everywhere.
+    const char *stop_env = getenv("GT_VERIFY_STOP_AT_FIRST");
+    const VerifyExtent extent = s.mutation_test || (stop_env && !strcmp(stop_env, "1"))
+                                    ? VerifyExtent::stop_at_first_outside
+                                    : VerifyExtent::every_pixel;
+    r.verdict = verify(expect->impl, image, nullptr, extent);
     // A GL error fails the variant even where the image happens to pass: the state it was
     // meant to set was not set.
     r.reference_ok = gl_error.empty();
     r.reason = gl_error.empty() ? r.verdict.reason() : gl_error;
     if (!s.out_dir.empty()) {
         write(s.out_dir + "/" + r.stem + ".expected.png", ideal_image(expect->impl));
-        if (!r.verdict.pass()) {
+        if (!r.verdict.pass() && !r.verdict.stopped_at_first) {
             Image mask; // only failures pay for a second pass that paints the mask
             verify(expect->impl, image, &mask);
             write(s.out_dir + "/" + r.stem + ".diff.png",

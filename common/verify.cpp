@@ -10,14 +10,17 @@ std::string Verdict::reason() const {
     if (pass()) return "ok";
     if (unset) return std::to_string(unset) + " pixels not described by the reference";
     static const char *channel = "RGBA";
-    return std::to_string(outside) + " pixels outside the bound, worst " + channel[worst_channel] +
+    return std::to_string(outside) + " pixels outside the bound" +
+           (stopped_at_first ? " (verification stopped at the first)" : "") + ", worst " +
+           channel[worst_channel] +
            " at (" + std::to_string(worst_x) + ", " + std::to_string(worst_y) +
            "): " + std::to_string(worst_value) + " not in [" + std::to_string(worst_lo) + ", " +
            std::to_string(worst_hi) + "] (by " + std::to_string(worst_excess) + ")" +
            (worst_source.empty() ? "" : "; value from: " + worst_source);
 }
 
-Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask) {
+Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask,
+               VerifyExtent extent) {
     Verdict v;
     if (image.width != expect.width() || image.height != expect.height()) {
         v.unset = static_cast<long>(expect.width()) * expect.height();
@@ -25,7 +28,7 @@ Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask) 
     }
     if (mask) *mask = Image(image.width, image.height);
     double sum = 0, sum_sq = 0;
-    for (int y = 0; y < image.height; ++y) {
+    for (int y = 0; y < image.height && !v.stopped_at_first; ++y) {
         for (int x = 0; x < image.width; ++x) {
             ++v.pixels;
             const std::uint8_t *px = image.pixel(x, y);
@@ -69,6 +72,10 @@ Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask) 
             if (!inside) {
                 ++v.outside;
                 if (mask) *reinterpret_cast<glm::u8vec4 *>(mask->pixel(x, y)) = {255, 0, 0, 255};
+                if (extent == VerifyExtent::stop_at_first_outside) {
+                    v.stopped_at_first = true;
+                    break;
+                }
             }
         }
     }

@@ -23,6 +23,7 @@ struct Verdict {
     // What the worst pixel's value came from (Expectation::describe): "clear colour (0.3, 0.3,
     // 0.3, 1)", "texture unit 0 (...)", ...; empty when nothing is outside.
     std::string worst_source;
+    bool stopped_at_first = false; // verify(..., stop_at_first_outside): `outside` is then 1
 
     bool pass() const { return outside == 0 && unset == 0; }
     // "ok" or "1234 pixels outside the bound, worst R at (3, 4): 200 not in [10, 12] (by 188);
@@ -30,8 +31,14 @@ struct Verdict {
     std::string reason() const;
 };
 
+// Whether to judge every pixel, or stop at the first one outside its bound: the mutation and
+// token-change tests ask only whether a change is noticed, and a noticed change would
+// otherwise pay for bounds at every pixel it moved.
+enum class VerifyExtent { every_pixel, stop_at_first_outside };
+
 // mask, when given, receives a failure mask: outside pixels red, the rest the render dimmed.
-Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask = nullptr);
+Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask = nullptr,
+               VerifyExtent extent = VerifyExtent::every_pixel);
 
 // |image - ideal| per channel, amplified 16x, alpha opaque: where the render strays, visibly.
 Image amplified_difference(const ref::Expectation &expect, const Image &image);

@@ -9,7 +9,9 @@
 # verifier can see it: GL_DECAL and GL_REPLACE on an RGB texture, a min filter in a magnified
 # scene, a hint Mesa ignores); one that alters pixels the verifier accepts, or raises a GL
 # error, is "MISSED" and fails the test. Swaps never make GL read past the client's image:
-# formats only lose components, types keep their size.
+# formats only lose components, types keep their size. Swapped runs verify with
+# GT_VERIFY_STOP_AT_FIRST=1: a caught change needs one pixel outside, not all of them bounded
+# (the softpipe cube-wrap swaps compare counts and verify every pixel).
 # usage: token_swap_test.sh SHIM.so DEMO_EXE WORKDIR
 set -uo pipefail
 shim=$1 exe=$2 work=$3
@@ -122,7 +124,7 @@ try() { # try CLASS FROM TO FRAME
   local cls=$1 from=$2 to=$3 frame=$4 d f
   k=$((k + 1)) d=$work/$k
   # shellcheck disable=SC2086 # the --set words split on purpose
-  GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless --verify \
+  GT_VERIFY_STOP_AT_FIRST=1 GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless --verify \
     ${variant_sets[$frame]} --out "$d.png" --references "$work/none" </dev/null >"$d.log" 2>&1
   rm -f "$d.png"
   if grep -q 'pixels outside the bound' "$d.log"; then
@@ -130,7 +132,7 @@ try() { # try CLASS FROM TO FRAME
     echo "caught     $cls $from -> $to: $(grep -o '[0-9]* pixels outside the bound' "$d.log") (${variant_sets[$frame]:-default})"
     return
   fi
-  GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless \
+  GT_VERIFY_STOP_AT_FIRST=1 GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless \
     --all-variants --out-dir "$d" --references "$work/none" </dev/null >"$d.log" 2>&1
   local same=1 n; n=$(newly_failing "$d/report.csv")
   for f in "${variant_stems[@]}"; do cmp -s "$d/$f.png" "$work/base/$f.png" || same=0; done
@@ -210,7 +212,7 @@ strict() { awk -v d="$name" '$1 == "strict" { for (i = 2; i <= NF; ++i) if ($i =
 no_effect=0
 try_recorded() { # try_recorded CLASS FROM TO
   k=$((k + 1))
-  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
+  GT_VERIFY_STOP_AT_FIRST=1 GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
     "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
   local rc=$? swaps
   swaps=$(cat "$work/swaps" 2>/dev/null || echo 0)
@@ -239,7 +241,7 @@ listed_equivalent() {
 equivalent=0
 try_equivalent() {
   k=$((k + 1))
-  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
+  GT_VERIFY_STOP_AT_FIRST=1 GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
     "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
   local f differ=0
   for f in "$work/record"/*.png; do
