@@ -56,6 +56,15 @@ int gt_expect_height(const gt_expect *expect);
 /* Pixel (x, y) shows the texture at (s, t), whose derivatives along window x and y are
  * (dsdx, dtdx) and (dsdy, dtdy): records the ideal color (lambda from GL's rho) and the
  * interval any conforming implementation may produce there (any rho the spec allows). */
+/* A lookup at an explicit level of detail, as a vertex shader's texture2DLod(sampler, st, lod)
+ * makes it (no derivatives: lod is lambda; GL 2.1 section 3.8.8 picks the mag filter for
+ * lod <= c): value is the spec's ideal, [lo, hi] every value a conforming implementation may
+ * return (8 bits of sub-texel precision, filter arithmetic), all in [0, 1], unrounded (the
+ * shader keeps it in float). */
+void gt_ref_texture_lookup_lod(gt_expect *expect, const gt_ref_texture *texture,
+                               const gt_ref_sampler *sampler, double s, double t, double lod,
+                               double value[4], double lo[4], double hi[4]);
+
 void gt_expect_texture_2d(gt_expect *expect, int x, int y, const gt_ref_texture *texture,
                           const gt_ref_sampler *sampler, double s, double t, double dsdx,
                           double dtdx, double dsdy, double dtdy);
@@ -74,8 +83,7 @@ void gt_expect_fullscreen_quad(gt_expect *expect, const gt_ref_texture *texture,
 void gt_expect_color(gt_expect *expect, int x, int y, const float rgba[4]);
 /* The same, naming where the color comes from ("clear color", "glColor"): a failing pixel's
  * message says "value from: clear color (0.3, 0.3, 0.3, 1)". */
-void gt_expect_color_from(gt_expect *expect, int x, int y, const float rgba[4],
-                          const char *source);
+void gt_expect_color_from(gt_expect *expect, int x, int y, const float rgba[4], const char *source);
 
 /* glTexEnv state of a unit. Start from gt_ref_texenv_defaults() (GL_MODULATE, and GL's
  * initial GL_COMBINE state). */
@@ -129,6 +137,15 @@ void gt_ref_scene_bump_shader(gt_ref_scene *scene, int on);
 /* glLoadMatrixd(modelview) between primitives: the primitives added from now on (two objects,
  * each with its own modelview, in one scene). */
 void gt_ref_scene_modelview(gt_ref_scene *scene, const double modelview[16]);
+/* glMatrixMode(GL_PROJECTION), glLoadMatrixd(projection) between primitives (two cameras, each
+ * drawing one half of the image); the modelview stays. */
+void gt_ref_scene_projection(gt_ref_scene *scene, const double projection[16]);
+/* The primitives added from now on: GL computed their object positions itself, in float (a
+ * vertex shader that displaces them), and each of x, y, z may be off by error (object units)
+ * from the position given. Carried through the projection at each vertex into the window
+ * distance a vertex may move beyond snapping, which widens coverage and attribute latitude as
+ * snapping does (raster.hpp). */
+void gt_ref_scene_position_latitude(gt_ref_scene *scene, double error);
 /* 1: texcoords and colors interpolated affinely in screen space (the perspective demo). */
 void gt_ref_scene_affine(gt_ref_scene *scene, int affine);
 void gt_ref_scene_triangle(gt_ref_scene *scene, const gt_ref_vertex v[3]);
@@ -176,7 +193,7 @@ typedef struct gt_ref_lighting {
     gt_ref_light lights[2];
     int light_count; /* lights[0 .. light_count) are enabled */
     float emission[4], ambient[4], diffuse[4], specular[4], shininess; /* GL_FRONT material */
-    float model_ambient[4];                                             /* GL_LIGHT_MODEL_AMBIENT */
+    float model_ambient[4];                                            /* GL_LIGHT_MODEL_AMBIENT */
     int local_viewer;   /* GL_LIGHT_MODEL_LOCAL_VIEWER */
     int color_material; /* glColorMaterial's mode if GL_COLOR_MATERIAL is enabled, else 0 */
     int normalize;      /* GL_NORMALIZE */

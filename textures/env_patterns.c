@@ -391,3 +391,19 @@ int gt_env_front_triangles(const gt_env_mesh *mesh, const double modelview[16], 
     free(keys);
     return count;
 }
+
+void gt_env_hills(double s, double t, double *h, double gradient[2]) {
+    const double a = 4 * kPi, us = 1 - cos(a * s), ut = 1 - cos(a * t);
+    *h = us * ut / 4;
+    gradient[0] = a * sin(a * s) * ut / 4;
+    gradient[1] = us * a * sin(a * t) / 4;
+}
+
+void gt_env_hill_map(unsigned char *luminance, int size) {
+    for (int j = 0; j < size; ++j)
+        for (int i = 0; i < size; ++i) {
+            double h, gradient[2];
+            gt_env_hills((i + 0.5) / size, (j + 0.5) / size, &h, gradient);
+            luminance[j * size + i] = (unsigned char)(255 * h + 0.5);
+        }
+}

@@ -95,6 +95,13 @@ void gt_env_mesh_free(gt_env_mesh *mesh);
  * the front faces never overlap; for a torus the order paints nearer parts last. */
 int gt_env_front_triangles(const gt_env_mesh *mesh, const double modelview[16], int *order);
 
+/* The displacement demo's terrain: four round hills over the unit square, periodic in s and t
+ * (seamless under GL_REPEAT), h = (1 - cos 4 pi s)(1 - cos 4 pi t) / 4 in [0, 1]. Writes h at
+ * (s, t) and its gradient (dh/ds, dh/dt). */
+void gt_env_hills(double s, double t, double *h, double gradient[2]);
+/* gt_env_hills at the texel centres of a size x size GL_LUMINANCE image, 255 h rounded. */
+void gt_env_hill_map(unsigned char *luminance, int size);
+
 #ifdef __cplusplus
 }
 #endif

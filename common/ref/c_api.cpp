@@ -6,6 +6,7 @@
 #include "mipmap.hpp"
 #include "screen_quad.hpp"
 
+#include <algorithm>
 #include <exception>
 #include <stdexcept>
 
@@ -150,6 +151,29 @@ void gt_expect_texture_2d(gt_expect *expect, int x, int y, const gt_ref_texture 
         const gt::ref::TexelDerivatives d = gt::ref::texel_derivatives(
             {dsdx, dtdx, 0}, {dsdy, dtdy, 0}, 2, {base.width, base.height, 1});
         expect->impl.set_texture_sample(x, y, texture->texture, smp, {s, t, 0}, &d, 1);
+    });
+}
+
+void gt_ref_texture_lookup_lod(gt_expect *expect, const gt_ref_texture *texture,
+                               const gt_ref_sampler *sampler, double s, double t, double lod,
+                               double value[4], double lo[4], double hi[4]) {
+    for (int c = 0; c < 4; ++c)
+        value[c] = lo[c] = hi[c] = 0.0;
+    record_errors(expect, [&] {
+        if (!texture) gt::ref::throw_missing_texture();
+        if (!sampler)
+            throw std::invalid_argument("reference: gt_ref_texture_lookup_lod: no sampler");
+        const gt::ref::Sampler smp = to_sampler(*sampler);
+        gt::ref::check_complete(*texture->texture, smp);
+        const gt::ref::Color ideal = gt::ref::sample_lod(*texture->texture, smp, 0, {s, t, 0}, lod);
+        // Unrounded: the value is a float in the shader, never a framebuffer byte.
+        const gt::ref::ColorRange range =
+            gt::ref::sample_lod_range_unrounded(*texture->texture, smp, 0, {s, t, 0}, lod, lod);
+        for (int c = 0; c < 4; ++c) {
+            value[c] = ideal[c] / 255.0;
+            lo[c] = std::min(range.lo[c], ideal[c]) / 255.0;
+            hi[c] = std::max(range.hi[c], ideal[c]) / 255.0;
+        }
     });
 }
 

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -21,11 +22,14 @@ struct gt_ref_scene {
     gt::ref::SceneState state;
     glm::dmat4 clip_from_object; // projection * modelview
     glm::dmat4 projection;
+    glm::dmat4 modelview{1.0};
+    // gt_ref_scene_position_latitude: how far GL's float positions may be from the given ones,
+    // in object units, each of x, y, z.
+    double position_error = 0.0;
     // gt_ref_scene_second_pass: the first pass and how this one is blended over it.
     std::shared_ptr<const gt::ref::Scene> first;
     int sfactor = 0, dfactor = 0, same_as = -1;
 };
-
 
 using gt::ref::record_errors;
 
@@ -44,6 +48,32 @@ gt::ref::RasterVertex to_raster(const gt_ref_scene &s, const gt_ref_vertex &v) {
 
 glm::dmat4 load(const double m[16]) {
     return glm::make_mat4(m);
+}
+
+// The window-space distance (pixels) a vertex may lie from its given position: snapping, plus
+// the scene's position_error e (object units, each of x, y, z) carried through the projection.
+// An object offset d with |d_i| <= e moves clip coordinates by C d, |C d|_j <= e sum_i |C_ji|
+// (i = x, y, z: the offset has no w). A window coordinate is (x_c / w_c + 1) W / 2, and
+//   x_c' / w_c' - x_c / w_c = (dx_c - (x_c / w_c) dw_c) / w_c'
+// exactly, with w_c' >= w_c - |dw_c|: so each axis moves at most
+//   W / 2 (|dx_c| + |x_c / w_c| |dw_c|) / (w_c - |dw_c|).
+double vertex_latitude(const gt_ref_scene &s, const gt::ref::RasterVertex *r, int count) {
+    if (s.position_error == 0.0) return gt::ref::kSnapDistance;
+    const glm::dmat4 &c = s.clip_from_object;
+    double bound[4];
+    for (int j = 0; j < 4; ++j) // row j of C over the columns x, y, z
+        bound[j] = s.position_error * (std::abs(c[0][j]) + std::abs(c[1][j]) + std::abs(c[2][j]));
+    const double half_w = s.expect->impl.width() / 2.0, half_h = s.expect->impl.height() / 2.0;
+    double worst = 0.0;
+    for (int k = 0; k < count; ++k) {
+        const glm::dvec4 &p = r[k].clip;
+        const double w = p.w - bound[3];
+        if (!(w > 0.0)) return std::numeric_limits<double>::infinity();
+        const double dx = half_w * (bound[0] + std::abs(p.x / p.w) * bound[3]) / w;
+        const double dy = half_h * (bound[1] + std::abs(p.y / p.w) * bound[3]) / w;
+        worst = std::max(worst, std::sqrt(dx * dx + dy * dy));
+    }
+    return gt::ref::kSnapDistance + worst;
 }
 void store(double m[16], const glm::dmat4 &a) {
     const double *p = glm::value_ptr(a);
@@ -75,8 +105,9 @@ gt_ref_texenv gt_ref_texenv_defaults(void) {
 
 gt_ref_scene *gt_ref_scene_begin(gt_expect *expect, const float clear_color[4],
                                  const double projection[16], const double modelview[16]) {
-    auto *s = new gt_ref_scene{expect, nullptr, {}, load(projection) * load(modelview),
-                               load(projection), nullptr};
+    auto *s =
+        new gt_ref_scene{expect,           nullptr,         {},  load(projection) * load(modelview),
+                         load(projection), load(modelview), 0.0, nullptr};
     record_errors(expect, [&] {
         const gt::ref::Color clear(clear_color[0] * 255.0, clear_color[1] * 255.0,
                                    clear_color[2] * 255.0, clear_color[3] * 255.0);
@@ -134,7 +165,7 @@ void gt_ref_scene_triangle(gt_ref_scene *s, const gt_ref_vertex v[3]) {
         if (!s->scene) return; // begin failed and said why
         const gt::ref::RasterVertex r[3] = {to_raster(*s, v[0]), to_raster(*s, v[1]),
                                             to_raster(*s, v[2])};
-        s->scene->add_triangle(r, s->state);
+        s->scene->add_triangle(r, s->state, vertex_latitude(*s, r, 3));
     });
 }
 
@@ -143,7 +174,7 @@ void gt_ref_scene_quad(gt_ref_scene *s, const gt_ref_vertex v[4]) {
         if (!s->scene) return;
         const gt::ref::RasterVertex r[4] = {to_raster(*s, v[0]), to_raster(*s, v[1]),
                                             to_raster(*s, v[2]), to_raster(*s, v[3])};
-        s->scene->add_quad(r, s->state);
+        s->scene->add_quad(r, s->state, vertex_latitude(*s, r, 4));
     });
 }
 
@@ -154,8 +185,7 @@ void gt_ref_scene_end(gt_ref_scene *s) {
         if (s->first)
             model = std::make_shared<gt::ref::BlendedScene>(s->first, s->scene, s->sfactor,
                                                             s->dfactor, s->same_as);
-        s->expect->impl.set_model(0, 0, s->expect->impl.width(), s->expect->impl.height(),
-                                  model);
+        s->expect->impl.set_model(0, 0, s->expect->impl.width(), s->expect->impl.height(), model);
     });
     delete s;
 }
@@ -213,7 +243,21 @@ void gt_ref_scene_bump_shader(gt_ref_scene *s, int on) {
 }
 
 void gt_ref_scene_modelview(gt_ref_scene *s, const double modelview[16]) {
-    s->clip_from_object = s->projection * load(modelview);
+    s->modelview = load(modelview);
+    s->clip_from_object = s->projection * s->modelview;
+}
+
+void gt_ref_scene_projection(gt_ref_scene *s, const double projection[16]) {
+    s->projection = load(projection);
+    s->clip_from_object = s->projection * s->modelview;
+}
+
+void gt_ref_scene_position_latitude(gt_ref_scene *s, double error) {
+    record_errors(s->expect, [&] {
+        if (!(error >= 0.0) || !std::isfinite(error))
+            throw std::invalid_argument("reference: a position latitude must be finite, >= 0");
+        s->position_error = error;
+    });
 }
 
 void gt_ref_scene_color_latitude(gt_ref_scene *s, const double error[4]) {

@@ -6,7 +6,9 @@
 // farther than r outside T is then outside T'. One farther than r inside T (from every edge) is
 // inside T': otherwise a line through it would have every snapped vertex strictly on one side,
 // every exact vertex more than -r beyond it, and so all of T, contradicting the disc of radius
-// > r around the centre inside T. Only centres within r of an edge segment can change.
+// > r around the centre inside T. Only centres within r of an edge segment can change. Nothing
+// here needs the move to be snapping: r is the triangle's vertex latitude, kSnapDistance plus
+// any error GL's own float computation of the position has (a vertex shader's displacement).
 //
 // Why the value slack is what it is: an affine map M takes T onto T' (v_k -> v_k + e_k,
 // |e_k| <= r), and a conforming value at p is the exact value at q = M^-1(p), since eq. 3.8
@@ -89,13 +91,13 @@ PixelBox pixel_box(glm::dvec2 lo, glm::dvec2 hi, double margin, const Viewport &
     return box;
 }
 
-PixelBox bounding_pixels(const glm::dvec2 *points, int count, const Viewport &vp) {
+PixelBox bounding_pixels(const glm::dvec2 *points, int count, double margin, const Viewport &vp) {
     glm::dvec2 lo = points[0], hi = points[0];
     for (int i = 1; i < count; ++i) {
         lo = glm::min(lo, points[i]);
         hi = glm::max(hi, points[i]);
     }
-    return pixel_box(lo, hi, kSnapDistance, vp);
+    return pixel_box(lo, hi, margin, vp);
 }
 
 // Snapping term of the slack for one attribute (see the top of this file).
@@ -124,8 +126,11 @@ glm::dvec2 window_position(const glm::dvec4 &clip, const Viewport &vp) {
 }
 
 RasterTriangle::RasterTriangle(const RasterVertex v[3], int attribute_count,
-                               const Viewport &viewport, Interpolation interpolation)
-    : count_(attribute_count) {
+                               const Viewport &viewport, Interpolation interpolation,
+                               double vertex_latitude)
+    : latitude_(vertex_latitude), count_(attribute_count) {
+    if (!(vertex_latitude >= kSnapDistance))
+        throw std::invalid_argument("rasterize: a vertex latitude below the snapping's");
     if (attribute_count < 0 || attribute_count > kMaxAttributes)
         throw std::invalid_argument("rasterize: attribute_count must be 0.." +
                                     std::to_string(kMaxAttributes));
@@ -150,7 +155,7 @@ RasterTriangle::RasterTriangle(const RasterVertex v[3], int attribute_count,
         gradient_[k] = glm::dvec2(-d.y, d.x) / orientation_[k];
         inverse_altitudes_ += glm::length(gradient_[k]);
     }
-    fragile_ = kSnapDistance * inverse_altitudes_ >= 1.0;
+    fragile_ = latitude_ * inverse_altitudes_ >= 1.0;
 }
 
 double RasterTriangle::edge_function(int k, glm::dvec2 p) const {
@@ -216,7 +221,7 @@ Fragment RasterTriangle::fragment(int x, int y) const {
         grad_d += gradient_[k] * inverse_w_[k];
     }
     const double rho =
-        fragile_ ? kInfinity : kSnapDistance * abs_sum / (1.0 - kSnapDistance * inverse_altitudes_);
+        fragile_ ? kInfinity : latitude_ * abs_sum / (1.0 - latitude_ * inverse_altitudes_);
     for (int j = 0; j < count_; ++j) {
         double n = 0.0;
         glm::dvec2 grad_n(0.0);
@@ -241,9 +246,10 @@ Fragment RasterTriangle::fragment(int x, int y) const {
 }
 
 void rasterize_triangle(const RasterVertex v[3], int attribute_count, const Viewport &viewport,
-                        Interpolation interpolation, const FragmentSink &emit) {
+                        Interpolation interpolation, const FragmentSink &emit,
+                        double vertex_latitude) {
     const RasterVertex outline[3] = {v[0], v[1], v[2]};
-    rasterize_polygon(outline, 3, attribute_count, viewport, interpolation, emit);
+    rasterize_polygon(outline, 3, attribute_count, viewport, interpolation, emit, vertex_latitude);
 }
 
 namespace {
@@ -252,7 +258,7 @@ namespace {
 void rasterize_triangles(const RasterVertex *v, int vertex_count,
                          const std::vector<std::array<int, 3>> &triangles, int attribute_count,
                          const Viewport &viewport, Interpolation interpolation,
-                         const FragmentSink &emit) {
+                         const FragmentSink &emit, double latitude) {
     std::vector<glm::dvec2> outline(static_cast<size_t>(vertex_count));
     for (int i = 0; i < vertex_count; ++i) {
         check_vertex(v[i], i);
@@ -270,13 +276,13 @@ void rasterize_triangles(const RasterVertex *v, int vertex_count,
     for (size_t t = 0; t < triangles.size(); ++t) {
         const std::array<int, 3> &idx = triangles[t];
         const RasterVertex corners[3] = {v[idx[0]], v[idx[1]], v[idx[2]]};
-        const RasterTriangle tri(corners, attribute_count, viewport, interpolation);
+        const RasterTriangle tri(corners, attribute_count, viewport, interpolation, latitude);
         if (tri.degenerate()) continue;
         bool inner[3];
         for (int k = 0; k < 3; ++k)
             inner[k] = !is_outline_edge(idx[(k + 1) % 3], idx[(k + 2) % 3]);
         const glm::dvec2 points[3] = {tri.window(0), tri.window(1), tri.window(2)};
-        const PixelBox box = bounding_pixels(points, 3, viewport);
+        const PixelBox box = bounding_pixels(points, 3, latitude, viewport);
         for (int y = box.y0; y <= box.y1; ++y) {
             for (int x = box.x0; x <= box.x1; ++x) {
                 const glm::dvec2 p = pixel_centre(x, y);
@@ -287,10 +293,10 @@ void rasterize_triangles(const RasterVertex *v, int vertex_count,
                     if (inner[k]) seam = std::min(seam, dist);
                 }
                 const bool inside = tri.covers(p);
-                if (!inside && own > kSnapDistance) continue;
+                if (!inside && own > latitude) continue;
                 Fragment frag = tri.fragment(x, y);
-                frag.edge = outline_distance(p) <= kSnapDistance;
-                frag.seam = seam <= kSnapDistance;
+                frag.edge = outline_distance(p) <= latitude;
+                frag.seam = seam <= latitude;
                 frag.triangle = static_cast<int>(t);
                 emit(frag);
             }
@@ -302,21 +308,23 @@ void rasterize_triangles(const RasterVertex *v, int vertex_count,
 
 void rasterize_polygon(const RasterVertex *v, int vertex_count, int attribute_count,
                        const Viewport &viewport, Interpolation interpolation,
-                       const FragmentSink &emit) {
+                       const FragmentSink &emit, double vertex_latitude) {
     if (vertex_count < 3) return;
     std::vector<std::array<int, 3>> fan;
     for (int i = 1; i + 1 < vertex_count; ++i)
         fan.push_back({0, i, i + 1});
-    rasterize_triangles(v, vertex_count, fan, attribute_count, viewport, interpolation, emit);
+    rasterize_triangles(v, vertex_count, fan, attribute_count, viewport, interpolation, emit,
+                        vertex_latitude);
 }
 
 void rasterize_quad(const RasterVertex v[4], QuadDiagonal diagonal, int attribute_count,
-                    const Viewport &viewport, Interpolation interpolation,
-                    const FragmentSink &emit) {
+                    const Viewport &viewport, Interpolation interpolation, const FragmentSink &emit,
+                    double vertex_latitude) {
     const std::vector<std::array<int, 3>> split =
         diagonal == QuadDiagonal::v0_v2 ? std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}}
                                         : std::vector<std::array<int, 3>>{{0, 1, 3}, {1, 2, 3}};
-    rasterize_triangles(v, 4, split, attribute_count, viewport, interpolation, emit);
+    rasterize_triangles(v, 4, split, attribute_count, viewport, interpolation, emit,
+                        vertex_latitude);
 }
 
 } // namespace gt::ref

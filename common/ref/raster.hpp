@@ -34,8 +34,8 @@ struct Viewport {
 enum class Interpolation { perspective, affine };
 
 // Snapping latitude. GL lets the implementation snap window coordinates to a sub-pixel grid
-// (GL_SUBPIXEL_BITS); Mesa reports 8 bits on llvmpipe and 4 on softpipe (glGetIntegerv), and we take
-// the coarser, 2^-4 pixel. llvmpipe rounds to nearest (subpixel_snap = util_iround(256 * x),
+// (GL_SUBPIXEL_BITS); Mesa reports 8 bits on llvmpipe and 4 on softpipe (glGetIntegerv), and we
+// take the coarser, 2^-4 pixel. llvmpipe rounds to nearest (subpixel_snap = util_iround(256 * x),
 // moving a coordinate at most 2^-9); softpipe scans in float and moves nothing. The spec does not
 // say round or truncate, so we allow a whole grid step per axis, 2^-4, which also absorbs the
 // float32 vertex transform (under 2^-10 pixel for |window coordinates| < 4096). A vertex thus
@@ -92,8 +92,12 @@ class RasterTriangle {
   public:
     // Throws std::invalid_argument for w <= 0, |z| > w or attribute_count outside
     // 0..kMaxAttributes.
+    // vertex_latitude: how far (window pixels) each vertex may lie from where v puts it, snapping
+    // included: kSnapDistance, plus the error of a position GL computed per vertex in float (a
+    // vertex shader's displacement, gt_ref_scene_position_latitude). The argument at the top
+    // of raster.cpp holds for any such displacement of at most that distance.
     RasterTriangle(const RasterVertex v[3], int attribute_count, const Viewport &viewport,
-                   Interpolation interpolation);
+                   Interpolation interpolation, double vertex_latitude = kSnapDistance);
 
     // Zero area in window coordinates (or not finite): covers no pixel.
     bool degenerate() const { return degenerate_; }
@@ -120,6 +124,7 @@ class RasterTriangle {
     double orientation_[3];  // e(edge k, vertex k): twice the signed area seen from edge k
     glm::dvec2 gradient_[3]; // gradient of barycentric k in window coordinates
     double inverse_altitudes_ = 0.0;
+    double latitude_ = kSnapDistance;
     int count_ = 0;
     bool degenerate_ = false;
     bool fragile_ = false;
@@ -129,9 +134,11 @@ class RasterTriangle {
 };
 
 // Rasterizes one triangle: calls emit for each pixel inside the viewport that the triangle
-// covers or that lies within kSnapDistance of its edges, rows bottom-up.
+// covers or that lies within vertex_latitude (kSnapDistance unless GL computed the positions
+// with an error of their own) of its edges, rows bottom-up.
 void rasterize_triangle(const RasterVertex v[3], int attribute_count, const Viewport &viewport,
-                        Interpolation interpolation, const FragmentSink &emit);
+                        Interpolation interpolation, const FragmentSink &emit,
+                        double vertex_latitude = kSnapDistance);
 
 // A convex polygon (GL_POLYGON) as the triangle fan (0, i, i+1), what both Mesa drivers draw
 // (measured, tests/gl_raster_test.cpp). GL 2.1 section 3.5.1 only requires that each fragment's
@@ -140,7 +147,7 @@ void rasterize_triangle(const RasterVertex v[3], int attribute_count, const View
 // affine.
 void rasterize_polygon(const RasterVertex *v, int vertex_count, int attribute_count,
                        const Viewport &viewport, Interpolation interpolation,
-                       const FragmentSink &emit);
+                       const FragmentSink &emit, double vertex_latitude = kSnapDistance);
 
 // Which diagonal splits a quadrilateral (GL_QUADS). Measured on Mesa 22.3.6
 // (tests/gl_raster_test.cpp): llvmpipe splits along v0-v2, drawing (0, 1, 2) and (0, 2, 3)
@@ -152,7 +159,7 @@ void rasterize_polygon(const RasterVertex *v, int vertex_count, int attribute_co
 enum class QuadDiagonal { v0_v2, v1_v3 };
 
 void rasterize_quad(const RasterVertex v[4], QuadDiagonal diagonal, int attribute_count,
-                    const Viewport &viewport, Interpolation interpolation,
-                    const FragmentSink &emit);
+                    const Viewport &viewport, Interpolation interpolation, const FragmentSink &emit,
+                    double vertex_latitude = kSnapDistance);
 
 } // namespace gt::ref

@@ -180,7 +180,8 @@ int Scene::state_slot(const SceneState &state) {
     }
     // Refused here, where the state is described, rather than at the first pixel it reaches:
     // a GL_TEXTUREn source on a disabled unit has no defined result (texenv.hpp).
-    if (state.shading == Shading::texenv) check_texenv_chain(units, kSceneUnits);
+    if (state.shading == Shading::texenv)
+        check_texenv_chain(units, kSceneUnits);
     else if (!state.units[0].enabled || !state.units[1].enabled)
         throw std::invalid_argument("scene: the bump shader reads units 0 and 1");
     states_.push_back(state);
@@ -236,22 +237,26 @@ void Scene::add(const std::vector<Hit> &hits, int decompositions) {
     }
 }
 
-void Scene::add_triangle(const RasterVertex v[3], const SceneState &state) {
+void Scene::add_triangle(const RasterVertex v[3], const SceneState &state, double vertex_latitude) {
     const int s = state_slot(state);
     const int attributes = texcoord_attribute(kSceneUnits);
     const int shape = static_cast<int>(shape_is_quad_.size());
     shape_is_quad_.push_back(false);
-    primitives_.push_back({RasterTriangle(v, attributes, viewport_, state.interpolation), s, shape});
+    primitives_.push_back(
+        {RasterTriangle(v, attributes, viewport_, state.interpolation, vertex_latitude), s, shape});
     const int id = static_cast<int>(primitives_.size() - 1);
     std::vector<Hit> hits;
-    rasterize_triangle(v, attributes, viewport_, state.interpolation, [&](const Fragment &f) {
-        const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
-        hits.push_back({pixel, id, f.edge, f.inside, true});
-    });
+    rasterize_triangle(
+        v, attributes, viewport_, state.interpolation,
+        [&](const Fragment &f) {
+            const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
+            hits.push_back({pixel, id, f.edge, f.inside, true});
+        },
+        vertex_latitude);
     add(hits, 1);
 }
 
-void Scene::add_quad(const RasterVertex v[4], const SceneState &state) {
+void Scene::add_quad(const RasterVertex v[4], const SceneState &state, double vertex_latitude) {
     const int s = state_slot(state);
     const int attributes = texcoord_attribute(kSceneUnits);
     // Both conforming splits (raster.hpp: llvmpipe v0-v2, softpipe v1-v3), as four triangles.
@@ -262,18 +267,21 @@ void Scene::add_quad(const RasterVertex v[4], const SceneState &state) {
     for (const auto &k : corners) {
         const RasterVertex t[3] = {v[k[0]], v[k[1]], v[k[2]]};
         primitives_.push_back(
-            {RasterTriangle(t, attributes, viewport_, state.interpolation), s, shape});
+            {RasterTriangle(t, attributes, viewport_, state.interpolation, vertex_latitude), s,
+             shape});
     }
     std::vector<Hit> hits;
     for (int d = 0; d < 2; ++d) {
         rasterize_quad(
             v, d == 0 ? QuadDiagonal::v0_v2 : QuadDiagonal::v1_v3, attributes, viewport_,
-            state.interpolation, [&](const Fragment &f) {
+            state.interpolation,
+            [&](const Fragment &f) {
                 const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
                 // A seam pixel is emitted by both triangles, both non-edge: covered
                 // for sure, by either.
                 hits.push_back({pixel, first + 2 * d + f.triangle, f.edge, f.inside, d == 0});
-            });
+            },
+            vertex_latitude);
     }
     add(hits, 2);
 }
@@ -323,8 +331,8 @@ ColorRange Scene::primitive_range(int primitive, int x, int y) const {
     // glColor's double becomes a float at the vertex (half a float32 ulp of v / 255, in bytes),
     // and the float colour a byte at the end (float_color_latitude of v).
     for (int k = 0; k < 4; ++k)
-        primary_slack[k] += float_color_latitude(primary[k]) +
-                            255.0 * float_color_latitude(primary[k] / 255.0);
+        primary_slack[k] +=
+            float_color_latitude(primary[k]) + 255.0 * float_color_latitude(primary[k] / 255.0);
     // Colors are clamped to [0, 255] before texturing (GL 2.1 section 2.14.6).
     const ColorRange primary_range{glm::clamp(primary - primary_slack, 0.0, 255.0),
                                    glm::clamp(primary + primary_slack, 0.0, 255.0)};
@@ -359,13 +367,14 @@ std::string Scene::describe_primitive(int primitive, int x, int y) const {
     const Fragment f = p.triangle.fragment(x, y);
     const SceneState &state = states_[p.state];
     std::string d = (shape_is_quad_[p.shape] ? "quad " : "triangle ") + std::to_string(p.shape) +
-                    ": glColor " + describe_color(Color(f.value[0], f.value[1], f.value[2],
-                                                        f.value[3]));
+                    ": glColor " +
+                    describe_color(Color(f.value[0], f.value[1], f.value[2], f.value[3]));
     for (int k = 0; k < kSceneUnits; ++k) {
         const SceneUnit &u = state.units[k];
         if (!u.enabled) continue;
-        d += ", texture unit " + std::to_string(k) + " (" + describe_texture(*u.texture, u.sampler) +
-             "), texture environment " + describe_texenv(u.env);
+        d += ", texture unit " + std::to_string(k) + " (" +
+             describe_texture(*u.texture, u.sampler) + "), texture environment " +
+             describe_texenv(u.env);
     }
     return d;
 }
@@ -439,12 +448,21 @@ bool destination_factor_modelled(int f) {
 // A factor in [0, 255] for channel value c and alpha a of the colour it reads.
 double factor(int f, double c, double a) {
     switch (f) {
-    case GL_ZERO: return 0;
-    case GL_ONE: return 255;
-    case GL_SRC_COLOR: case GL_DST_COLOR: return c;
-    case GL_ONE_MINUS_SRC_COLOR: case GL_ONE_MINUS_DST_COLOR: return 255 - c;
-    case GL_SRC_ALPHA: case GL_DST_ALPHA: return a;
-    default: return 255 - a; // GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_DST_ALPHA
+    case GL_ZERO:
+        return 0;
+    case GL_ONE:
+        return 255;
+    case GL_SRC_COLOR:
+    case GL_DST_COLOR:
+        return c;
+    case GL_ONE_MINUS_SRC_COLOR:
+    case GL_ONE_MINUS_DST_COLOR:
+        return 255 - c;
+    case GL_SRC_ALPHA:
+    case GL_DST_ALPHA:
+        return a;
+    default:
+        return 255 - a; // GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_DST_ALPHA
     }
 }
 // Channel k of src * sfactor + dst * dfactor, 8-bit units, clamped.

@@ -65,8 +65,12 @@ class Scene : public PixelModel {
     Scene(const Viewport &viewport, const Color &clear_color);
 
     // glBegin(GL_TRIANGLES) with one triangle; GL_QUADS with one quad (either diagonal).
-    void add_triangle(const RasterVertex v[3], const SceneState &state);
-    void add_quad(const RasterVertex v[4], const SceneState &state);
+    // vertex_latitude: how far in window pixels each vertex may lie from v's position (raster.hpp:
+    // snapping, plus the float error of a position a vertex shader computed).
+    void add_triangle(const RasterVertex v[3], const SceneState &state,
+                      double vertex_latitude = kSnapDistance);
+    void add_quad(const RasterVertex v[4], const SceneState &state,
+                  double vertex_latitude = kSnapDistance);
 
     // glColorMask for the whole frame after the clear: a channel not written keeps the clear
     // colour's value at every pixel.

@@ -1,0 +1,184 @@
+/* Slide "Displacement Mapping": a map displaces the surface at each position; per vertex this is
+ * easy in a vertex shader, which reads the height texture itself (vertex texture fetch):
+ *   p' = p + depth * h(s, t) * n        (n the grid's normal, z; h read at LOD 0)
+ * shaders/displacement.vert on a 32 x 32 grid of a 16 x 16 height map, lit per vertex. Left:
+ * displaced; right: the same grid, the same normals, depth 0 (what bump mapping does). From
+ * above the two look alike; from the side only the displaced one has hills in its silhouette.
+ * The vertex fetch is filtered like any texture: GL_NEAREST makes terraces.
+ * Keys: C camera (above, side), F GL_TEXTURE_MAG_FILTER of the height map.
+ * --set view=above|side --set filter=linear|nearest
+ * Try:  ./gltexlab show displacement --set view=side */
+#include "env_patterns.h"
+#include "gt_demo.h"
+#include "gt_shader.h"
+
+#include <GL/gl.h>
+#include <GL/glext.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+enum { VIEW, FILTER };
+static const gt_choice views[] = {{"above", 50}, {"side", 15}}; /* elevation, degrees */
+static const gt_choice filters[] = {{"linear", GL_LINEAR}, {"nearest", GL_NEAREST}};
+static const gt_option options[] = {{"view", 'c', "camera elevation (degrees)", GT_TOKENS(views)},
+                                    {"filter", 'f', "GL_TEXTURE_MAG_FILTER", GT_TOKENS(filters)}};
+
+#define TEX 16
+#define GRID 32 /* two vertices per texel, at a quarter texel either side of its centre */
+static const float depth = 0.375f, clear_color[4] = {0.55f, 0.7f, 0.9f, 1};
+static const float sand[4] = {0.9f, 0.75f, 0.5f, 1}, ambient[4] = {0.35f, 0.35f, 0.35f, 1};
+static const double light_dir[4] = {-1.0, 1.2, 1.0, 0.0};
+static unsigned char heights[TEX * TEX];
+static double st[GRID + 1][GRID + 1][2], normal[GRID + 1][GRID + 1][3];
+static GLuint height_map, program;
+static GLint depth_uniform;
+
+static void matrices(int elevation, int right, double projection[16], double modelview[16]) {
+    gt_ref_matrix_identity(projection); /* each half of the image its own centred camera */
+    gt_ref_matrix_translate(projection, right ? 0.5 : -0.5, 0, 0);
+    gt_ref_matrix_scale(projection, 0.5, 1, 1);
+    gt_ref_matrix_frustum(projection, -0.6, 0.6, -0.6, 0.6, 1.5, 10);
+    gt_ref_matrix_identity(modelview);
+    gt_ref_matrix_translate(modelview, 0, 0, -3.6);
+    gt_ref_matrix_rotate(modelview, elevation - 90, 1, 0, 0);
+}
+
+/* Corner k of triangle n, in an order that needs no depth buffer: the camera looks from the
+ * front (y < -1) at x = 0, and a ray's ground track moves away from it in x and y, so rows go
+ * far to near, each row's cells from the outside in, and each cell is split across the ray's
+ * direction, its far triangle first. */
+static void corner(int n, int k, int *i, int *j) {
+    const int cell = n / 2, far = n % 2 == 0, step = cell % GRID;
+    const int right = step % 2, ci = right ? GRID - 1 - step / 2 : step / 2;
+    static const int di[2][2][3] = {{{0, 1, 0}, {0, 1, 1}}, {{1, 1, 0}, {0, 1, 0}}};
+    static const int dj[2][2][3] = {{{0, 1, 1}, {0, 0, 1}}, {{0, 1, 1}, {0, 0, 1}}};
+    *i = ci + di[right][!far][k];
+    *j = GRID - 1 - cell / GRID + dj[right][!far][k];
+}
+
+static void grid(void) {
+    glBegin(GL_TRIANGLES);
+    for (int n = 0; n < 2 * GRID * GRID; ++n)
+        for (int k = 0; k < 3; ++k) {
+            int i, j;
+            corner(n, k, &i, &j);
+            glTexCoord2f((float)st[i][j][0], (float)st[i][j][1]);
+            glNormal3dv(normal[i][j]);
+            glVertex2d(-1 + 2.0 * i / GRID, -1 + 2.0 * j / GRID);
+        }
+    glEnd();
+}
+
+static void init(void) {
+    GLint vertex_units = 0;
+    glGetIntegerv(GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS, &vertex_units);
+    if (vertex_units < 1) {
+        fprintf(stderr, "displacement: GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS is 0: this GL cannot "
+                        "read a texture in a vertex shader\n");
+        exit(1);
+    }
+    gt_env_hill_map(heights, TEX);
+    for (int i = 0; i <= GRID; ++i)
+        for (int j = 0; j <= GRID; ++j) {
+            double h, dh[2]; /* the hills' own normal, per object unit (x = 2 s - 1) */
+            st[i][j][0] = (i + 0.5) / GRID, st[i][j][1] = (j + 0.5) / GRID;
+            gt_env_hills(st[i][j][0], st[i][j][1], &h, dh);
+            normal[i][j][0] = -depth * dh[0] / 2, normal[i][j][1] = -depth * dh[1] / 2;
+            normal[i][j][2] = 1;
+        }
+    glGenTextures(1, &height_map);
+    glBindTexture(GL_TEXTURE_2D, height_map);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE8, TEX, TEX, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE,
+                 heights);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);     /* one level */
+    program = gt_shader_program("displacement.vert", "displacement.frag"); /* exits on error */
+    glUseProgram(program);
+    glUniform1i(glGetUniformLocation(program, "height_map"), 0);
+    depth_uniform = glGetUniformLocation(program, "depth");
+    glUseProgram(0);
+}
+
+static void draw(const gt_value *opt, int width, int height) {
+    (void)width, (void)height;
+    const float light[4] = {(float)light_dir[0], (float)light_dir[1], (float)light_dir[2], 0};
+    double projection[16], modelview[16];
+    glClearColor(clear_color[0], clear_color[1], clear_color[2], clear_color[3]);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity(); /* the light is given in eye space */
+    glLightfv(GL_LIGHT0, GL_POSITION, light);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, sand);
+    glBindTexture(GL_TEXTURE_2D, height_map); /* unit 0, read by the vertex shader */
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, opt[FILTER].gl);
+    glUseProgram(program);
+    for (int right = 0; right < 2; ++right) {
+        matrices(opt[VIEW].gl, right, projection, modelview);
+        glMatrixMode(GL_PROJECTION);
+        glLoadMatrixd(projection);
+        glMatrixMode(GL_MODELVIEW);
+        glLoadMatrixd(modelview);
+        glUniform1f(depth_uniform, right ? 0.0f : depth); /* right: bump mapping's flat grid */
+        grid();
+    }
+    glUseProgram(0);
+}
+
+/* Per vertex what the shader computes: the height as the sampler returns it at LOD 0 (with the
+ * interval a conforming one may return), carried into the position's latitude, and the lit
+ * colour with its float latitude (common/ref lighting). */
+static void reference(const gt_value *opt, gt_expect *expect) {
+    static gt_ref_texture *texture;
+    if (!texture) texture = gt_ref_texture_image(GL_TEXTURE_2D, GL_LUMINANCE, TEX, TEX, 1, heights);
+    gt_ref_sampler sampler = gt_ref_sampler_defaults();
+    sampler.min_filter = GL_NEAREST;
+    sampler.mag_filter = opt[FILTER].gl;
+    double identity[16], projection[16], modelview[16];
+    gt_ref_matrix_identity(identity);
+    gt_ref_lighting lighting = gt_ref_lighting_defaults();
+    gt_ref_light_position(&lighting.lights[0], light_dir, identity);
+    memcpy(lighting.ambient, sand, sizeof sand);
+    memcpy(lighting.diffuse, sand, sizeof sand);
+    memcpy(lighting.model_ambient, ambient, sizeof ambient);
+    lighting.normalize = 1; /* the shader normalizes n */
+    matrices(opt[VIEW].gl, 0, projection, modelview);
+    gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, projection, modelview);
+    for (int right = 0; right < 2; ++right) {
+        const double d = right ? 0.0 : depth;
+        matrices(opt[VIEW].gl, right, projection, modelview);
+        gt_ref_scene_projection(scene, projection);
+        for (int n = 0; n < 2 * GRID * GRID; ++n) {
+            gt_ref_vertex v[3];
+            double color_error[4] = {0}, position_error = 0;
+            memset(v, 0, sizeof v);
+            for (int k = 0; k < 3; ++k) {
+                int i, j;
+                double h[4], lo[4], hi[4], error[4];
+                const double one[4] = {1, 1, 1, 1};
+                corner(n, k, &i, &j);
+                gt_ref_texture_lookup_lod(expect, texture, &sampler, (float)st[i][j][0],
+                                          (float)st[i][j][1], 0.0, h, lo, hi);
+                const double p[4] = {-1 + 2.0 * i / GRID, -1 + 2.0 * j / GRID, d * h[0], 1};
+                memcpy(v[k].position, p, sizeof p);
+                /* depth * h in float: the height's interval, and one rounding (2^-24) */
+                const double dh = hi[0] - h[0] > h[0] - lo[0] ? hi[0] - h[0] : h[0] - lo[0];
+                const double e = d * dh + d * h[0] / (1 << 24);
+                position_error = e > position_error ? e : position_error;
+                gt_ref_light_vertex(expect, &lighting, modelview, p, normal[i][j], one, v[k].color,
+                                    error);
+                for (int c = 0; c < 4; ++c)
+                    color_error[c] = error[c] > color_error[c] ? error[c] : color_error[c];
+            }
+            gt_ref_scene_position_latitude(scene, position_error);
+            gt_ref_scene_color_latitude(scene, color_error);
+            gt_ref_scene_triangle(scene, v);
+        }
+    }
+    gt_ref_scene_end(scene);
+}
+
+GT_DEMO(.name = "displacement", .title = "Displacement mapping: a vertex shader reads the height",
+        GT_OPTIONS(options), .width = 512, .height = 256, .gl_version = "2.1", .init = init,
+        .draw = draw, .reference = reference)
