@@ -31,6 +31,7 @@ struct gt_ref_scene {
     int sfactor = 0, dfactor = 0, same_as = -1;
 };
 
+
 using gt::ref::record_errors;
 
 namespace {
@@ -185,7 +186,8 @@ void gt_ref_scene_end(gt_ref_scene *s) {
         if (s->first)
             model = std::make_shared<gt::ref::BlendedScene>(s->first, s->scene, s->sfactor,
                                                             s->dfactor, s->same_as);
-        s->expect->impl.set_model(0, 0, s->expect->impl.width(), s->expect->impl.height(), model);
+        s->expect->impl.set_model(0, 0, s->expect->impl.width(), s->expect->impl.height(),
+                                  model);
     });
     delete s;
 }

@@ -180,8 +180,7 @@ int Scene::state_slot(const SceneState &state) {
     }
     // Refused here, where the state is described, rather than at the first pixel it reaches:
     // a GL_TEXTUREn source on a disabled unit has no defined result (texenv.hpp).
-    if (state.shading == Shading::texenv)
-        check_texenv_chain(units, kSceneUnits);
+    if (state.shading == Shading::texenv) check_texenv_chain(units, kSceneUnits);
     else if (!state.units[0].enabled || !state.units[1].enabled)
         throw std::invalid_argument("scene: the bump shader reads units 0 and 1");
     states_.push_back(state);
@@ -331,8 +330,8 @@ ColorRange Scene::primitive_range(int primitive, int x, int y) const {
     // glColor's double becomes a float at the vertex (half a float32 ulp of v / 255, in bytes),
     // and the float colour a byte at the end (float_color_latitude of v).
     for (int k = 0; k < 4; ++k)
-        primary_slack[k] +=
-            float_color_latitude(primary[k]) + 255.0 * float_color_latitude(primary[k] / 255.0);
+        primary_slack[k] += float_color_latitude(primary[k]) +
+                            255.0 * float_color_latitude(primary[k] / 255.0);
     // Colors are clamped to [0, 255] before texturing (GL 2.1 section 2.14.6).
     const ColorRange primary_range{glm::clamp(primary - primary_slack, 0.0, 255.0),
                                    glm::clamp(primary + primary_slack, 0.0, 255.0)};
@@ -367,14 +366,13 @@ std::string Scene::describe_primitive(int primitive, int x, int y) const {
     const Fragment f = p.triangle.fragment(x, y);
     const SceneState &state = states_[p.state];
     std::string d = (shape_is_quad_[p.shape] ? "quad " : "triangle ") + std::to_string(p.shape) +
-                    ": glColor " +
-                    describe_color(Color(f.value[0], f.value[1], f.value[2], f.value[3]));
+                    ": glColor " + describe_color(Color(f.value[0], f.value[1], f.value[2],
+                                                        f.value[3]));
     for (int k = 0; k < kSceneUnits; ++k) {
         const SceneUnit &u = state.units[k];
         if (!u.enabled) continue;
-        d += ", texture unit " + std::to_string(k) + " (" +
-             describe_texture(*u.texture, u.sampler) + "), texture environment " +
-             describe_texenv(u.env);
+        d += ", texture unit " + std::to_string(k) + " (" + describe_texture(*u.texture, u.sampler) +
+             "), texture environment " + describe_texenv(u.env);
     }
     return d;
 }
@@ -448,21 +446,12 @@ bool destination_factor_modelled(int f) {
 // A factor in [0, 255] for channel value c and alpha a of the colour it reads.
 double factor(int f, double c, double a) {
     switch (f) {
-    case GL_ZERO:
-        return 0;
-    case GL_ONE:
-        return 255;
-    case GL_SRC_COLOR:
-    case GL_DST_COLOR:
-        return c;
-    case GL_ONE_MINUS_SRC_COLOR:
-    case GL_ONE_MINUS_DST_COLOR:
-        return 255 - c;
-    case GL_SRC_ALPHA:
-    case GL_DST_ALPHA:
-        return a;
-    default:
-        return 255 - a; // GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_DST_ALPHA
+    case GL_ZERO: return 0;
+    case GL_ONE: return 255;
+    case GL_SRC_COLOR: case GL_DST_COLOR: return c;
+    case GL_ONE_MINUS_SRC_COLOR: case GL_ONE_MINUS_DST_COLOR: return 255 - c;
+    case GL_SRC_ALPHA: case GL_DST_ALPHA: return a;
+    default: return 255 - a; // GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_DST_ALPHA
     }
 }
 // Channel k of src * sfactor + dst * dfactor, 8-bit units, clamped.
