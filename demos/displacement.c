@@ -14,6 +14,7 @@
 
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/glu.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -90,9 +91,10 @@ static void init(void) {
     glGenTextures(1, &height_map);
     glBindTexture(GL_TEXTURE_2D, height_map);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE8, TEX, TEX, 0, GL_LUMINANCE, GL_UNSIGNED_BYTE,
-                 heights);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);     /* one level */
+    /* Mipmaps and GL's initial min filter: at the shader's LOD 0 GL magnifies (lambda <= c = 0,
+     * GL 2.1 section 3.8.8), so level 0 and the mag filter decide; another LOD would not. */
+    gluBuild2DMipmaps(GL_TEXTURE_2D, GL_LUMINANCE8, TEX, TEX, GL_LUMINANCE, GL_UNSIGNED_BYTE,
+                      heights);
     program = gt_shader_program("displacement.vert", "displacement.frag"); /* exits on error */
     glUseProgram(program);
     glUniform1i(glGetUniformLocation(program, "height_map"), 0);
@@ -126,14 +128,34 @@ static void draw(const gt_value *opt, int width, int height) {
     glUseProgram(0);
 }
 
-/* Per vertex what the shader computes: the height as the sampler returns it at LOD 0 (with the
- * interval a conforming one may return), carried into the position's latitude, and the lit
- * colour with its float latitude (common/ref lighting). */
+/* Per vertex what the shader computes: the height as the sampler returns it at LOD 0, whose
+ * interval (times depth, plus the float rounding of depth * h) is the position's latitude, and
+ * the lit colour with its float latitude (common/ref lighting). */
+static gt_ref_vertex vertex[GRID + 1][GRID + 1];
+static double position_error[GRID + 1][GRID + 1], color_error[GRID + 1][GRID + 1][4];
+
+static void shade(gt_expect *expect, const gt_ref_texture *texture, const gt_ref_sampler *sampler,
+                  const gt_ref_lighting *lighting, const double modelview[16], double d) {
+    const double one[4] = {1, 1, 1, 1};
+    for (int i = 0; i <= GRID; ++i)
+        for (int j = 0; j <= GRID; ++j) {
+            double h[4], lo[4], hi[4];
+            gt_ref_texture_lookup_lod(expect, texture, sampler, st[i][j][0], st[i][j][1], 0.0, h,
+                                      lo, hi);
+            const double p[4] = {-1 + 2.0 * i / GRID, -1 + 2.0 * j / GRID, d * h[0], 1};
+            memcpy(vertex[i][j].position, p, sizeof p);
+            position_error[i][j] = d * (hi[0] - h[0] > h[0] - lo[0] ? hi[0] - h[0] : h[0] - lo[0]) +
+                                   d * h[0] / (1 << 24);
+            gt_ref_light_vertex(expect, lighting, modelview, p, normal[i][j], one,
+                                vertex[i][j].color, color_error[i][j]);
+        }
+}
+
 static void reference(const gt_value *opt, gt_expect *expect) {
     static gt_ref_texture *texture;
-    if (!texture) texture = gt_ref_texture_image(GL_TEXTURE_2D, GL_LUMINANCE, TEX, TEX, 1, heights);
-    gt_ref_sampler sampler = gt_ref_sampler_defaults();
-    sampler.min_filter = GL_NEAREST;
+    if (!texture)
+        texture = gt_ref_texture_glu_mipmaps(GL_TEXTURE_2D, GL_LUMINANCE, TEX, TEX, 1, heights);
+    gt_ref_sampler sampler = gt_ref_sampler_defaults(); /* GL_NEAREST_MIPMAP_LINEAR */
     sampler.mag_filter = opt[FILTER].gl;
     double identity[16], projection[16], modelview[16];
     gt_ref_matrix_identity(identity);
@@ -146,33 +168,22 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     matrices(opt[VIEW].gl, 0, projection, modelview);
     gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, projection, modelview);
     for (int right = 0; right < 2; ++right) {
-        const double d = right ? 0.0 : depth;
         matrices(opt[VIEW].gl, right, projection, modelview);
         gt_ref_scene_projection(scene, projection);
+        shade(expect, texture, &sampler, &lighting, modelview, right ? 0.0 : depth);
         for (int n = 0; n < 2 * GRID * GRID; ++n) {
             gt_ref_vertex v[3];
-            double color_error[4] = {0}, position_error = 0;
-            memset(v, 0, sizeof v);
+            double position = 0, color[4] = {0};
             for (int k = 0; k < 3; ++k) {
                 int i, j;
-                double h[4], lo[4], hi[4], error[4];
-                const double one[4] = {1, 1, 1, 1};
                 corner(n, k, &i, &j);
-                gt_ref_texture_lookup_lod(expect, texture, &sampler, (float)st[i][j][0],
-                                          (float)st[i][j][1], 0.0, h, lo, hi);
-                const double p[4] = {-1 + 2.0 * i / GRID, -1 + 2.0 * j / GRID, d * h[0], 1};
-                memcpy(v[k].position, p, sizeof p);
-                /* depth * h in float: the height's interval, and one rounding (2^-24) */
-                const double dh = hi[0] - h[0] > h[0] - lo[0] ? hi[0] - h[0] : h[0] - lo[0];
-                const double e = d * dh + d * h[0] / (1 << 24);
-                position_error = e > position_error ? e : position_error;
-                gt_ref_light_vertex(expect, &lighting, modelview, p, normal[i][j], one, v[k].color,
-                                    error);
+                v[k] = vertex[i][j];
+                position = position_error[i][j] > position ? position_error[i][j] : position;
                 for (int c = 0; c < 4; ++c)
-                    color_error[c] = error[c] > color_error[c] ? error[c] : color_error[c];
+                    color[c] = color_error[i][j][c] > color[c] ? color_error[i][j][c] : color[c];
             }
-            gt_ref_scene_position_latitude(scene, position_error);
-            gt_ref_scene_color_latitude(scene, color_error);
+            gt_ref_scene_position_latitude(scene, position);
+            gt_ref_scene_color_latitude(scene, color);
             gt_ref_scene_triangle(scene, v);
         }
     }

@@ -224,6 +224,11 @@ gtest_discover_tests(env_patterns_tests TEST_PREFIX unit. PROPERTIES LABELS unit
 add_test(NAME unit.shader_errors.bump_mapping COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_error_test.sh
   $<TARGET_FILE:bump_mapping> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors)
 set_tests_properties(unit.shader_errors.bump_mapping PROPERTIES LABELS unit)
+# unit: the same for displacement's vertex shader (its height fetch, a fetch form a vertex
+# shader may not use), a link error and a missing file.
+add_test(NAME unit.shader_errors.displacement COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/displacement_shader_error_test.sh
+  $<TARGET_FILE:displacement> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors-displacement)
+set_tests_properties(unit.shader_errors.displacement PROPERTIES LABELS unit)
 # --- How tight the bounds are (docs/reference.md) ---------------------------------------------
 # unit: the coordinate latitude against llvmpipe's modelled setup and interpolation.
 add_executable(ref_latitude_tests ref_latitude_test.cpp)

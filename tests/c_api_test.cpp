@@ -76,3 +76,33 @@ TEST(CApi, BadInputIsReportedWithTheReason) {
     EXPECT_EQ(g.error, "texture incomplete: no image at base level 3");
     gt_ref_texture_free(one);
 }
+
+// texture2DLod in a vertex shader: at LOD 0 GL magnifies, so the mag filter decides; a quarter
+// texel off a centre GL_LINEAR blends 3/4 and 1/4, GL_NEAREST reads the texel; the interval
+// holds the ideal and stays within the two texels. A higher LOD reads the next level.
+TEST(CApi, ExplicitLodLookupFollowsTheMagFilterAtLodZero) {
+    gt_expect e = make_expect(16);
+    const unsigned char lum[4] = {0, 200, 40, 120}; // 2 x 2, rows bottom-up
+    gt_ref_texture *tex = gt_ref_texture_glu_mipmaps(GL_TEXTURE_2D, GL_LUMINANCE, 2, 2, 1, lum);
+    gt_ref_sampler smp = gt_ref_sampler_defaults(); // GL_NEAREST_MIPMAP_LINEAR
+    smp.wrap_s = smp.wrap_t = GL_CLAMP_TO_EDGE;
+    double v[4], lo[4], hi[4];
+    const double s = 0.375, t = 0.25; // texel (0, 0) centre + a quarter texel in s
+    smp.mag_filter = GL_LINEAR;
+    gt_ref_texture_lookup_lod(&e, tex, &smp, s, t, 0.0, v, lo, hi);
+    ASSERT_EQ(e.error, "");
+    EXPECT_NEAR(v[0], (0.75 * 0 + 0.25 * 200) / 255.0, 1e-12);
+    EXPECT_LE(lo[0], v[0]);
+    EXPECT_GE(hi[0], v[0]);
+    EXPECT_GE(lo[0], 0.0);
+    EXPECT_LE(hi[0], 200 / 255.0);
+    smp.mag_filter = GL_NEAREST;
+    gt_ref_texture_lookup_lod(&e, tex, &smp, s, t, 0.0, v, lo, hi);
+    EXPECT_NEAR(v[0], 0.0, 1e-12);
+    EXPECT_LT(hi[0], 25 / 255.0);
+    // LOD 1: the 1x1 level, the four texels' mean (GLU's box filter).
+    gt_ref_texture_lookup_lod(&e, tex, &smp, s, t, 1.0, v, lo, hi);
+    EXPECT_NEAR(v[0], 90 / 255.0, 1.0 / 255);
+    EXPECT_EQ(e.error, "");
+    gt_ref_texture_free(tex);
+}

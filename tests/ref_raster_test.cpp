@@ -447,3 +447,37 @@ TEST(Raster, DegenerateTrianglesCoverNothing) {
                        [&](const Fragment &f) { inside += f.inside; });
     EXPECT_EQ(inside, 0);
 }
+
+// A vertex latitude beyond snapping (a position a vertex shader computed in float) widens the
+// band of uncertain coverage to that distance and the value slack with it; below snapping's
+// it is refused.
+TEST(Raster, VertexLatitudeWidensTheEdgeBandAndTheSlack) {
+    const Viewport vp{0, 0, 16, 16};
+    // A right triangle whose left edge is x = 4.35: the centres at x = 4.5 lie 0.15 inside it.
+    const RasterVertex v[3] = {at_window(4.35, 1, 1, vp, {0}), at_window(14, 1, 1, vp, {100}),
+                               at_window(4.35, 14, 1, vp, {0})};
+    auto edge_at = [&](double latitude, int x, int y, Fragment *out) {
+        bool found = false;
+        rasterize_triangle(
+            v, 1, vp, Interpolation::affine,
+            [&](const Fragment &f) {
+                if (f.x == x && f.y == y) *out = f, found = true;
+            },
+            latitude);
+        return found;
+    };
+    Fragment snapped, widened;
+    ASSERT_TRUE(edge_at(kSnapDistance, 4, 5, &snapped));
+    EXPECT_TRUE(snapped.inside);
+    EXPECT_FALSE(snapped.edge); // 0.15 > kSnapDistance ~ 0.088
+    ASSERT_TRUE(edge_at(0.2, 4, 5, &widened));
+    EXPECT_TRUE(widened.edge); // 0.15 <= 0.2
+    EXPECT_GT(widened.slack[0], snapped.slack[0]);
+    // The centre at x = 3.5 lies 0.85 outside: emitted only once the latitude reaches it.
+    Fragment outside;
+    EXPECT_FALSE(edge_at(0.5, 3, 5, &outside));
+    EXPECT_TRUE(edge_at(0.9, 3, 5, &outside));
+    EXPECT_FALSE(outside.inside);
+    EXPECT_THROW(RasterTriangle(v, 1, vp, Interpolation::affine, kSnapDistance / 2),
+                 std::invalid_argument);
+}

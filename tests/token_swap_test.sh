@@ -70,7 +70,12 @@ targets() { # targets CLASS FROM
     GLU_FORMAT | TEX_FORMAT)
       for to in $format_to; do
         [ "$to" != "$from" ] && [ "$(components "$to")" -le "$(components "$from")" ] && echo "$to"
-      done ;;
+      done
+      # A one-component image (a height map in GL_LUMINANCE) has no smaller format: it becomes
+      # another one-component one, GL_RED or GL_ALPHA (the same bytes, another channel).
+      if [ "$(components "$from")" -eq 1 ]; then
+        for to in 0x1903 0x1906; do [ "$to" != "$from" ] && echo "$to"; done
+      fi ;;
     GLU_TYPE | TEX_TYPE) # UNSIGNED_BYTE <-> BYTE: the same size, other values
       case $from in 0x1401) echo 0x1400 ;; 0x1400) echo 0x1401 ;; esac ;;
     PRIM) # a quad as a fan is the same quad split along v0-v2: conforming, not a change
