@@ -28,7 +28,8 @@ static const gt_option options[] = {{"view", 'c', "camera elevation (degrees)", 
 #define TEX 16
 #define GRID 32 /* two vertices per texel, at a quarter texel either side of its centre */
 static const float depth = 0.375f, clear_color[4] = {0.55f, 0.7f, 0.9f, 1};
-static const float sand[4] = {0.9f, 0.75f, 0.5f, 1}, ambient[4] = {0.35f, 0.35f, 0.35f, 1};
+static const float sand[4] = {0.9f, 0.75f, 0.5f, 1}, model_ambient[4] = {0.2f, 0.2f, 0.2f, 1},
+                   light_ambient[4] = {0.15f, 0.15f, 0.15f, 1};
 static const double light_dir[4] = {-1.0, 1.2, 1.0, 0.0};
 static unsigned char heights[TEX * TEX];
 static double st[GRID + 1][GRID + 1][2], normal[GRID + 1][GRID + 1][3];
@@ -111,7 +112,8 @@ static void draw(const gt_value *opt, int width, int height) {
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity(); /* the light is given in eye space */
     glLightfv(GL_LIGHT0, GL_POSITION, light);
-    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, ambient);
+    glLightfv(GL_LIGHT0, GL_AMBIENT, light_ambient);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, model_ambient);
     glMaterialfv(GL_FRONT, GL_AMBIENT_AND_DIFFUSE, sand);
     glBindTexture(GL_TEXTURE_2D, height_map); /* unit 0, read by the vertex shader */
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, opt[FILTER].gl);
@@ -163,7 +165,8 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     gt_ref_light_position(&lighting.lights[0], light_dir, identity);
     memcpy(lighting.ambient, sand, sizeof sand);
     memcpy(lighting.diffuse, sand, sizeof sand);
-    memcpy(lighting.model_ambient, ambient, sizeof ambient);
+    memcpy(lighting.lights[0].ambient, light_ambient, sizeof light_ambient);
+    memcpy(lighting.model_ambient, model_ambient, sizeof model_ambient);
     lighting.normalize = 1; /* the shader normalizes n */
     matrices(opt[VIEW].gl, 0, projection, modelview);
     gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, projection, modelview);
