@@ -22,12 +22,13 @@
 enum { VIEW, FILTER };
 static const gt_choice views[] = {{"above", 50}, {"side", 15}}; /* elevation, degrees */
 static const gt_choice filters[] = {{"linear", GL_LINEAR}, {"nearest", GL_NEAREST}};
-static const gt_option options[] = {{"view", 'c', "camera elevation (degrees)", GT_TOKENS(views)},
+static const gt_option options[] = {{"view", 'c', "camera", GT_TOKENS(views)},
                                     {"filter", 'f', "GL_TEXTURE_MAG_FILTER", GT_TOKENS(filters)}};
 
 #define TEX 16
 #define GRID 32 /* two vertices per texel, at a quarter texel either side of its centre */
-static const float depth = 0.375f, clear_color[4] = {0.55f, 0.7f, 0.9f, 1};
+static const float depth = 0.375f,
+                   clear_color[4] = {140 / 255.0f, 179 / 255.0f, 230 / 255.0f, 1}; /* whole bytes */
 static const float sand[4] = {0.9f, 0.75f, 0.5f, 1}, model_ambient[4] = {0.2f, 0.2f, 0.2f, 1},
                    light_ambient[4] = {0.15f, 0.15f, 0.15f, 1};
 static const double light_dir[4] = {-1.0, 1.2, 1.0, 0.0};
