@@ -106,3 +106,43 @@ TEST(CApi, ExplicitLodLookupFollowsTheMagFilterAtLodZero) {
     EXPECT_EQ(e.error, "");
     gt_ref_texture_free(tex);
 }
+
+// gt_ref_scene_position_latitude: a white triangle whose right edge runs down the middle of a
+// 16 x 16 image (window x = 8, pixel centres 0.5 either side). Snapping alone (0.088 pixel)
+// leaves both neighbours certain; an object error e under an identity projection moves a vertex
+// by e * 8 pixels per axis, so e = 0.06 (0.48 pixel along x and y: 0.68 in all) makes both
+// columns either colour. The vertex shader's move widens coverage as snapping does.
+TEST(CApi, PositionLatitudeWidensCoverageByItsWindowDistance) {
+    const float clear[4] = {0, 0, 0, 1};
+    double identity[16];
+    gt_ref_matrix_identity(identity);
+    gt_ref_vertex v[3] = {};
+    const double corners[3][2] = {{-1, -1}, {0, -1}, {0, 3}};
+    for (int k = 0; k < 3; ++k) {
+        v[k].position[0] = corners[k][0], v[k].position[1] = corners[k][1], v[k].position[3] = 1;
+        for (int c = 0; c < 4; ++c)
+            v[k].color[c] = 1;
+    }
+    for (double error : {0.0, 0.06}) {
+        gt_expect e = make_expect(16);
+        gt_ref_scene *scene = gt_ref_scene_begin(&e, clear, identity, identity);
+        gt_ref_scene_position_latitude(scene, error);
+        gt_ref_scene_triangle(scene, v);
+        gt_ref_scene_end(scene);
+        ASSERT_EQ(e.error, "");
+        glm::u8vec4 lo, hi;
+        e.impl.byte_bounds(7, 2, lo, hi); // inside, 0.5 from the edge
+        EXPECT_EQ(hi.r, 255);
+        EXPECT_EQ(lo.r, error == 0.0 ? 255 : 0) << "error " << error;
+        e.impl.byte_bounds(8, 2, lo, hi); // outside, 0.5 from the edge
+        EXPECT_EQ(lo.r, 0);
+        EXPECT_EQ(hi.r, error == 0.0 ? 0 : 255) << "error " << error;
+        e.impl.byte_bounds(10, 2, lo, hi); // 2.5 outside: certain either way
+        EXPECT_EQ(hi.r, 0);
+    }
+    gt_expect bad = make_expect(16);
+    gt_ref_scene *scene = gt_ref_scene_begin(&bad, clear, identity, identity);
+    gt_ref_scene_position_latitude(scene, -1.0);
+    gt_ref_scene_end(scene);
+    EXPECT_NE(bad.error.find("position latitude"), std::string::npos) << bad.error;
+}
