@@ -242,22 +242,26 @@ void Scene::add(const std::vector<Hit> &hits, int decompositions) {
     }
 }
 
-void Scene::add_triangle(const RasterVertex v[3], const SceneState &state) {
+void Scene::add_triangle(const RasterVertex v[3], const SceneState &state, double vertex_latitude) {
     const int s = state_slot(state);
     const int attributes = texcoord_attribute(kSceneUnits);
     const int shape = static_cast<int>(shape_is_quad_.size());
     shape_is_quad_.push_back(false);
-    primitives_.push_back({RasterTriangle(v, attributes, viewport_, state.interpolation), s, shape});
+    primitives_.push_back(
+        {RasterTriangle(v, attributes, viewport_, state.interpolation, vertex_latitude), s, shape});
     const int id = static_cast<int>(primitives_.size() - 1);
     std::vector<Hit> hits;
-    rasterize_triangle(v, attributes, viewport_, state.interpolation, [&](const Fragment &f) {
-        const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
-        hits.push_back({pixel, id, f.edge, f.inside, true});
-    });
+    rasterize_triangle(
+        v, attributes, viewport_, state.interpolation,
+        [&](const Fragment &f) {
+            const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
+            hits.push_back({pixel, id, f.edge, f.inside, true});
+        },
+        vertex_latitude);
     add(hits, 1);
 }
 
-void Scene::add_quad(const RasterVertex v[4], const SceneState &state) {
+void Scene::add_quad(const RasterVertex v[4], const SceneState &state, double vertex_latitude) {
     const int s = state_slot(state);
     const int attributes = texcoord_attribute(kSceneUnits);
     // Both conforming splits (raster.hpp: llvmpipe v0-v2, softpipe v1-v3), as four triangles.
@@ -268,18 +272,21 @@ void Scene::add_quad(const RasterVertex v[4], const SceneState &state) {
     for (const auto &k : corners) {
         const RasterVertex t[3] = {v[k[0]], v[k[1]], v[k[2]]};
         primitives_.push_back(
-            {RasterTriangle(t, attributes, viewport_, state.interpolation), s, shape});
+            {RasterTriangle(t, attributes, viewport_, state.interpolation, vertex_latitude), s,
+             shape});
     }
     std::vector<Hit> hits;
     for (int d = 0; d < 2; ++d) {
         rasterize_quad(
             v, d == 0 ? QuadDiagonal::v0_v2 : QuadDiagonal::v1_v3, attributes, viewport_,
-            state.interpolation, [&](const Fragment &f) {
+            state.interpolation,
+            [&](const Fragment &f) {
                 const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
                 // A seam pixel is emitted by both triangles, both non-edge: covered
                 // for sure, by either.
                 hits.push_back({pixel, first + 2 * d + f.triangle, f.edge, f.inside, d == 0});
-            });
+            },
+            vertex_latitude);
     }
     add(hits, 2);
 }
