@@ -253,3 +253,11 @@ foreach(driver IN LISTS drivers)
   set_tests_properties(stress.gl_stress.${driver} PROPERTIES LABELS stress
     ENVIRONMENT "GALLIUM_DRIVER=${driver};GT_STRESS_REPORT=${out}/stress-${driver}.md")
 endforeach()
+
+# unit: Perlin noise, the C code against stb_perlin.h (libstb-dev) and the reference.
+find_path(STB_INCLUDE_DIR stb/stb_perlin.h REQUIRED)
+add_executable(ref_procedural_tests ref_procedural_test.cpp)
+target_include_directories(ref_procedural_tests PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(ref_procedural_tests PRIVATE gltexlab_ref gltexlab_textures GTest::gtest_main)
+target_compile_options(ref_procedural_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_procedural_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
