@@ -32,7 +32,7 @@ target_link_libraries(gltexlab_backends PUBLIC
 
 # The harness: main(), command line, headless runs, the window. Linked into every demo.
 add_library(gltexlab_harness STATIC main.cpp cli.cpp variants.cpp headless.cpp window.cpp
-  gl_checks.cpp overlay.cpp report_csv.cpp view.cpp shader.cpp)
+  gl_checks.cpp overlay.cpp report_csv.cpp view.cpp shader.cpp shader_mutation.cpp)
 target_include_directories(gltexlab_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gltexlab_harness PRIVATE
   GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images"

@@ -32,6 +32,7 @@ std::string usage(const gt_demo &demo) {
         "                          the default size)\n"
         "  --mutate-gl NAME=VALUE  draw with VALUE but verify against the declared one\n"
         "  --mutation-test         every one-option change must fail verification\n"
+        "  --shader-mutation-test  every one-token change in its shaders must fail verification\n"
         "  --describe              print the options and keys\n\n"
         "options:\n";
     for (int k = 0; k < demo.option_count; ++k) {
@@ -120,6 +121,8 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
             s.all_variants = true;
         else if (a == "--mutation-test")
             s.mutation_test = true;
+        else if (a == "--shader-mutation-test")
+            s.shader_mutation_test = true;
         else if (a == "--out-dir")
             s.out_dir = value();
         else if (a == "--references")
@@ -136,7 +139,8 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
             throw UsageError(
                 a + ": unknown option; valid: --headless --backend --size --set "
                     "--frames --out --verify --all-variants --out-dir --references "
-                    "--update-references --no-golden --mutate-gl --mutation-test --describe "
+                    "--update-references --no-golden --mutate-gl --mutation-test "
+                    "--shader-mutation-test --describe "
                     "--help");
     }
     // Validate the assignments now, so a typo fails before any context is made.
@@ -145,7 +149,7 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
         apply_assignment(demo, scratch, a, "--set");
     for (const auto &a : s.mutations)
         apply_assignment(demo, scratch, a, "--mutate-gl");
-    const bool batch = s.all_variants || s.mutation_test;
+    const bool batch = s.all_variants || s.mutation_test || s.shader_mutation_test;
     if (batch && !s.headless)
         throw UsageError("--all-variants and --mutation-test need --headless");
     if (s.all_variants && s.out_dir.empty()) throw UsageError("--all-variants needs --out-dir DIR");

@@ -19,6 +19,7 @@ struct Settings {
     bool verify = false;
     bool all_variants = false;
     bool mutation_test = false;
+    bool shader_mutation_test = false; // every one-token change in its shaders must fail
     std::string out_dir;
     std::string references; // golden images of this demo
     bool update_references = false;

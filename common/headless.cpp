@@ -5,14 +5,18 @@
 #include "ref/c_api.hpp"
 #include "reference_views.hpp"
 #include "report_csv.hpp"
+#include "shader_watch.hpp"
 #include "variants.hpp"
 #include "verify.hpp"
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 #include <memory>
 #include <sstream>
 #include <stdexcept>
@@ -289,6 +293,124 @@ int run_mutations(Renderer &renderer, const Settings &s) {
     return cases > 0 && caught == cases ? 0 : 1;
 }
 
+// Shader mutants listed as equivalent (GT_SHADER_EQUIVALENCES names the file): lines
+// "DEMO FILE LINE:COLUMN FROM TO why"; each must leave every render byte-identical.
+std::vector<std::string> listed_equivalences(const std::string &demo) {
+    std::vector<std::string> keys;
+    const char *path = std::getenv("GT_SHADER_EQUIVALENCES");
+    if (!path || !*path) return keys;
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error(std::string("GT_SHADER_EQUIVALENCES ") + path + ": cannot read");
+    for (std::string line; std::getline(in, line);) {
+        std::istringstream words(line);
+        std::string d, file, at, from, to;
+        if (!(words >> d >> file >> at >> from >> to) || d != demo) continue;
+        keys.push_back(file + " " + at + " " + from + " " + to);
+    }
+    return keys;
+}
+
+// Every one-token change of the demo's shaders (shader_watch.hpp, shader_mutants), compiled in
+// place of the program's code, must make some variant fail verification. A change that does
+// not compile is the compiler's catch, counted apart; one that leaves every render
+// byte-identical is "no effect", allowed only if listed (an equivalent mutant, with its reason);
+// one that changes the image within the bounds is MISSED. Variants are tried in order and a
+// mutant is caught at its first failing one.
+int run_shader_mutations(Renderer &renderer, const Settings &s) {
+    const gt_demo &demo = renderer.demo;
+    const auto programs = watched_programs();
+    if (programs.empty()) {
+        fprintf(stderr, "%s: --shader-mutation-test: the demo loads no GLSL program\n", demo.name);
+        return 1;
+    }
+    const auto equivalent = listed_equivalences(demo.name);
+    const auto variants = all_variants(demo);
+    const int frames = s.frames ? s.frames : 1;
+    // The unchanged renders: each must pass.
+    std::vector<Image> baseline;
+    for (const Choices &c : variants) {
+        std::string gl_error, reason;
+        baseline.push_back(renderer.render(option_values(demo, c), frames, &gl_error));
+        auto expect = make_expectation(demo, option_values(demo, c), renderer.width,
+                                       renderer.height, renderer.renderer_name(), &reason);
+        if (!expect || !gl_error.empty() || !verify(expect->impl, baseline.back()).pass()) {
+            fprintf(stderr, "%s: --shader-mutation-test: %s fails unchanged: %s\n", demo.name,
+                    describe(demo, c).c_str(), !gl_error.empty() ? gl_error.c_str() : reason.c_str());
+            return 1;
+        }
+    }
+    int cases = 0, caught = 0, compile_errors = 0, listed = 0, missed = 0;
+    auto base = [](const std::string &p) { return p.substr(p.find_last_of('/') + 1); };
+    for (const auto &prog : programs) {
+        const std::string sources[2] = {read_shader_file(prog.vertex_path),
+                                        read_shader_file(prog.fragment_path)};
+        const std::string paths[2] = {prog.vertex_path, prog.fragment_path};
+        for (int which = 0; which < 2; ++which) {
+            for (const ShaderMutant &m : shader_mutants(sources[which])) {
+                ++cases;
+                const std::string where = base(paths[which]) + ":" + std::to_string(m.line) + ":" +
+                                          std::to_string(m.column);
+                const std::string key = base(paths[which]) + " " + std::to_string(m.line) + ":" +
+                                        std::to_string(m.column) + " " + m.from + " " + m.to;
+                const bool is_listed =
+                    std::find(equivalent.begin(), equivalent.end(), key) != equivalent.end();
+                std::string error;
+                const bool built = rebuild_program(prog.program, paths[0], which ? sources[0] : m.source,
+                                                   paths[1], which ? m.source : sources[1], &error);
+                std::string verdict, detail;
+                if (!built) {
+                    ++compile_errors;
+                    verdict = "compile";
+                    detail = "does not compile or link";
+                } else {
+                    bool changed = false, failed = false;
+                    for (size_t v = 0; v < variants.size() && !failed; ++v) {
+                        std::string gl_error, reason;
+                        const Image image =
+                            renderer.render(option_values(demo, variants[v]), frames, &gl_error);
+                        if (image.rgba == baseline[v].rgba && gl_error.empty()) continue;
+                        changed = true;
+                        auto expect = make_expectation(demo, option_values(demo, variants[v]),
+                                                       renderer.width, renderer.height,
+                                                       renderer.renderer_name(), &reason);
+                        const Verdict r = expect ? verify(expect->impl, image) : Verdict{};
+                        if (!gl_error.empty() || !expect || !r.pass()) {
+                            failed = true;
+                            detail = describe(demo, variants[v]) + ": " +
+                                     (gl_error.empty() ? std::to_string(r.outside) + " pixels outside"
+                                                       : gl_error);
+                        }
+                    }
+                    if (failed && !is_listed) {
+                        ++caught;
+                        verdict = "caught";
+                    } else if (!changed && is_listed) {
+                        ++listed;
+                        verdict = "equivalent";
+                        detail = "listed; every render byte-identical";
+                    } else {
+                        ++missed;
+                        verdict = "MISSED";
+                        detail = is_listed ? "listed as equivalent, but it changes the image"
+                                 : changed ? "the image changes inside the bounds"
+                                           : "no effect on any render (an equivalent mutant? list it with its reason)";
+                    }
+                }
+                printf("  %-10s %s '%s' -> '%s': %s\n", verdict.c_str(), where.c_str(),
+                       m.from.c_str(), m.to.c_str(), detail.c_str());
+                fflush(stdout);
+                if (!rebuild_program(prog.program, paths[0], sources[0], paths[1], sources[1], &error))
+                    throw std::runtime_error("the unchanged shaders no longer build: " + error);
+            }
+        }
+    }
+    printf("%s: %d of %d shader mutations caught, %d do not compile, %d listed equivalent, %d "
+           "missed [%s %s %dx%d]\n",
+           demo.name, caught, cases, compile_errors, listed, missed, s.backend.c_str(),
+           renderer.renderer_name().c_str(), renderer.width, renderer.height);
+    return cases > 0 && missed == 0 ? 0 : 1;
+}
+
 // Peak bytes a pixel of one variant takes, measured (maximum resident size at 2048x2048 and
 // 4096x4096, golden images of the same size, variants passing and failing): 8 to render (GL's
 // framebuffer and the image read back), 56 to verify as well (the reference's Expectation, a
@@ -302,7 +424,7 @@ constexpr double kBaseBytes = 512.0 * 1024 * 1024;
 // alternative is a bare std::bad_alloc (or a crash inside the GL driver) minutes later.
 void check_memory(const gt_demo &demo, const Settings &s) {
     const int w = s.width ? s.width : demo.width, h = s.height ? s.height : demo.height;
-    const bool verifies = s.verify || s.all_variants || s.mutation_test;
+    const bool verifies = s.verify || s.all_variants || s.mutation_test || s.shader_mutation_test;
     const double need = kBaseBytes + static_cast<double>(w) * h *
                                          (verifies ? kVerifyBytesPerPixel : kRenderBytesPerPixel);
     const MemoryAvailable avail = available_memory();
@@ -329,6 +451,7 @@ int run_headless(const gt_demo &demo, const Settings &settings) {
     check_memory(demo, settings);
     Renderer renderer(demo, settings);
     if (settings.mutation_test) return run_mutations(renderer, settings);
+    if (settings.shader_mutation_test) return run_shader_mutations(renderer, settings);
     if (settings.all_variants) return run_all(renderer, settings);
     return run_single(renderer, settings);
 }

@@ -4,6 +4,7 @@
 #include "backend.hpp"
 #include "gl_checks.hpp"
 #include "overlay.hpp"
+#include "shader_watch.hpp"
 #include "ref/gl_tokens.hpp"
 #include "reference_views.hpp"
 #include "variants.hpp"
@@ -19,11 +20,15 @@
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 namespace gt {
 namespace {
+
+// How often the window looks at the shader files (stat of two files: cheap).
+constexpr double kShaderPollSeconds = 0.25;
 
 // What the window shows (key V): the GL render, or the reference beside it.
 enum class View { gl, ideal, difference, mask };
@@ -55,6 +60,7 @@ struct WindowState {
     bool dragging = false;
     double drag_x = 0, drag_y = 0;
     std::string status; // the last thing the window did: a screenshot written, a GL error
+    std::string shader_error; // the log of a broken shader edit (the last good one runs)
 };
 
 std::string title(const gt_demo &demo, const Choices &choices) {
@@ -212,6 +218,18 @@ void draw_image(const Image &image, const Frame &f) {
     glPopAttrib();
 }
 
+// A broken shader edit's log, highlighted: shown even with the overlay hidden (H), since the
+// frame alone would not say that the edit was refused.
+std::vector<OverlayLine> shader_error_lines(const WindowState &st) {
+    std::vector<OverlayLine> lines;
+    if (st.shader_error.empty()) return lines;
+    lines.push_back({"shader error (the last good program keeps running):", true});
+    std::istringstream log(st.shader_error);
+    for (std::string line; std::getline(log, line);)
+        lines.push_back({"  " + line, true});
+    return lines;
+}
+
 std::vector<OverlayLine> overlay_lines(const gt_demo &demo, const WindowState &st,
                                        const std::string &comparison) {
     std::vector<OverlayLine> lines{{demo.title, false}};
@@ -221,6 +239,7 @@ std::vector<OverlayLine> overlay_lines(const gt_demo &demo, const WindowState &s
     if (st.view != View::gl) lines.push_back({"  " + comparison, false});
     if (st.paused) lines.push_back({"paused (Space)", true});
     if (!st.status.empty()) lines.push_back({st.status, false});
+    for (const auto &l : shader_error_lines(st)) lines.push_back(l);
     lines.push_back({std::string("H overlay  R reset  P screenshot") +
                          (demo.update ? "  Space pause" : "") + (demo.orbit ? "  drag/wheel" : "") +
                          "  Q quit",
@@ -287,7 +306,7 @@ int run_window(const gt_demo &demo, const Settings &s) {
     Image last;
     std::string comparison, shown_overlay, shown_state;
     int frames = 0;
-    double t_prev = glfwGetTime();
+    double t_prev = glfwGetTime(), last_poll = t_prev;
     while (!glfwWindowShouldClose(window)) {
         const bool animate = demo.update && !st.paused;
         // --frames N counts drawn frames: a static demo is redrawn until it has N.
@@ -339,6 +358,7 @@ int run_window(const gt_demo &demo, const Settings &s) {
                 fflush(stdout);
             }
             std::string text = "(hidden: H shows it)";
+            const auto error_lines = shader_error_lines(st);
             if (st.overlay && demo.inset) {
                 glPushAttrib(GL_ALL_ATTRIB_BITS);
                 glViewport(f.x, f.y, f.width, f.height);
@@ -351,6 +371,10 @@ int run_window(const gt_demo &demo, const Settings &s) {
                 text.clear();
                 for (const auto &l : lines)
                     text += (text.empty() ? "" : " | ") + l.text;
+            } else if (!error_lines.empty()) {
+                draw_overlay(error_lines, fw, fh);
+                for (const auto &l : error_lines)
+                    text += " | " + l.text;
             }
             if (text != shown_overlay) { // on stdout too: what the student reads, for the tests
                 printf("overlay: %s\n", text.c_str());
@@ -362,11 +386,34 @@ int run_window(const gt_demo &demo, const Settings &s) {
             ++frames;
             if (s.frames && frames >= s.frames) break;
         }
-        // Nothing changes without input unless the demo animates: then don't redraw.
+        // Nothing changes without input unless the demo animates: then don't redraw. With
+        // shaders loaded, their files are polled 4 times a second: an edit shows within 0.25 s
+        // plus a compile.
         if (animate || (s.frames && frames < s.frames))
             glfwPollEvents();
+        else if (shaders_watched())
+            glfwWaitEventsTimeout(kShaderPollSeconds);
         else
             glfwWaitEvents();
+        if (shaders_watched() && glfwGetTime() - last_poll >= kShaderPollSeconds) {
+            last_poll = glfwGetTime();
+            const ShaderReload r = reload_changed_shaders();
+            if (r.changed) {
+                st.changed = true;
+                for (const auto &done : r.reloaded)
+                    printf("shader reloaded: %s\n", done.c_str());
+                if (!r.error.empty()) {
+                    printf("shader error: %s\n", r.error.substr(0, r.error.find('\n')).c_str());
+                    fprintf(stderr, "%s\n", r.error.c_str());
+                } else if (!st.shader_error.empty()) {
+                    printf("shader error cleared\n");
+                }
+                fflush(stdout);
+                st.shader_error = r.error;
+                const std::string gl_error = errors.take("shader reload");
+                if (!gl_error.empty()) st.status = gl_error;
+            }
+        }
     }
     frame.reset(); // its GL objects go before the context does
     glfwDestroyWindow(window);
