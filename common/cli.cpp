@@ -136,12 +136,11 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
         else if (a == "--help" || a == "-h")
             s.help = true;
         else
-            throw UsageError(
-                a + ": unknown option; valid: --headless --backend --size --set "
-                    "--frames --out --verify --all-variants --out-dir --references "
-                    "--update-references --no-golden --mutate-gl --mutation-test "
-                    "--shader-mutation-test --describe "
-                    "--help");
+            throw UsageError(a + ": unknown option; valid: --headless --backend --size --set "
+                                 "--frames --out --verify --all-variants --out-dir --references "
+                                 "--update-references --no-golden --mutate-gl --mutation-test "
+                                 "--shader-mutation-test --describe "
+                                 "--help");
     }
     // Validate the assignments now, so a typo fails before any context is made.
     Choices scratch = default_choices(demo);

@@ -300,7 +300,8 @@ std::vector<std::string> listed_equivalences(const std::string &demo) {
     const char *path = std::getenv("GT_SHADER_EQUIVALENCES");
     if (!path || !*path) return keys;
     std::ifstream in(path);
-    if (!in) throw std::runtime_error(std::string("GT_SHADER_EQUIVALENCES ") + path + ": cannot read");
+    if (!in)
+        throw std::runtime_error(std::string("GT_SHADER_EQUIVALENCES ") + path + ": cannot read");
     for (std::string line; std::getline(in, line);) {
         std::istringstream words(line);
         std::string d, file, at, from, to;
@@ -335,7 +336,8 @@ int run_shader_mutations(Renderer &renderer, const Settings &s) {
                                        renderer.height, renderer.renderer_name(), &reason);
         if (!expect || !gl_error.empty() || !verify(expect->impl, baseline.back()).pass()) {
             fprintf(stderr, "%s: --shader-mutation-test: %s fails unchanged: %s\n", demo.name,
-                    describe(demo, c).c_str(), !gl_error.empty() ? gl_error.c_str() : reason.c_str());
+                    describe(demo, c).c_str(),
+                    !gl_error.empty() ? gl_error.c_str() : reason.c_str());
             return 1;
         }
     }
@@ -355,8 +357,9 @@ int run_shader_mutations(Renderer &renderer, const Settings &s) {
                 const bool is_listed =
                     std::find(equivalent.begin(), equivalent.end(), key) != equivalent.end();
                 std::string error;
-                const bool built = rebuild_program(prog.program, paths[0], which ? sources[0] : m.source,
-                                                   paths[1], which ? m.source : sources[1], &error);
+                const bool built =
+                    rebuild_program(prog.program, paths[0], which ? sources[0] : m.source, paths[1],
+                                    which ? m.source : sources[1], &error);
                 std::string verdict, detail;
                 if (!built) {
                     ++compile_errors;
@@ -370,15 +373,16 @@ int run_shader_mutations(Renderer &renderer, const Settings &s) {
                             renderer.render(option_values(demo, variants[v]), frames, &gl_error);
                         if (image.rgba == baseline[v].rgba && gl_error.empty()) continue;
                         changed = true;
-                        auto expect = make_expectation(demo, option_values(demo, variants[v]),
-                                                       renderer.width, renderer.height,
-                                                       renderer.renderer_name(), &reason);
+                        auto expect =
+                            make_expectation(demo, option_values(demo, variants[v]), renderer.width,
+                                             renderer.height, renderer.renderer_name(), &reason);
                         const Verdict r = expect ? verify(expect->impl, image) : Verdict{};
                         if (!gl_error.empty() || !expect || !r.pass()) {
                             failed = true;
-                            detail = describe(demo, variants[v]) + ": " +
-                                     (gl_error.empty() ? std::to_string(r.outside) + " pixels outside"
-                                                       : gl_error);
+                            detail =
+                                describe(demo, variants[v]) + ": " +
+                                (gl_error.empty() ? std::to_string(r.outside) + " pixels outside"
+                                                  : gl_error);
                         }
                     }
                     if (failed && !is_listed) {
@@ -393,16 +397,19 @@ int run_shader_mutations(Renderer &renderer, const Settings &s) {
                         verdict = "MISSED";
                         detail = is_listed ? "listed as equivalent, but it changes the image"
                                  : changed ? "the image changes inside the bounds"
-                                           : "no effect on any render (an equivalent mutant? list it with its reason)";
+                                           : "no effect on any render (an equivalent mutant? list "
+                                             "it with its reason)";
                     }
                 }
                 printf("  %-10s %s '%s' -> '%s': %s\n", verdict.c_str(), where.c_str(),
                        m.from.c_str(), m.to.c_str(), detail.c_str());
                 fflush(stdout);
-                if (!rebuild_program(prog.program, paths[0], sources[0], paths[1], sources[1], &error))
-                    throw std::runtime_error("the unchanged shaders no longer build: " + error);
             }
         }
+        // Each mutant replaced the whole program: only the last one needs undoing.
+        std::string error;
+        if (!rebuild_program(prog.program, paths[0], sources[0], paths[1], sources[1], &error))
+            throw std::runtime_error("the unchanged shaders no longer build: " + error);
     }
     printf("%s: %d of %d shader mutations caught, %d do not compile, %d listed equivalent, %d "
            "missed [%s %s %dx%d]\n",

@@ -128,7 +128,7 @@ struct Stamp {
     }
 };
 Stamp stamp(const std::string &path) {
-    struct stat st{};
+    struct stat st {};
     if (stat(path.c_str(), &st) != 0) return {};
     return {static_cast<long long>(st.st_mtim.tv_sec), static_cast<long long>(st.st_mtim.tv_nsec),
             static_cast<long long>(st.st_size)};
@@ -155,8 +155,13 @@ struct UniformValue {
 };
 bool is_float_type(GLenum t) {
     switch (t) {
-    case GL_FLOAT: case GL_FLOAT_VEC2: case GL_FLOAT_VEC3: case GL_FLOAT_VEC4:
-    case GL_FLOAT_MAT2: case GL_FLOAT_MAT3: case GL_FLOAT_MAT4:
+    case GL_FLOAT:
+    case GL_FLOAT_VEC2:
+    case GL_FLOAT_VEC3:
+    case GL_FLOAT_VEC4:
+    case GL_FLOAT_MAT2:
+    case GL_FLOAT_MAT3:
+    case GL_FLOAT_MAT4:
         return true;
     default:
         return false;
@@ -170,10 +175,12 @@ std::vector<UniformValue> save_uniforms(GLuint program) {
         char name[256];
         GLint size = 0;
         GLenum type = 0;
-        glGetActiveUniform(program, static_cast<GLuint>(k), sizeof name, nullptr, &size, &type, name);
+        glGetActiveUniform(program, static_cast<GLuint>(k), sizeof name, nullptr, &size, &type,
+                           name);
         if (std::string(name).compare(0, 3, "gl_") == 0) continue;
         std::string base = name;
-        if (base.size() > 3 && base.compare(base.size() - 3, 3, "[0]") == 0) base.resize(base.size() - 3);
+        if (base.size() > 3 && base.compare(base.size() - 3, 3, "[0]") == 0)
+            base.resize(base.size() - 3);
         for (GLint e = 0; e < size; ++e) {
             const std::string n = size > 1 ? base + "[" + std::to_string(e) + "]" : base;
             const GLint location = glGetUniformLocation(program, n.c_str());
@@ -199,17 +206,42 @@ void restore_uniforms(GLuint program, const std::vector<UniformValue> &values) {
         const GLint l = glGetUniformLocation(program, v.name.c_str());
         if (l < 0) continue; // the edit removed it
         switch (v.type) {
-        case GL_FLOAT: glUniform1fv(l, 1, v.f.data()); break;
-        case GL_FLOAT_VEC2: glUniform2fv(l, 1, v.f.data()); break;
-        case GL_FLOAT_VEC3: glUniform3fv(l, 1, v.f.data()); break;
-        case GL_FLOAT_VEC4: glUniform4fv(l, 1, v.f.data()); break;
-        case GL_FLOAT_MAT2: glUniformMatrix2fv(l, 1, GL_FALSE, v.f.data()); break;
-        case GL_FLOAT_MAT3: glUniformMatrix3fv(l, 1, GL_FALSE, v.f.data()); break;
-        case GL_FLOAT_MAT4: glUniformMatrix4fv(l, 1, GL_FALSE, v.f.data()); break;
-        case GL_INT_VEC2: case GL_BOOL_VEC2: glUniform2iv(l, 1, v.i.data()); break;
-        case GL_INT_VEC3: case GL_BOOL_VEC3: glUniform3iv(l, 1, v.i.data()); break;
-        case GL_INT_VEC4: case GL_BOOL_VEC4: glUniform4iv(l, 1, v.i.data()); break;
-        default: glUniform1iv(l, 1, v.i.data()); break; // int, bool, samplers
+        case GL_FLOAT:
+            glUniform1fv(l, 1, v.f.data());
+            break;
+        case GL_FLOAT_VEC2:
+            glUniform2fv(l, 1, v.f.data());
+            break;
+        case GL_FLOAT_VEC3:
+            glUniform3fv(l, 1, v.f.data());
+            break;
+        case GL_FLOAT_VEC4:
+            glUniform4fv(l, 1, v.f.data());
+            break;
+        case GL_FLOAT_MAT2:
+            glUniformMatrix2fv(l, 1, GL_FALSE, v.f.data());
+            break;
+        case GL_FLOAT_MAT3:
+            glUniformMatrix3fv(l, 1, GL_FALSE, v.f.data());
+            break;
+        case GL_FLOAT_MAT4:
+            glUniformMatrix4fv(l, 1, GL_FALSE, v.f.data());
+            break;
+        case GL_INT_VEC2:
+        case GL_BOOL_VEC2:
+            glUniform2iv(l, 1, v.i.data());
+            break;
+        case GL_INT_VEC3:
+        case GL_BOOL_VEC3:
+            glUniform3iv(l, 1, v.i.data());
+            break;
+        case GL_INT_VEC4:
+        case GL_BOOL_VEC4:
+            glUniform4iv(l, 1, v.i.data());
+            break;
+        default:
+            glUniform1iv(l, 1, v.i.data());
+            break; // int, bool, samplers
         }
     }
     glUseProgram(static_cast<GLuint>(current));
@@ -285,8 +317,8 @@ bool rebuild_program(unsigned program, const std::string &vertex_path,
         glGetProgramiv(scratch, GL_INFO_LOG_LENGTH, &length);
         std::string log(static_cast<size_t>(length > 0 ? length : 1), '\0');
         glGetProgramInfoLog(scratch, length, nullptr, &log[0]);
-        *error = located(log.c_str(), vertex_path + " + " + fragment_path) + "gt_shader: " +
-                 vertex_path + " and " + fragment_path + " do not link";
+        *error = located(log.c_str(), vertex_path + " + " + fragment_path) +
+                 "gt_shader: " + vertex_path + " and " + fragment_path + " do not link";
     }
     glDetachShader(scratch, vs);
     glDetachShader(scratch, fs);

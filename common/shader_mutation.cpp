@@ -26,10 +26,10 @@ std::string plus_one(const std::string &literal, bool is_float) {
 
 std::vector<ShaderMutant> shader_mutants(const std::string &src) {
     // Swapped operators, longest first so "<=" is not taken for "<".
-    static const char *const swaps[][2] = {
-        {"+=", "-="}, {"-=", "+="}, {"*=", "/="}, {"/=", "*="}, {"<=", ">="}, {">=", "<="},
-        {"==", "!="}, {"!=", "=="}, {"&&", "||"}, {"||", "&&"}, {"+", "-"},   {"-", "+"},
-        {"*", "/"},   {"/", "*"},   {"<", ">"},   {">", "<"}};
+    static const char *const swaps[][2] = {{"+=", "-="}, {"-=", "+="}, {"*=", "/="}, {"/=", "*="},
+                                           {"<=", ">="}, {">=", "<="}, {"==", "!="}, {"!=", "=="},
+                                           {"&&", "||"}, {"||", "&&"}, {"+", "-"},   {"-", "+"},
+                                           {"*", "/"},   {"/", "*"},   {"<", ">"},   {">", "<"}};
     std::vector<ShaderMutant> out;
     int line = 1;
     size_t line_start = 0;
@@ -78,9 +78,9 @@ std::vector<ShaderMutant> shader_mutants(const std::string &src) {
                 ++i;
             continue;
         }
-        const bool starts_number =
-            std::isdigit(static_cast<unsigned char>(c)) ||
-            (c == '.' && i + 1 < src.size() && std::isdigit(static_cast<unsigned char>(src[i + 1])));
+        const bool starts_number = std::isdigit(static_cast<unsigned char>(c)) ||
+                                   (c == '.' && i + 1 < src.size() &&
+                                    std::isdigit(static_cast<unsigned char>(src[i + 1])));
         if (starts_number) {
             size_t j = i;
             bool is_float = false;

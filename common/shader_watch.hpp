@@ -14,9 +14,9 @@ namespace gt {
 bool shaders_watched();
 
 struct ShaderReload {
-    bool changed = false;               // a file changed since the last poll
-    std::vector<std::string> reloaded;  // "VERT + FRAG" of each program replaced
-    std::string error;                  // the log of a broken edit (FILE:LINE:COLUMN: ...)
+    bool changed = false;              // a file changed since the last poll
+    std::vector<std::string> reloaded; // "VERT + FRAG" of each program replaced
+    std::string error;                 // the log of a broken edit (FILE:LINE:COLUMN: ...)
 };
 
 // Checks every watched program's files (modification time and size); recompiles those that

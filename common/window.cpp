@@ -4,9 +4,9 @@
 #include "backend.hpp"
 #include "gl_checks.hpp"
 #include "overlay.hpp"
-#include "shader_watch.hpp"
 #include "ref/gl_tokens.hpp"
 #include "reference_views.hpp"
+#include "shader_watch.hpp"
 #include "variants.hpp"
 #include "verify.hpp"
 #include "view.hpp"
@@ -59,7 +59,7 @@ struct WindowState {
     gt_view orbit = kInitialView;
     bool dragging = false;
     double drag_x = 0, drag_y = 0;
-    std::string status; // the last thing the window did: a screenshot written, a GL error
+    std::string status;       // the last thing the window did: a screenshot written, a GL error
     std::string shader_error; // the log of a broken shader edit (the last good one runs)
 };
 
@@ -239,7 +239,8 @@ std::vector<OverlayLine> overlay_lines(const gt_demo &demo, const WindowState &s
     if (st.view != View::gl) lines.push_back({"  " + comparison, false});
     if (st.paused) lines.push_back({"paused (Space)", true});
     if (!st.status.empty()) lines.push_back({st.status, false});
-    for (const auto &l : shader_error_lines(st)) lines.push_back(l);
+    for (const auto &l : shader_error_lines(st))
+        lines.push_back(l);
     lines.push_back({std::string("H overlay  R reset  P screenshot") +
                          (demo.update ? "  Space pause" : "") + (demo.orbit ? "  drag/wheel" : "") +
                          "  Q quit",

@@ -4,9 +4,9 @@
  *   fbm(p) = sum_k noise(2^k p) / 2^k        turbulence(p) = sum_k |noise(2^k p)| / 2^k
  *   marble = 1/2 + 1/2 sin(5 x + 4 turbulence(p))     (veins bent by turbulence)
  *   wood   = fract(10 r + fbm(p))                    (rings at radius r, wobbled)
- *   clouds = 1/2 + 1/2 fbm(p)                        (the octaves themselves)
+ *   clouds = 1/2 + fbm(p)                            (the octaves themselves)
  * glsl: the GLSL 1.10 program shaders/procedural.frag computes it per pixel, from a lattice in
- * a 1D texture. baked: the same function in C (textures/perlin.c) computed once into a 64x64
+ * a 1D texture. baked: the same function in C (textures/perlin.c) computed once into a 32x32
  * texture and magnified: memory for resolution. Keys: T pattern, B source, O octaves.
  * --set pattern=marble|wood|clouds source=glsl|baked octaves=1..8
  * Try:  ./gltexlab show procedural --set pattern=wood --set source=baked */
@@ -25,11 +25,11 @@ static const gt_choice sources[] = {{"glsl", 0}, {"baked", 1}};
 static const double octave_counts[] = {4, 1};
 static const gt_option options[] = {
     {"pattern", 't', "procedural texture", GT_TOKENS(patterns)},
-    {"source", 'b', "GLSL per pixel or baked 64x64", GT_TOKENS(sources)},
+    {"source", 'b', "GLSL per pixel or baked 32x32", GT_TOKENS(sources)},
     {"octaves", 'o', "octaves of noise", GT_NUMBER(1, 8, 1, octave_counts)}};
 
 #define SCALE 4.0 /* lattice cells across the square */
-#define BAKED 64
+#define BAKED 32
 static gt_perlin_lattice lattice;
 static unsigned char lattice_texels[256 * 4], baked[BAKED * BAKED * 3];
 static GLuint tex[2], program; /* lattice, baked */
@@ -70,6 +70,11 @@ static void draw(const gt_value *opt, int width, int height) {
         glUniform1i(glGetUniformLocation(program, "pattern"), opt[PATTERN].gl);
         glUniform1i(glGetUniformLocation(program, "octaves"), opt[OCTAVES].gl);
         glUniform1f(glGetUniformLocation(program, "scale"), (float)SCALE);
+        glUniform1f(glGetUniformLocation(program, "z"), (float)GT_PROCEDURAL_Z);
+        glUniform3fv(glGetUniformLocation(program, "from"), 1,
+                     gt_procedural_colors[opt[PATTERN].gl][0]);
+        glUniform3fv(glGetUniformLocation(program, "to"), 1,
+                     gt_procedural_colors[opt[PATTERN].gl][1]);
     } else { /* the function once per texel, then an image like any other */
         glBindTexture(GL_TEXTURE_2D, tex[1]);
         glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, BAKED, BAKED, 0, GL_RGB, GL_UNSIGNED_BYTE,
@@ -114,5 +119,5 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 }
 
 GT_DEMO(.name = "procedural", .title = "Procedural textures: Perlin noise in GLSL and baked",
-        GT_OPTIONS(options), .width = 256, .height = 256, .gl_version = "2.0", .init = init,
+        GT_OPTIONS(options), .width = 128, .height = 128, .gl_version = "2.0", .init = init,
         .draw = draw, .reference = reference)

@@ -7,6 +7,8 @@ uniform sampler1D lattice;
 uniform int pattern; // 0 marble, 1 wood, 2 clouds
 uniform int octaves;
 uniform float scale; // lattice cells across the texture
+uniform float z;     // the slice of the solid noise the square shows
+uniform vec3 from, to; // the pattern's colours, mixed by its value v
 
 float hash(float i) {
     return texture1D(lattice, (i + 0.5) / 256.0).a * 255.0;
@@ -21,18 +23,16 @@ vec3 fade(vec3 t) {
 }
 float noise(vec3 p) {
     vec3 i = floor(p);
-    vec3 f = p - i;
+    vec3 f = p - i, g = f - 1.0; // p relative to the cell's near and far corners
     float r0 = hash(i.x), r1 = hash(i.x + 1.0);
     float r00 = hash(r0 + i.y), r01 = hash(r0 + i.y + 1.0);
     float r10 = hash(r1 + i.y), r11 = hash(r1 + i.y + 1.0);
     vec3 w = fade(f);
-    float x0 = mix(mix(corner(r00 + i.z, f), corner(r00 + i.z + 1.0, f - vec3(0.0, 0.0, 1.0)), w.z),
-                   mix(corner(r01 + i.z, f - vec3(0.0, 1.0, 0.0)),
-                       corner(r01 + i.z + 1.0, f - vec3(0.0, 1.0, 1.0)), w.z), w.y);
-    float x1 = mix(mix(corner(r10 + i.z, f - vec3(1.0, 0.0, 0.0)),
-                       corner(r10 + i.z + 1.0, f - vec3(1.0, 0.0, 1.0)), w.z),
-                   mix(corner(r11 + i.z, f - vec3(1.0, 1.0, 0.0)),
-                       corner(r11 + i.z + 1.0, f - vec3(1.0, 1.0, 1.0)), w.z), w.y);
+    float x0 = mix(mix(corner(r00 + i.z, f), corner(r00 + i.z + 1.0, vec3(f.xy, g.z)), w.z),
+                   mix(corner(r01 + i.z, vec3(f.x, g.y, f.z)),
+                       corner(r01 + i.z + 1.0, vec3(f.x, g.yz)), w.z), w.y);
+    float x1 = mix(mix(corner(r10 + i.z, vec3(g.x, f.yz)), corner(r10 + i.z + 1.0, vec3(g.x, f.y, g.z)), w.z),
+                   mix(corner(r11 + i.z, vec3(g.xy, f.z)), corner(r11 + i.z + 1.0, g), w.z), w.y);
     return mix(x0, x1, w.x);
 }
 // sum_k noise(2^k p) / 2^k, or of |noise| (turbulence), over the octaves.
@@ -49,18 +49,14 @@ float fbm(vec3 p, bool absolute) {
 
 void main() {
     vec2 st = gl_TexCoord[0].st;
-    vec3 p = vec3(st * scale, 0.5);
+    vec3 p = vec3(st * scale, z);
     float v;
-    vec3 from, to;
     if (pattern == 0) { // marble: veins bent by turbulence
         v = 0.5 + 0.5 * sin(p.x * 5.0 + 4.0 * fbm(p, true));
-        from = vec3(0.93, 0.91, 0.86), to = vec3(0.22, 0.20, 0.30);
     } else if (pattern == 1) { // wood: rings around the centre, wobbled by noise
         v = fract(10.0 * length(st - 0.5) + fbm(p, false));
-        from = vec3(0.86, 0.62, 0.36), to = vec3(0.45, 0.24, 0.10);
-    } else { // clouds: the sum of octaves itself
-        v = clamp(0.5 + 0.5 * fbm(p, false), 0.0, 1.0);
-        from = vec3(0.25, 0.45, 0.85), to = vec3(1.0, 1.0, 1.0);
+    } else { // clouds: the sum of octaves itself, clipped to sky and white
+        v = clamp(0.5 + fbm(p, false), 0.0, 1.0);
     }
     gl_FragColor = vec4(mix(from, to, v), 1.0);
 }

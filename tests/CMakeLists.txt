@@ -219,11 +219,8 @@ target_link_libraries(env_patterns_tests PRIVATE gltexlab_textures gltexlab_ref 
 target_compile_options(env_patterns_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(env_patterns_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
 
-# unit: a broken GLSL program (compile error on a known line, link error, missing file) stops
-# bump_mapping with the driver's log naming the file and line.
-add_test(NAME unit.shader_errors.bump_mapping COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_error_test.sh
-  $<TARGET_FILE:bump_mapping> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors)
-set_tests_properties(unit.shader_errors.bump_mapping PROPERTIES LABELS unit)
+# unit.shader_errors.DEMO (a broken GLSL program stops the demo with the driver's log naming
+# the file and line) comes with every GLSL demo's tests (demo_tests.cmake).
 # --- How tight the bounds are (docs/reference.md) ---------------------------------------------
 # unit: the coordinate latitude against llvmpipe's modelled setup and interpolation.
 add_executable(ref_latitude_tests ref_latitude_test.cpp)

@@ -8,6 +8,10 @@
 #   window.DEMO                         a real window reacts to every key as headless says
 #   snapshot.DEMO.determinism           the same bytes over runs and thread counts
 #   snapshot.DEMO.size_WxH.DRIVER       every variant at two more sizes, against the reference
+# and a GLSL demo (its demos/DEMO.c calls gt_shader_program("X.vert", "Y.frag")) also:
+#   snapshot.DEMO.shader_mutations      every one-token change in its shaders must fail
+#   unit.shader_errors.DEMO             compile, link and missing-file errors name the file
+#   window.DEMO.shader_reload           a shader edited in an open window shows within a second
 # FIXTURE, if not empty, is a fixture the golden images come from.
 
 # "DEMO DRIVER" pairs with Mesa defects kept as expected failures (expected_failures.txt): their
@@ -39,6 +43,30 @@ set(GLTEXLAB_EXTRA_SIZES_magnification 12x12 97x61)
 # a texel centre of a mirrored copy reads the next texel (docs/mesa_defects.md); 3 pixels per
 # texel puts a pixel centre on every texel centre.
 set(GLTEXLAB_EXPECTED_FAILURES_wrap_modes_96x96_softpipe wrap-mirrored_repeat_filter-linear)
+# The size the shader mutation test renders at (GLTEXLAB_SHADER_MUTATION_SIZE_DEMO to change it):
+# small, since every mutant is compiled and JIT-compiled again; a mutant is caught at its first
+# failing variant. llvmpipe only: the test asks whether the reference sees a one-token change
+# in the program, which the driver does not decide (the snapshots run both drivers).
+set(GLTEXLAB_SHADER_MUTATION_SIZE 64x64)
+function(gltexlab_add_shader_tests demo vert frag)
+  set(size ${GLTEXLAB_SHADER_MUTATION_SIZE})
+  if(DEFINED GLTEXLAB_SHADER_MUTATION_SIZE_${demo})
+    set(size ${GLTEXLAB_SHADER_MUTATION_SIZE_${demo}})
+  endif()
+  set(tests ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME snapshot.${demo}.shader_mutations
+    COMMAND $<TARGET_FILE:${demo}> --headless --shader-mutation-test --size ${size})
+  set_tests_properties(snapshot.${demo}.shader_mutations PROPERTIES LABELS snapshot ENVIRONMENT
+    "GALLIUM_DRIVER=llvmpipe;GT_SHADER_EQUIVALENCES=${tests}/shader_mutation_equivalences.txt")
+  add_test(NAME unit.shader_errors.${demo} COMMAND bash ${tests}/shader_error_test.sh
+    $<TARGET_FILE:${demo}> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors-${demo} ${vert} ${frag})
+  set_tests_properties(unit.shader_errors.${demo} PROPERTIES LABELS unit)
+  add_test(NAME window.${demo}.shader_reload COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
+    bash ${tests}/shader_reload_test.sh $<TARGET_FILE:${demo}> ${PROJECT_SOURCE_DIR}/shaders
+    ${out}/shader-reload-${demo} ${vert} ${frag})
+  set_tests_properties(window.${demo}.shader_reload PROPERTIES LABELS window RESOURCE_LOCK xvfb)
+endfunction()
+
 function(gltexlab_add_demo_tests demo golden fixture)
   add_test(NAME unit.link_order.${demo}
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${demo}> -P ${CMAKE_CURRENT_SOURCE_DIR}/link_order.cmake)
@@ -99,4 +127,17 @@ function(gltexlab_add_demo_tests demo golden fixture)
   add_test(NAME window.${demo} COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
     bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:${demo}> ${out}/window-${demo})
   set_tests_properties(window.${demo} PROPERTIES LABELS window RESOURCE_LOCK xvfb)
+  # A GLSL demo: the shader tests for its first program (the mutation test covers them all).
+  set(source ${PROJECT_SOURCE_DIR}/demos/${demo}.c)
+  if(EXISTS ${source})
+    file(STRINGS ${source} calls REGEX "gt_shader_program\\(\"")
+    if(calls)
+      list(GET calls 0 call)
+      string(REGEX MATCH "gt_shader_program\\(\"([^\"]+)\", *\"([^\"]+)\"\\)" matched "${call}")
+      if(NOT matched)
+        message(FATAL_ERROR "${source}: gt_shader_program's file names must be string literals")
+      endif()
+      gltexlab_add_shader_tests(${demo} ${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+    endif()
+  endif()
 endfunction()

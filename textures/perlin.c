@@ -99,7 +99,7 @@ double gt_procedural_value(const gt_perlin_lattice *l, int pattern, int octaves,
             10 * sqrt((s - 0.5) * (s - 0.5) + (t - 0.5) * (t - 0.5)) + gt_perlin_fbm(l, p, octaves);
         return r - floor(r);
     }
-    const double v = 0.5 + 0.5 * gt_perlin_fbm(l, p, octaves);
+    const double v = 0.5 + gt_perlin_fbm(l, p, octaves);
     return v < 0 ? 0 : v > 1 ? 1 : v;
 }
 

@@ -34,10 +34,12 @@ double gt_perlin_noise3(const gt_perlin_lattice *lattice, double x, double y, do
  *   fbm(p) = sum_k noise(2^k p) / 2^k     turbulence(p) = sum_k |noise(2^k p)| / 2^k
  *   marble: v = 1/2 + 1/2 sin(5 p.x + 4 turbulence(p)), stone to vein
  *   wood:   v = fract(10 |(s, t) - (1/2, 1/2)| + fbm(p)), light to dark rings
- *   clouds: v = clamp(1/2 + 1/2 fbm(p), 0, 1), sky to white
+ *   clouds: v = clamp(1/2 + fbm(p), 0, 1), sky to white
  * and the colour is mix(from, to, v) = from (1 - v) + to v per channel. */
 enum { GT_PROCEDURAL_MARBLE, GT_PROCEDURAL_WOOD, GT_PROCEDURAL_CLOUDS };
-#define GT_PROCEDURAL_Z 0.5                       /* the slice of the solid noise the plane shows */
+/* The slice of the solid noise the plane shows: 2^k z is never an integer, so every octave
+ * blends all 8 corners of its cells (at an integer z half of them would weigh 0). */
+#define GT_PROCEDURAL_Z 0.3
 extern const float gt_procedural_colors[3][2][3]; /* per pattern: from, to (RGB) */
 
 double gt_perlin_fbm(const gt_perlin_lattice *lattice, const double p[3], int octaves);

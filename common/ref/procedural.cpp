@@ -203,7 +203,7 @@ typename O::T pattern_value(const O &o, const ProceduralParams &pp, typename O::
     }
     case ProceduralPattern::clouds:
     default:
-        return o.clamp01(o.add(o.k(0.5), o.mul(o.k(0.5), octaves_sum(o, l, p, pp.octaves, false))));
+        return o.clamp01(o.add(o.k(0.5), octaves_sum(o, l, p, pp.octaves, false)));
     }
 }
 
