@@ -258,3 +258,14 @@ target_include_directories(ref_procedural_tests PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(ref_procedural_tests PRIVATE gltexlab_ref gltexlab_textures GTest::gtest_main)
 target_compile_options(ref_procedural_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(ref_procedural_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+
+# stress: how far from the origin the demo's GLSL noise survives float (docs/procedural.md).
+add_executable(noise_precision_tests noise_precision.cpp)
+target_link_libraries(noise_precision_tests PRIVATE gltexlab_backends gltexlab_textures GTest::gtest_main)
+target_compile_definitions(noise_precision_tests PRIVATE GT_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+target_compile_options(noise_precision_tests PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME stress.noise_precision.${driver} COMMAND noise_precision_tests)
+  set_tests_properties(stress.noise_precision.${driver} PROPERTIES
+    ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS stress)
+endforeach()

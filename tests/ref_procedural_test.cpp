@@ -86,7 +86,8 @@ TEST(PerlinNoise, ZeroAtLatticePointsAndPeriodic) {
     gt_perlin_lattice_make(&l, 2002);
     for (int i = -3; i < 3; ++i)
         EXPECT_EQ(gt_perlin_noise3(&l, i, 2 * i, 0), 0.0);
-    EXPECT_NEAR(gt_perlin_noise3(&l, 0.3, 1.7, 0.5), gt_perlin_noise3(&l, 256.3, 1.7 - 512, 0.5), 1e-12);
+    EXPECT_NEAR(gt_perlin_noise3(&l, 0.3, 1.7, 0.5), gt_perlin_noise3(&l, 256.3, 1.7 - 512, 0.5),
+                1e-12);
 }
 
 TEST(PerlinNoise, LatticeIsAPermutation) {
@@ -162,14 +163,16 @@ TEST(PerlinNoise, BoundHoldsForFloat32) {
                     ++jumps;
                     continue;
                 }
-                ASSERT_LE(std::abs(f - b.v), b.e) << pattern << " " << octaves << " at " << s << ", " << t;
+                ASSERT_LE(std::abs(f - b.v), b.e)
+                    << pattern << " " << octaves << " at " << s << ", " << t;
                 worst_ratio = std::max(worst_ratio, std::abs(f - b.v) / b.e);
                 mean_bound += b.e / n_total;
             }
             EXPECT_LT(mean_bound, 0.1) << "the bound is vacuous";
             EXPECT_LT(jumps, n_total / 10);
             std::printf("pattern %d, %d octaves: mean bound %.2g, float32 uses at most %.3f of it, "
-                        "%d ring-edge points\n", pattern, octaves, mean_bound, worst_ratio, jumps);
+                        "%d ring-edge points\n",
+                        pattern, octaves, mean_bound, worst_ratio, jumps);
         }
 }
 
