@@ -411,8 +411,10 @@ int run_window(const gt_demo &demo, const Settings &s) {
                 }
                 fflush(stdout);
                 st.shader_error = r.error;
+                // The driver's debug output repeats a compile log as a message: shown above
+                // already. Anything else is a GL error of the reload itself.
                 const std::string gl_error = errors.take("shader reload");
-                if (!gl_error.empty()) st.status = gl_error;
+                if (!gl_error.empty() && r.error.empty()) st.status = gl_error;
             }
         }
     }
