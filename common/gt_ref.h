@@ -159,16 +159,12 @@ void gt_ref_sphere_map(const double eye_position[3], const double eye_normal[3],
 typedef struct gt_ref_procedural {
     int pattern; /* 0 marble, 1 wood, 2 clouds (the uniform "pattern") */
     int octaves;
-    double scale, z; /* p = (s scale, t scale, z) */
+    double scale, z;                             /* p = (s scale, t scale, z) */
     const unsigned char *permutation, *gradient; /* the lattice: 256 entries each */
     float from[3], to[3];                        /* the pattern's two colours */
 } gt_ref_procedural;
 void gt_expect_procedural_quad(gt_expect *expect, const gt_ref_procedural *program, double s0,
                                double t0, double s1, double t1);
-/* The pattern's value v at (s, t) and in *error (if not NULL) how far a GLSL program may be
- * from it, (s, t) off by st_error: for measurements and tests. */
-double gt_ref_procedural_value(const gt_ref_procedural *program, double s, double t,
-                               double st_error, double *error);
 
 /* ---- Values GL computes per vertex in float: lighting and texture coordinate generation ----
  * Each function returns the exact value and how far GL's float arithmetic may be from it

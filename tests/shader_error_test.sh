@@ -45,7 +45,9 @@ echo "link error: $(grep -m1 never_written "$work/log")"
 # A missing file.
 mkdir -p "$work/missing" && cp "$shaders/$vert" "$work/missing/"
 run "$work/missing"
-[ $rc -ne 0 ] && grep -q "cannot read $work/missing/$frag" "$work/log" ||
-  { cat "$work/log"; fail "a missing shader was not reported by name"; }
+if [ $rc -eq 0 ] || ! grep -q "cannot read $work/missing/$frag" "$work/log"; then
+  cat "$work/log"
+  fail "a missing shader was not reported by name"
+fi
 echo "missing file: $(head -1 "$work/log")"
 echo "shader errors: compile, link and missing-file errors each stop the demo naming the file"

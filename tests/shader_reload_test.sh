@@ -63,7 +63,6 @@ shot
 third=$last_shot
 cmp -s "$second" "$third" || fail "after the broken edit the frame changed: the last good program did not keep running"
 # H hides the overlay; the error stays on screen.
-overlays=$(count '^overlay: ')
 xdotool key --window "$wid" h
 wait_count '^overlay: (hidden: H shows it) | shader error' $((1)) 2
 ms_mended=$(edit "$work/original.frag" '^shader error cleared')

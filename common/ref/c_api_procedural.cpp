@@ -98,22 +98,4 @@ void gt_expect_procedural_quad(gt_expect *expect, const gt_ref_procedural *progr
     });
 }
 
-double gt_ref_procedural_value(const gt_ref_procedural *program, double s, double t,
-                               double st_error, double *error) {
-    gt::ref::ProceduralParams p;
-    for (int i = 0; i < 256; ++i) {
-        p.lattice.permutation[static_cast<size_t>(i)] = program->permutation[i];
-        p.lattice.gradient[static_cast<size_t>(i)] =
-            static_cast<std::uint8_t>(program->gradient[i] % 12);
-    }
-    p.pattern = static_cast<gt::ref::ProceduralPattern>(program->pattern);
-    p.octaves = program->octaves;
-    p.scale = program->scale;
-    p.z = program->z;
-    const gt::ref::Bounded v = gt::ref::procedural_value(
-        p, gt::ref::Bounded{s, st_error}, gt::ref::Bounded{t, st_error}, gt::ref::kGlslRelative);
-    if (error) *error = v.e;
-    return v.v;
-}
-
 } // extern "C"
