@@ -219,16 +219,15 @@ target_link_libraries(env_patterns_tests PRIVATE gltexlab_textures gltexlab_ref 
 target_compile_options(env_patterns_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(env_patterns_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
 
-# unit: a broken GLSL program (compile error on a known line, link error, missing file) stops
-# bump_mapping with the driver's log naming the file and line.
-add_test(NAME unit.shader_errors.bump_mapping COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_error_test.sh
-  $<TARGET_FILE:bump_mapping> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors)
-set_tests_properties(unit.shader_errors.bump_mapping PROPERTIES LABELS unit)
-# unit: the same for displacement's vertex shader (its height fetch, a fetch form a vertex
-# shader may not use), a link error and a missing file.
-add_test(NAME unit.shader_errors.displacement COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/displacement_shader_error_test.sh
+# unit.shader_errors.DEMO (a broken GLSL program stops the demo with the driver's log naming
+# the file and line) comes with every GLSL demo's tests (demo_tests.cmake).
+# unit: displacement's vertex shader beyond the generic test: an error on its height fetch's
+# line, a fetch form a vertex shader may not use (texture2D with a bias), a link error and a
+# missing file.
+add_test(NAME unit.shader_errors.displacement_vertex_fetch COMMAND bash
+  ${CMAKE_CURRENT_SOURCE_DIR}/displacement_shader_error_test.sh
   $<TARGET_FILE:displacement> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors-displacement)
-set_tests_properties(unit.shader_errors.displacement PROPERTIES LABELS unit)
+set_tests_properties(unit.shader_errors.displacement_vertex_fetch PROPERTIES LABELS unit)
 # --- How tight the bounds are (docs/reference.md) ---------------------------------------------
 # unit: the coordinate latitude against llvmpipe's modelled setup and interpolation.
 add_executable(ref_latitude_tests ref_latitude_test.cpp)
@@ -257,4 +256,23 @@ foreach(driver IN LISTS drivers)
   add_test(NAME stress.gl_stress.${driver} COMMAND gl_stress_tests)
   set_tests_properties(stress.gl_stress.${driver} PROPERTIES LABELS stress
     ENVIRONMENT "GALLIUM_DRIVER=${driver};GT_STRESS_REPORT=${out}/stress-${driver}.md")
+endforeach()
+
+# unit: Perlin noise, the C code against stb_perlin.h (libstb-dev) and the reference.
+find_path(STB_INCLUDE_DIR stb/stb_perlin.h REQUIRED)
+add_executable(ref_procedural_tests ref_procedural_test.cpp)
+target_include_directories(ref_procedural_tests PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(ref_procedural_tests PRIVATE gltexlab_ref gltexlab_textures GTest::gtest_main)
+target_compile_options(ref_procedural_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_procedural_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+
+# stress: how far from the origin the demo's GLSL noise survives float (docs/procedural.md).
+add_executable(noise_precision_tests noise_precision.cpp)
+target_link_libraries(noise_precision_tests PRIVATE gltexlab_backends gltexlab_textures GTest::gtest_main)
+target_compile_definitions(noise_precision_tests PRIVATE GT_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+target_compile_options(noise_precision_tests PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME stress.noise_precision.${driver} COMMAND noise_precision_tests)
+  set_tests_properties(stress.noise_precision.${driver} PROPERTIES
+    ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS stress)
 endforeach()
