@@ -39,6 +39,11 @@ set(GLTEXLAB_EXTRA_SIZES_magnification 12x12 97x61)
 # a texel centre of a mirrored copy reads the next texel (docs/mesa_defects.md); 3 pixels per
 # texel puts a pixel centre on every texel centre.
 set(GLTEXLAB_EXPECTED_FAILURES_wrap_modes_96x96_softpipe wrap-mirrored_repeat_filter-linear)
+# softpipe's 3D GL_LINEAR reads another slice's tile where the 8 texels straddle x = 32 (the wood
+# is 64 texels wide, docs/mesa_defects.md), a band one texel wide through the ball's middle: at
+# 97x61 two pixels of GL_LINEAR fall in it (measured), none of the mipmapped filter's, which
+# reads coarser levels there, and at 61x97 none of either.
+set(GLTEXLAB_EXPECTED_FAILURES_texture3d_97x61_softpipe filter-linear)
 function(gltexlab_add_demo_tests demo golden fixture)
   add_test(NAME unit.link_order.${demo}
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${demo}> -P ${CMAKE_CURRENT_SOURCE_DIR}/link_order.cmake)

@@ -565,6 +565,59 @@ TEST(Differential, SoftpipeMirroredRepeatLinearAtATexelCentre) {
     }
 }
 
+// The defect's minimal reproduction (docs/mesa_defects.md): a 64x1x2 3D texture whose texel
+// (x, 0, z) is 4x in both slices, GL_LINEAR, sampled at (s, t, r) = (1/2, 1/2, 1/2): u = 32, so
+// GL 2.1 section 3.8.8 blends texels 31 and 32 (weights 1/2) of slices 0 and 1 (weights 1/2):
+// (124 + 128) / 2 = 126. softpipe's tile cache holds 32x32-texel tiles of one slice in 16
+// entries, entry (x / 32 + 9 (y / 32) + z) % 16; its 3D LINEAR takes pointers to all 8 texels
+// before reading them, and the tile of (x0 = 31, slice 1) lands in the entry of (x1 = 32, slice
+// 0), so the two texels at x1 in slice 0 read texel 0 of slice 1 instead: slice 0 gives
+// (124 + 0) / 2 = 62, and the sample (62 + 126) / 2 = 94. Only 3D (8 texels over two slices)
+// and only where x0 and x1 lie in different 32-texel tiles: a 3D texture wider than 32 texels.
+TEST(Differential, Softpipe3DLinearAcrossATileEdgeReadsAnotherTile) {
+    auto ctx = gt::make_egl_context(false);
+    ctx->resize(kTile, kTile);
+    on_llvmpipe = gt::gl_renderer().find("llvmpipe") != std::string::npos;
+    std::vector<std::uint8_t> texels(64 * 2 * 4);
+    for (int z = 0; z < 2; ++z)
+        for (int x = 0; x < 64; ++x)
+            for (int c = 0; c < 4; ++c)
+                texels[4 * (64 * z + x) + c] = static_cast<std::uint8_t>(c == 3 ? 255 : 4 * x);
+    auto tex = std::make_shared<gt::ref::Texture>(gt::ref::make_texture(
+        GL_TEXTURE_3D, GL_RGBA, gt::ref::make_level(64, 1, 2, GL_RGBA, texels.data())));
+    Sampler s;
+    s.wrap_s = s.wrap_t = s.wrap_r = GL_CLAMP_TO_EDGE;
+    s.min_filter = s.mag_filter = GL_LINEAR;
+    gt::ref::ProjectiveMap map;
+    map.s = map.t = map.r = {0, 0, 0.5};
+    gt::gl_window_coordinates(kTile, kTile);
+    glClearColor(0, 0, 0, 0);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    GLuint name = 0;
+    glGenTextures(1, &name);
+    glBindTexture(GL_TEXTURE_3D, name);
+    upload(*tex);
+    gt::gl_apply_sampler(GL_TEXTURE_3D, s);
+    glEnable(GL_TEXTURE_3D);
+    gt::gl_draw_projective_quad(map, 0, 0, kTile, kTile);
+    glDisable(GL_TEXTURE_3D);
+    const gt::Image image = ctx->read_pixels();
+    glDeleteTextures(1, &name);
+    EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    gt::ref::Expectation e(kTile, kTile);
+    gt::ref::expect_projective(e, tex, s, map, 0, 0, kTile, kTile);
+    const gt::Verdict v = gt::verify(e, image);
+    EXPECT_EQ(e.ideal(3, 3)[0], 126.0);
+    if (on_llvmpipe) {
+        EXPECT_EQ(image.pixel(3, 3)[0], 126);
+        EXPECT_TRUE(v.pass()) << v.reason();
+    } else {
+        EXPECT_EQ(image.pixel(3, 3)[0], 94) << "softpipe's defect fixed? docs/mesa_defects.md";
+        EXPECT_EQ(v.outside, kTile * kTile) << v.reason();
+    }
+}
+
 // ---- Adversarial cube map directions ---------------------------------------------------------
 // Quads whose directions r, affine across each 16x16 tile (w = 1), put pixel centres exactly on
 // a face's texel centres and edges (face coordinates (sc / |ma| + 1) / 2 with |ma| = 1 and sc,

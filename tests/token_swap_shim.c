@@ -4,7 +4,8 @@
  *   WRAP (glTexParameter WRAP_S, _T, _R), MAG (MAG_FILTER), MIN (MIN_FILTER),
  *   ENV (glTexEnv GL_TEXTURE_ENV_MODE), HINT (glHint's mode),
  *   GLU_IFMT, GLU_FORMAT, GLU_TYPE (gluBuild2DMipmaps' internal format, format, type),
- *   TEX_IFMT, TEX_FORMAT, TEX_TYPE (glTexImage2D's; GLU's own uploads go through it too),
+ *   TEX_IFMT, TEX_FORMAT, TEX_TYPE (glTexImage2D's and glTexImage3D's; GLU's own uploads go
+ *   through them too),
  *   ENABLE (glEnable/glDisable of a texture target), PRIM (glBegin), MATRIX (glMatrixMode);
  * or GT_SWAP="LOG": change nothing, record which tokens of each class the demo passes in
  * which frame (the number of glReadPixels calls before the call: the harness reads every
@@ -137,6 +138,16 @@ void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei wid
          (GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, const void *));
     real(target, level, (GLint)token("TEX_IFMT", (unsigned)internal_format), width, height, border,
          token("TEX_FORMAT", format), token("TEX_TYPE", type), data);
+}
+
+/* glTexImage3D: the same classes as glTexImage2D (a 3D texture's format and type are the same
+ * state; gluBuild3DMipmaps' uploads go through it too). */
+void glTexImage3D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height,
+                  GLsizei depth, GLint border, GLenum format, GLenum type, const void *data) {
+    REAL(void, "glTexImage3D",
+         (GLenum, GLint, GLint, GLsizei, GLsizei, GLsizei, GLint, GLenum, GLenum, const void *));
+    real(target, level, (GLint)token("TEX_IFMT", (unsigned)internal_format), width, height, depth,
+         border, token("TEX_FORMAT", format), token("TEX_TYPE", type), data);
 }
 
 static int texture_target(GLenum cap) {

@@ -148,6 +148,36 @@ try() { # try CLASS FROM TO FRAME
   fi
 }
 
+# Swaps token_swap_equivalences.txt lists for this demo as the same state by construction (each
+# with its reason). In the classes above, two such tokens may still reach the driver's
+# arithmetic by different paths (llvmpipe's GL_MIRRORED_REPEAT weights differ from its
+# GL_CLAMP_TO_EDGE ones by one unit where every coordinate lies in [0, 1], where GL 2.1 section
+# 3.8.7 makes the two the same function): the swap runs on every variant, and every variant
+# that passes unchanged must still pass its reference; one that fails shows the claim wrong.
+# The recorded classes below require byte-identical renders instead (try_equivalent).
+listed_equivalent() {
+  awk -v d="$name" -v c="$1" -v f="$(printf '0x%X' "$2")" -v t="$(printf '0x%X' "$3")" \
+    '$1 == d && $2 == c && toupper($3) == toupper(f) && toupper($4) == toupper(t) { found = 1 }
+     END { exit !found }' "$(dirname "$0")/token_swap_equivalences.txt"
+}
+equivalent=0
+try_listed() { # try_listed CLASS FROM TO
+  local d
+  k=$((k + 1)) d=$work/$k
+  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless \
+    --all-variants --out-dir "$d" --references "$work/none" </dev/null >"$d.log" 2>&1
+  local n; n=$(newly_failing "$d/report.csv")
+  if [ "$n" -eq 0 ] && ! grep -q 'GL error' "$d.log" && [ "$(cat "$d.swaps")" -gt 0 ]; then
+    equivalent=$((equivalent + 1))
+    echo "same       $1 $2 -> $3: every variant still passes, as token_swap_equivalences.txt says"
+  else
+    missed=$((missed + 1))
+    echo "MISSED     $1 $2 -> $3: listed as the same state, but $n variants fail (or a GL error):"
+    cat "$d.log"
+  fi
+  rm -rf "$d"
+}
+
 while read -r cls from; do
   # The first variant that passes FROM and passes unchanged; frame 0 may be init(), whose
   # state every variant inherits, so without one any variant that passes unchanged will do.
@@ -159,7 +189,9 @@ while read -r cls from; do
   if [ -z "$tos" ]; then
     uncovered=$((uncovered + 1)); echo "UNCOVERED  $cls $from: no token to change it to"; continue
   fi
-  for to in $tos; do try "$cls" "$from" "$to" "$frame"; done
+  for to in $tos; do
+    if listed_equivalent "$cls" "$from" "$to"; then try_listed "$cls" "$from" "$to"; else try "$cls" "$from" "$to" "$frame"; fi
+  done
 done < <(awk '!seen[$1 " " $2]++ { print $1, $2 }' "$work/used")
 
 # Texture environment, texgen, blending, depth, units, enables (token_classes.h): every token
@@ -231,12 +263,6 @@ try_recorded() { # try_recorded CLASS FROM TO
 # Swaps token_swap_equivalences.txt lists for this demo as giving the same image by
 # construction (each with its reason): run, and every render must equal the recorder's run
 # byte for byte; a difference fails as a wrong claim.
-listed_equivalent() {
-  awk -v d="$name" -v c="$1" -v f="$(printf '0x%X' "$2")" -v t="$(printf '0x%X' "$3")" \
-    '$1 == d && $2 == c && toupper($3) == toupper(f) && toupper($4) == toupper(t) { found = 1 }
-     END { exit !found }' "$(dirname "$0")/token_swap_equivalences.txt"
-}
-equivalent=0
 try_equivalent() {
   k=$((k + 1))
   GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
