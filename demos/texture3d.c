@@ -174,6 +174,6 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 }
 
 GT_DEMO(.name = "texture3d", .title = "3D textures: carved from a block, light stored in a room",
-        GT_OPTIONS(options), .width = 320, .height = 240, .gl_version = "1.2",
+        GT_OPTIONS(options), .width = 256, .height = 192, .gl_version = "1.2",
         .gl_extensions = "GL_ARB_framebuffer_object", .init = init, .draw = draw,
         .reference = reference)

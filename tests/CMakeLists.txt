@@ -214,7 +214,7 @@ foreach(backend IN LISTS backends)
 endforeach()
 
 # unit: the environment demos' generated images against GL's formulas.
-add_executable(env_patterns_tests env_patterns_test.cpp)
+add_executable(env_patterns_tests env_patterns_test.cpp solid_patterns_test.cpp)
 target_link_libraries(env_patterns_tests PRIVATE gltexlab_textures gltexlab_ref GTest::gtest_main)
 target_compile_options(env_patterns_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(env_patterns_tests TEST_PREFIX unit. PROPERTIES LABELS unit)

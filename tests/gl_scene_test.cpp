@@ -49,11 +49,12 @@ TextureData random_texture(int target, int size, unsigned seed) {
     t.client.resize(faces);
     for (int f = 0; f < faces; ++f)
         for (int s = size; s >= 1; s /= 2) {
-            std::vector<std::uint8_t> data(static_cast<size_t>(s) * s * 4);
+            const int depth = target == GL_TEXTURE_3D ? s : 1;
+            std::vector<std::uint8_t> data(static_cast<size_t>(s) * s * depth * 4);
             for (size_t k = 0; k < data.size(); ++k)
                 data[k] =
                     static_cast<std::uint8_t>(k % 4 == 0 ? 40 * f + (rng() & 31) : rng() & 255);
-            t.ref->faces[f].push_back(gt::ref::make_level(s, s, 1, GL_RGBA, data.data()));
+            t.ref->faces[f].push_back(gt::ref::make_level(s, s, depth, GL_RGBA, data.data()));
             t.client[f].push_back(std::move(data));
         }
     return t;
@@ -70,8 +71,12 @@ GLuint upload(const TextureData &t) {
             const GLenum target = t.ref->target == GL_TEXTURE_CUBE_MAP
                                       ? GL_TEXTURE_CUBE_MAP_POSITIVE_X + static_cast<GLenum>(f)
                                       : static_cast<GLenum>(t.ref->target);
-            glTexImage2D(target, static_cast<GLint>(l), GL_RGBA, level.width, level.height, 0,
-                         GL_RGBA, GL_UNSIGNED_BYTE, t.client[f][l].data());
+            if (target == GL_TEXTURE_3D)
+                glTexImage3D(target, static_cast<GLint>(l), GL_RGBA, level.width, level.height,
+                             level.depth, 0, GL_RGBA, GL_UNSIGNED_BYTE, t.client[f][l].data());
+            else
+                glTexImage2D(target, static_cast<GLint>(l), GL_RGBA, level.width, level.height, 0,
+                             GL_RGBA, GL_UNSIGNED_BYTE, t.client[f][l].data());
         }
     return name;
 }
@@ -81,6 +86,7 @@ void apply_state(const SceneState &state, const GLuint names[2]) {
         glActiveTexture(GL_TEXTURE0 + k);
         const gt::ref::SceneUnit &u = state.units[k];
         glDisable(GL_TEXTURE_2D);
+        glDisable(GL_TEXTURE_3D);
         glDisable(GL_TEXTURE_CUBE_MAP);
         if (!u.texture) continue;
         const GLenum target = static_cast<GLenum>(u.texture->target);
@@ -89,6 +95,7 @@ void apply_state(const SceneState &state, const GLuint names[2]) {
         glEnable(target);
         glTexParameteri(target, GL_TEXTURE_WRAP_S, u.sampler.wrap_s);
         glTexParameteri(target, GL_TEXTURE_WRAP_T, u.sampler.wrap_t);
+        glTexParameteri(target, GL_TEXTURE_WRAP_R, u.sampler.wrap_r);
         glTexParameteri(target, GL_TEXTURE_MIN_FILTER, u.sampler.min_filter);
         glTexParameteri(target, GL_TEXTURE_MAG_FILTER, u.sampler.mag_filter);
         glTexParameterf(target, GL_TEXTURE_MAX_ANISOTROPY_EXT,
@@ -169,6 +176,10 @@ TEST(GlScene, ScenesLieInsideTheBoundsAndOneTokenChangesOutside) {
     const TextureData cube = random_texture(GL_TEXTURE_CUBE_MAP, 128, 3);
     const GLuint names2d[2] = {upload(bricks), upload(light)};
     const GLuint names_cube[2] = {upload(cube), 0};
+    // 32 texels wide at most: softpipe's 3D LINEAR misreads across a 32-texel tile edge
+    // (Differential.Softpipe3DLinearAcrossATileEdgeReadsAnotherTile, docs/mesa_defects.md).
+    const TextureData volume = random_texture(GL_TEXTURE_3D, 32, 5);
+    const GLuint names_3d[2] = {upload(volume), 0};
 
     std::vector<Case> cases;
     {
@@ -241,10 +252,37 @@ TEST(GlScene, ScenesLieInsideTheBoundsAndOneTokenChangesOutside) {
         cases.push_back(c);
     }
 
+    {
+        // A floor through a 3D texture: r runs across it from -1/4 to 5/4 (GL_REPEAT), s and t
+        // recede, so every pixel's lookup blends two slices, and far away two levels of the 3D
+        // chain (each an eighth of the one above): the slide's quadlinear filter.
+        Case c{"floor through a 3D texture, quadlinear", floor_quad(4), {}, {}};
+        for (int k = 0; k < 4; ++k)
+            c.quad[k].texcoord[0].z = k == 1 || k == 2 ? 1.25 : -0.25;
+        gt::ref::SceneUnit &u = c.state.units[0];
+        u.enabled = true;
+        u.texture = volume.ref;
+        u.sampler.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+        u.env.mode = GL_MODULATE;
+        c.changes = {
+            {"min LINEAR", [](SceneState &s) { s.units[0].sampler.min_filter = GL_LINEAR; }},
+            {"min LINEAR_MIPMAP_NEAREST",
+             [](SceneState &s) { s.units[0].sampler.min_filter = GL_LINEAR_MIPMAP_NEAREST; }},
+            {"wrap R CLAMP_TO_EDGE",
+             [](SceneState &s) { s.units[0].sampler.wrap_r = GL_CLAMP_TO_EDGE; }},
+            {"wrap R MIRRORED_REPEAT",
+             [](SceneState &s) { s.units[0].sampler.wrap_r = GL_MIRRORED_REPEAT; }}};
+        cases.push_back(c);
+    }
+
     const bool softpipe = gt::gl_renderer().find("softpipe") != std::string::npos;
     for (const Case &c : cases) {
-        const bool is_cube = c.state.units[0].texture->target == GL_TEXTURE_CUBE_MAP;
-        const gt::Image image = render(c, *ctx, is_cube ? names_cube : names2d);
+        const int target = c.state.units[0].texture->target;
+        const bool is_cube = target == GL_TEXTURE_CUBE_MAP;
+        const gt::Image image = render(c, *ctx,
+                                       is_cube                   ? names_cube
+                                       : target == GL_TEXTURE_3D ? names_3d
+                                                                 : names2d);
         if (is_cube && softpipe) {
             // softpipe's cube map LOD depends on the length of the direction (measured: the
             // same directions scaled by 1/4 render differently; llvmpipe's do not), which GL's
