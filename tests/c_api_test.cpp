@@ -3,11 +3,13 @@
 // scene vs. projective map), and bad input is reported by name, not by a crash.
 #include "ref/c_api.hpp"
 #include "ref/gl_tokens.hpp"
+#include "ref/sampling.hpp"
 #include "ref/screen_quad.hpp"
 
 #include <gtest/gtest.h>
 
 extern "C" void gt_c_api_quad_scene(gt_expect *expect, int wrap, int filter);
+extern "C" void gt_c_api_volume_scene(gt_expect *expect, int wrap_r, int filter);
 
 namespace {
 gt_expect make_expect(int size) {
@@ -53,6 +55,37 @@ TEST(CApi, SceneQuadEqualsTheAnalyticFullscreenQuad) {
                 }
             }
     }
+}
+
+TEST(CApi, SceneCarriesRToA3DTexture) {
+    // Texture coordinate r reaches the 3D texture through gt_ref_vertex and the scene, wrapped
+    // by wrap_r: every pixel's ideal is level 0 filtered at its centre's (s, t, r) (magnified
+    // everywhere: 4 and 8 texels over 64 pixels, 0.19 texel per pixel at most), computed here
+    // straight from the sampler, not through the rasterizer. Tolerance as above.
+    std::uint8_t texels[4 * 4 * 8 * 3];
+    for (int k = 0; k < 4 * 4 * 8 * 3; ++k)
+        texels[k] = static_cast<std::uint8_t>((k * 53 + 7) & 255);
+    const gt::ref::Level level = gt::ref::make_level(4, 4, 8, GL_RGB, texels);
+    for (int wrap : {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT})
+        for (int filter : {GL_NEAREST, GL_LINEAR}) {
+            gt_expect e = make_expect(64);
+            gt_c_api_volume_scene(&e, wrap, filter);
+            ASSERT_EQ(e.error, "");
+            gt::ref::Sampler smp;
+            smp.wrap_s = smp.wrap_t = GL_CLAMP_TO_EDGE;
+            smp.wrap_r = wrap;
+            smp.min_filter = smp.mag_filter = filter;
+            for (int y = 0; y < 64; ++y)
+                for (int x = 0; x < 64; ++x) {
+                    const double s = (x + 0.5) / 64, t = (y + 0.5) / 64;
+                    const gt::ref::Color want =
+                        gt::ref::filter_level(level, smp, 3, filter, {s, t, 1.5 * s - 0.25});
+                    for (int c = 0; c < 3; ++c)
+                        ASSERT_NEAR(e.impl.ideal(x, y)[c], want[c], 1e-6)
+                            << x << ", " << y << " channel " << c << " wrap "
+                            << gt::ref::token_name(wrap) << " " << gt::ref::token_name(filter);
+                }
+        }
 }
 
 TEST(CApi, BadInputIsReportedWithTheReason) {
