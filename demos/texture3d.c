@@ -1,12 +1,13 @@
-/* Slide "3D textures": a texture can be a block of texels, indexed by (s, t, r). glTexImage3D
- * uploads it; glTexCoord3d gives each vertex its place in the block.
+/* Slides "More...: 3D textures" and "2D texture vs 3D texture": a texture can be a block of
+ * texels, indexed by (s, t, r). glTexImage3D uploads it; glTexCoord3d gives each vertex its
+ * place in the block.
  * Carve the object out of a block: the ball's texture coordinates are its own points,
  * (s, t, r) = (p + 1) / 2, so the wood's rings run through it with no seam and no stretch.
  * Store light in a room: a 32^3 volume holds the lamp's light at every point of the room, the
  * ball's shadow included, and each wall reads it where it stands (GL_MODULATE by its colour).
- * Filtering is no longer trilinear but quadlinear: GL_LINEAR blends the 2x2x2 texels around
- * (s, t, r) (a lerp along s, t and r), GL_LINEAR_MIPMAP_LINEAR does that on two levels of the
- * 3D chain (each an eighth of the one above) and lerps between them: four lerps in all.
+ * Filtering is no longer trilinear but quadlinear: GL_LINEAR interpolates the 2x2x2 texels
+ * around (s, t, r) along s, t and r; GL_LINEAR_MIPMAP_LINEAR does that on two levels of the 3D
+ * chain (each an eighth of the one above) and interpolates between them: linear in four.
  * Keys: F filter.  --set filter=linear_mipmap_linear|linear|nearest
  * Try:  ./gltexlab show texture3d --set filter=nearest */
 #include "env_patterns.h"
