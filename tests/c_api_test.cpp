@@ -109,3 +109,73 @@ TEST(CApi, BadInputIsReportedWithTheReason) {
     EXPECT_EQ(g.error, "texture incomplete: no image at base level 3");
     gt_ref_texture_free(one);
 }
+
+// texture2DLod in a vertex shader: at LOD 0 GL magnifies, so the mag filter decides; a quarter
+// texel off a centre GL_LINEAR blends 3/4 and 1/4, GL_NEAREST reads the texel; the interval
+// holds the ideal and stays within the two texels. A higher LOD reads the next level.
+TEST(CApi, ExplicitLodLookupFollowsTheMagFilterAtLodZero) {
+    gt_expect e = make_expect(16);
+    const unsigned char lum[4] = {0, 200, 40, 120}; // 2 x 2, rows bottom-up
+    gt_ref_texture *tex = gt_ref_texture_glu_mipmaps(GL_TEXTURE_2D, GL_LUMINANCE, 2, 2, 1, lum);
+    gt_ref_sampler smp = gt_ref_sampler_defaults(); // GL_NEAREST_MIPMAP_LINEAR
+    smp.wrap_s = smp.wrap_t = GL_CLAMP_TO_EDGE;
+    double v[4], lo[4], hi[4];
+    const double s = 0.375, t = 0.25; // texel (0, 0) centre + a quarter texel in s
+    smp.mag_filter = GL_LINEAR;
+    gt_ref_texture_lookup_lod(&e, tex, &smp, s, t, 0.0, v, lo, hi);
+    ASSERT_EQ(e.error, "");
+    EXPECT_NEAR(v[0], (0.75 * 0 + 0.25 * 200) / 255.0, 1e-12);
+    EXPECT_LE(lo[0], v[0]);
+    EXPECT_GE(hi[0], v[0]);
+    EXPECT_GE(lo[0], 0.0);
+    EXPECT_LE(hi[0], 200 / 255.0);
+    smp.mag_filter = GL_NEAREST;
+    gt_ref_texture_lookup_lod(&e, tex, &smp, s, t, 0.0, v, lo, hi);
+    EXPECT_NEAR(v[0], 0.0, 1e-12);
+    EXPECT_LT(hi[0], 25 / 255.0);
+    // LOD 1: the 1x1 level, the four texels' mean (GLU's box filter).
+    gt_ref_texture_lookup_lod(&e, tex, &smp, s, t, 1.0, v, lo, hi);
+    EXPECT_NEAR(v[0], 90 / 255.0, 1.0 / 255);
+    EXPECT_EQ(e.error, "");
+    gt_ref_texture_free(tex);
+}
+
+// gt_ref_scene_position_latitude: a white triangle whose right edge runs down the middle of a
+// 16 x 16 image (window x = 8, pixel centres 0.5 either side). Snapping alone (0.088 pixel)
+// leaves both neighbours certain; an object error e under an identity projection moves a vertex
+// by e * 8 pixels per axis, so e = 0.06 (0.48 pixel along x and y: 0.68 in all) makes both
+// columns either colour. The vertex shader's move widens coverage as snapping does.
+TEST(CApi, PositionLatitudeWidensCoverageByItsWindowDistance) {
+    const float clear[4] = {0, 0, 0, 1};
+    double identity[16];
+    gt_ref_matrix_identity(identity);
+    gt_ref_vertex v[3] = {};
+    const double corners[3][2] = {{-1, -1}, {0, -1}, {0, 3}};
+    for (int k = 0; k < 3; ++k) {
+        v[k].position[0] = corners[k][0], v[k].position[1] = corners[k][1], v[k].position[3] = 1;
+        for (int c = 0; c < 4; ++c)
+            v[k].color[c] = 1;
+    }
+    for (double error : {0.0, 0.06}) {
+        gt_expect e = make_expect(16);
+        gt_ref_scene *scene = gt_ref_scene_begin(&e, clear, identity, identity);
+        gt_ref_scene_position_latitude(scene, error);
+        gt_ref_scene_triangle(scene, v);
+        gt_ref_scene_end(scene);
+        ASSERT_EQ(e.error, "");
+        glm::u8vec4 lo, hi;
+        e.impl.byte_bounds(7, 2, lo, hi); // inside, 0.5 from the edge
+        EXPECT_EQ(hi.r, 255);
+        EXPECT_EQ(lo.r, error == 0.0 ? 255 : 0) << "error " << error;
+        e.impl.byte_bounds(8, 2, lo, hi); // outside, 0.5 from the edge
+        EXPECT_EQ(lo.r, 0);
+        EXPECT_EQ(hi.r, error == 0.0 ? 0 : 255) << "error " << error;
+        e.impl.byte_bounds(10, 2, lo, hi); // 2.5 outside: certain either way
+        EXPECT_EQ(hi.r, 0);
+    }
+    gt_expect bad = make_expect(16);
+    gt_ref_scene *scene = gt_ref_scene_begin(&bad, clear, identity, identity);
+    gt_ref_scene_position_latitude(scene, -1.0);
+    gt_ref_scene_end(scene);
+    EXPECT_NE(bad.error.find("position latitude"), std::string::npos) << bad.error;
+}
