@@ -43,6 +43,11 @@ set(GLTEXLAB_EXTRA_SIZES_magnification 12x12 97x61)
 # a texel centre of a mirrored copy reads the next texel (docs/mesa_defects.md); 3 pixels per
 # texel puts a pixel centre on every texel centre.
 set(GLTEXLAB_EXPECTED_FAILURES_wrap_modes_96x96_softpipe wrap-mirrored_repeat_filter-linear)
+# softpipe's 3D GL_LINEAR reads another slice's tile where the 8 texels straddle x = 32 (the wood
+# is 64 texels wide, docs/mesa_defects.md), a band one texel wide through the ball's middle: at
+# 97x61 two pixels of GL_LINEAR fall in it (measured), none of the mipmapped filter's, which
+# reads coarser levels there, and at 61x97 none of either.
+set(GLTEXLAB_EXPECTED_FAILURES_texture3d_97x61_softpipe filter-linear)
 # The default-size defects (expected_failures.txt, tests/CMakeLists.txt) show at the extra sizes
 # too, measured per size: llvmpipe's uncapped anisotropy (N = 16 happens to stay inside at 61x97)
 # and softpipe's cube-map LOD, which ignores the face projection.
