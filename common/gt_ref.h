@@ -34,6 +34,16 @@ gt_ref_texture *gt_ref_texture_glu_mipmaps(int target, int format, int width, in
 /* Adds levels 1.. to texture as glGenerateMipmap (or GL_GENERATE_MIPMAP) does on the driver
  * the expectation is for (llvmpipe or softpipe). */
 void gt_ref_texture_generate_mipmaps(gt_expect *expect, gt_ref_texture *texture);
+/* glTexImage1D/2D of one more level of a GL_TEXTURE_1D or _2D texture made above: level
+ * `level` (0 .. 14; 0 replaces the base image) becomes width x height texels (height 1 for 1D)
+ * in the texture's format, as glTexImage2D(target, level, ...) stores it, one call a level.
+ * Any sizes are kept, as GL keeps them: if the levels a mipmapped min filter reads do not halve
+ * from the base level (GL 2.1 section 3.8.10: each max(1, floor(base / 2^k)), none missing),
+ * sampling is refused with the level that breaks the chain, where GL would draw the unit as
+ * untextured. A bad call (a level out of range, a size <= 0, NULL texels, a 3D or cube map
+ * texture) leaves the texture unusable: its next use reports the call and the reason. */
+void gt_ref_texture_set_level(gt_ref_texture *texture, int level, int width, int height,
+                              const unsigned char *texels);
 
 /* The sampling state of a texture object and its unit. Start from gt_ref_sampler_defaults()
  * (GL's initial state) and set what the demo sets with glTexParameter / glTexEnv. */

@@ -7,6 +7,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
 extern "C" void gt_c_api_quad_scene(gt_expect *expect, int wrap, int filter);
 
 namespace {
@@ -75,4 +81,163 @@ TEST(CApi, BadInputIsReportedWithTheReason) {
     gt_expect_texture_2d(&g, 0, 0, one, &smp, 0.5, 0.5, 0.1, 0, 0, 0.1);
     EXPECT_EQ(g.error, "texture incomplete: no image at base level 3");
     gt_ref_texture_free(one);
+}
+
+// ---- gt_ref_texture_set_level: a chain uploaded level by level (slide "Mipmaps") ----------
+
+namespace {
+// level k of a chain: every texel the same colour, (40 k + 10, 200 - 30 k, 17 k), so the level a
+// sample read is the colour it returns.
+std::vector<unsigned char> solid_level(int k, int width, int height) {
+    std::vector<unsigned char> rgb;
+    for (int n = 0; n < width * height; ++n)
+        rgb.insert(rgb.end(), {static_cast<unsigned char>(40 * k + 10),
+                               static_cast<unsigned char>(200 - 30 * k),
+                               static_cast<unsigned char>(17 * k)});
+    return rgb;
+}
+glm::dvec3 solid_color(int k) {
+    return {40.0 * k + 10, 200.0 - 30 * k, 17.0 * k};
+}
+
+// An 8x4 texture with levels 0..3 (8x4, 4x2, 2x1, 1x1) set one call a level; level `skip`
+// left out, level `wrong` given as wrong_w x wrong_h.
+gt_ref_texture *chain_8x4(int skip = -1, int wrong = -1, int wrong_w = 0, int wrong_h = 0) {
+    gt_ref_texture *tex =
+        gt_ref_texture_image(GL_TEXTURE_2D, GL_RGB, 8, 4, 1, solid_level(0, 8, 4).data());
+    for (int k = 1, w = 4, h = 2; k <= 3; ++k, w = std::max(w / 2, 1), h = std::max(h / 2, 1)) {
+        if (k == skip) continue;
+        const int lw = k == wrong ? wrong_w : w, lh = k == wrong ? wrong_h : h;
+        gt_ref_texture_set_level(tex, k, lw, lh, solid_level(k, lw, lh).data());
+    }
+    return tex;
+}
+
+// The ideal at one pixel sampled at lambda (rho = 2^lambda along x; the base is 8 wide).
+glm::dvec4 sample_at_lambda(gt_ref_texture *tex, gt_ref_sampler smp, double lambda,
+                            std::string *error = nullptr) {
+    gt_expect e = make_expect(1);
+    gt_expect_texture_2d(&e, 0, 0, tex, &smp, 0.3, 0.6, std::exp2(lambda) / 8, 0, 0, 0);
+    if (error) *error = e.error;
+    return e.error.empty() ? e.impl.ideal(0, 0) : glm::dvec4(-1);
+}
+} // namespace
+
+TEST(CApiSetLevel, EachLevelIsReadWhereLambdaChoosesIt) {
+    gt_ref_texture *tex = chain_8x4();
+    gt_ref_sampler smp = gt_ref_sampler_defaults();
+    smp.min_filter = GL_NEAREST_MIPMAP_NEAREST;
+    // d = ceil(lambda + 1/2) - 1 (GL 2.1 eq. 3.19): lambda 0.25 -> 0, 1.25 -> 1, 1.75 -> 2;
+    // beyond q = 3 the last level.
+    const std::pair<double, int> cases[] = {{0.25, 0}, {1.25, 1}, {1.75, 2}, {2.9, 3}, {6.0, 3}};
+    for (auto [lambda, level] : cases) {
+        std::string error;
+        const glm::dvec4 c = sample_at_lambda(tex, smp, lambda, &error);
+        ASSERT_EQ(error, "") << lambda;
+        EXPECT_EQ(glm::dvec3(c), solid_color(level)) << "lambda " << lambda;
+    }
+    // Trilinear between levels 1 and 2 at lambda 1.25: 3/4 of level 1, 1/4 of level 2.
+    smp.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+    const glm::dvec4 c = sample_at_lambda(tex, smp, 1.25);
+    const glm::dvec3 want = 0.75 * solid_color(1) + 0.25 * solid_color(2);
+    for (int ch = 0; ch < 3; ++ch)
+        EXPECT_NEAR(c[ch], want[ch], 1e-9) << ch;
+    gt_ref_texture_free(tex);
+}
+
+TEST(CApiSetLevel, ANonPowerOfTwoChainHalvesRoundingDown) {
+    // 5x3, 2x1, 1x1 (GL 2.0: floor, at least 1) is complete; 3x2 at level 1 (rounded up) is not.
+    gt_ref_texture *tex =
+        gt_ref_texture_image(GL_TEXTURE_2D, GL_RGB, 5, 3, 1, solid_level(0, 5, 3).data());
+    gt_ref_texture_set_level(tex, 1, 2, 1, solid_level(1, 2, 1).data());
+    gt_ref_texture_set_level(tex, 2, 1, 1, solid_level(2, 1, 1).data());
+    gt_ref_sampler smp = gt_ref_sampler_defaults();
+    smp.min_filter = GL_NEAREST_MIPMAP_NEAREST;
+    std::string error;
+    EXPECT_EQ(glm::dvec3(sample_at_lambda(tex, smp, 9.0, &error)), solid_color(2)) << error;
+    gt_ref_texture_set_level(tex, 1, 3, 2, solid_level(1, 3, 2).data()); // replaces level 1
+    sample_at_lambda(tex, smp, 0.9, &error);
+    EXPECT_EQ(error, "texture incomplete: level 1 is 3x2, mipmapping needs 2x1");
+    gt_ref_texture_free(tex);
+}
+
+TEST(CApiSetLevel, AnIncompleteChainIsRefusedNamingTheLevel) {
+    gt_ref_sampler smp = gt_ref_sampler_defaults();
+    smp.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+    std::string error;
+    gt_ref_texture *gap = chain_8x4(/*skip=*/2);
+    sample_at_lambda(gap, smp, 0.5, &error);
+    EXPECT_EQ(error, "texture incomplete: min filter GL_LINEAR_MIPMAP_LINEAR needs level 2 "
+                     "(2x1), which has no image");
+    gt_ref_texture *wrong = chain_8x4(-1, /*wrong=*/1, 4, 4);
+    sample_at_lambda(wrong, smp, 0.5, &error);
+    EXPECT_EQ(error, "texture incomplete: level 1 is 4x4, mipmapping needs 4x2");
+    gt_ref_texture *short_chain =
+        gt_ref_texture_image(GL_TEXTURE_2D, GL_RGB, 8, 4, 1, solid_level(0, 8, 4).data());
+    gt_ref_texture_set_level(short_chain, 1, 4, 2, solid_level(1, 4, 2).data());
+    sample_at_lambda(short_chain, smp, 0.5, &error);
+    EXPECT_EQ(error, "texture incomplete: min filter GL_LINEAR_MIPMAP_LINEAR needs level 2 "
+                     "(2x1), the texture has 2 levels");
+
+    // Only the levels the sampler can read count (GL 2.1 section 3.8.10: base .. q): a
+    // non-mipmapped min filter reads the base level alone, GL_TEXTURE_MAX_LEVEL 1 stops at 1,
+    // and from base level 2 the wrong level 1 lies below the chain.
+    smp.min_filter = GL_LINEAR;
+    EXPECT_EQ(glm::dvec3(sample_at_lambda(gap, smp, 2.0, &error)), solid_color(0)) << error;
+    smp.min_filter = GL_NEAREST_MIPMAP_NEAREST;
+    smp.max_level = 1;
+    EXPECT_EQ(glm::dvec3(sample_at_lambda(gap, smp, 5.0, &error)), solid_color(1)) << error;
+    smp.max_level = 1000;
+    smp.base_level = 2;
+    EXPECT_EQ(glm::dvec3(sample_at_lambda(wrong, smp, 0.0, &error)), solid_color(2)) << error;
+    EXPECT_EQ(glm::dvec3(sample_at_lambda(wrong, smp, 3.0, &error)), solid_color(3)) << error;
+    // A base level left without an image.
+    smp.base_level = 2;
+    sample_at_lambda(gap, smp, 0.0, &error);
+    EXPECT_EQ(error, "texture incomplete: no image at base level 2");
+    gt_ref_texture_free(gap);
+    gt_ref_texture_free(wrong);
+    gt_ref_texture_free(short_chain);
+}
+
+TEST(CApiSetLevel, ABadCallMakesTheTextureReportItAtItsNextUse) {
+    const unsigned char texel[6] = {1, 2, 3, 4, 5, 6};
+    gt_ref_sampler smp = gt_ref_sampler_defaults();
+    smp.min_filter = GL_NEAREST;
+    auto first_use = [&](gt_ref_texture *tex) {
+        std::string error;
+        sample_at_lambda(tex, smp, 0.0, &error);
+        gt_ref_texture_free(tex);
+        return error;
+    };
+    auto rgb_1x1 = [&] { return gt_ref_texture_image(GL_TEXTURE_2D, GL_RGB, 1, 1, 1, texel); };
+    const std::string prefix = "reference: texture could not be made: gt_ref_texture_set_level";
+
+    gt_ref_texture *tex = rgb_1x1();
+    gt_ref_texture_set_level(tex, 15, 1, 1, texel);
+    gt_ref_texture_set_level(tex, 1, 1, 1, texel); // a good call after a bad one: still bad
+    EXPECT_EQ(first_use(tex), prefix + "(level 15, 1x1): set_level: level 15 is outside 0..14 "
+                                       "(log2 of GL_MAX_TEXTURE_SIZE 16384)");
+    tex = rgb_1x1();
+    gt_ref_texture_set_level(tex, -1, 1, 1, texel);
+    EXPECT_NE(first_use(tex).find("level -1 is outside 0..14"), std::string::npos);
+    tex = rgb_1x1();
+    gt_ref_texture_set_level(tex, 1, 0, 1, texel);
+    EXPECT_EQ(first_use(tex), prefix + "(level 1, 0x1): texture: size 0x1x1 is not positive");
+    tex = rgb_1x1();
+    gt_ref_texture_set_level(tex, 1, 1, 1, nullptr);
+    EXPECT_EQ(first_use(tex), prefix + "(level 1, 1x1): no texels");
+    tex = gt_ref_texture_image(GL_TEXTURE_1D, GL_RGB, 2, 1, 1, texel);
+    gt_ref_texture_set_level(tex, 1, 1, 2, texel);
+    EXPECT_EQ(first_use(tex), prefix + "(level 1, 1x2): set_level: a GL_TEXTURE_1D level is one "
+                                       "texel high, not 2");
+    tex = gt_ref_texture_image(GL_TEXTURE_3D, GL_RGB, 1, 1, 1, texel);
+    gt_ref_texture_set_level(tex, 1, 1, 1, texel);
+    EXPECT_EQ(first_use(tex), prefix + "(level 1, 1x1): set_level: the texture is "
+                                       "GL_TEXTURE_3D, not GL_TEXTURE_1D or GL_TEXTURE_2D");
+    // A texture that could not be made keeps its own reason.
+    gt_ref_texture *none = gt_ref_texture_image(GL_TEXTURE_2D, GL_RGB, 0, 1, 1, texel);
+    gt_ref_texture_set_level(none, 1, 1, 1, texel);
+    EXPECT_EQ(first_use(none),
+              "reference: texture could not be made: texture: size 0x1x1 is not positive");
 }

@@ -21,14 +21,21 @@ void throw_missing_texture() {
         "reference: texture could not be made: " +
         (texture_error.empty() ? std::string("unknown reason") : texture_error));
 }
+const std::shared_ptr<const Texture> &texture_of(const gt_ref_texture *texture) {
+    if (!texture) throw_missing_texture();
+    if (!texture->error.empty())
+        throw std::invalid_argument("reference: texture could not be made: " + texture->error);
+    return texture->texture;
+}
 } // namespace gt::ref
 
 using gt::ref::record_errors;
+using gt::ref::texture_of;
 
 namespace {
 template <class F> gt_ref_texture *make_texture(F &&f) {
     try {
-        return new gt_ref_texture{std::make_shared<const gt::ref::Texture>(f())};
+        return new gt_ref_texture{std::make_shared<const gt::ref::Texture>(f()), {}};
     } catch (const std::exception &e) {
         gt::ref::record_texture_error(e.what());
         return nullptr; // its first use reports the reason
@@ -108,9 +115,25 @@ gt_ref_texture *gt_ref_texture_glu_mipmaps(int target, int format, int width, in
         [&] { return gt::ref::glu_build_mipmaps(target, format, width, height, depth, texels); });
 }
 
+void gt_ref_texture_set_level(gt_ref_texture *texture, int level, int width, int height,
+                              const unsigned char *texels) {
+    // NULL keeps its constructor's reason; a handle that failed before keeps its first error.
+    if (!texture || !texture->error.empty()) return;
+    try {
+        if (!texels) throw std::invalid_argument("no texels");
+        auto copy = std::make_shared<gt::ref::Texture>(*texture->texture);
+        gt::ref::set_level(*copy, level,
+                           gt::ref::make_level(width, height, 1, copy->base_format, texels));
+        texture->texture = copy; // expectations made before keep the levels they saw
+    } catch (const std::exception &e) {
+        texture->error = "gt_ref_texture_set_level(level " + std::to_string(level) + ", " +
+                         std::to_string(width) + "x" + std::to_string(height) + "): " + e.what();
+    }
+}
+
 void gt_ref_texture_generate_mipmaps(gt_expect *expect, gt_ref_texture *texture) {
     record_errors(expect, [&] {
-        if (!texture) gt::ref::throw_missing_texture();
+        texture_of(texture);
         gt::ref::MipmapGenerator generator;
         if (expect->renderer == "llvmpipe")
             generator = gt::ref::MipmapGenerator::llvmpipe;
@@ -142,14 +165,14 @@ void gt_expect_texture_2d(gt_expect *expect, int x, int y, const gt_ref_texture 
                           const gt_ref_sampler *sampler, double s, double t, double dsdx,
                           double dtdx, double dsdy, double dtdy) {
     record_errors(expect, [&] {
-        if (!texture) gt::ref::throw_missing_texture();
+        const auto &tex = texture_of(texture);
         if (!sampler) throw std::invalid_argument("reference: gt_expect_texture_2d: no sampler");
         const gt::ref::Sampler smp = to_sampler(*sampler);
-        gt::ref::check_complete(*texture->texture, smp); // before reading its base level
-        const gt::ref::Level &base = texture->texture->level(smp.base_level);
+        gt::ref::check_complete(*tex, smp); // before reading its base level
+        const gt::ref::Level &base = tex->level(smp.base_level);
         const gt::ref::TexelDerivatives d = gt::ref::texel_derivatives(
             {dsdx, dtdx, 0}, {dsdy, dtdy, 0}, 2, {base.width, base.height, 1});
-        expect->impl.set_texture_sample(x, y, texture->texture, smp, {s, t, 0}, &d, 1);
+        expect->impl.set_texture_sample(x, y, tex, smp, {s, t, 0}, &d, 1);
     });
 }
 
@@ -157,8 +180,7 @@ void gt_expect_fullscreen_quad(gt_expect *expect, const gt_ref_texture *texture,
                                const gt_ref_sampler *sampler, double s0, double t0, double s1,
                                double t1) {
     record_errors(expect, [&] {
-        if (!texture) gt::ref::throw_missing_texture();
-        gt::ref::expect_fullscreen_quad(expect->impl, texture->texture, to_sampler(*sampler),
+        gt::ref::expect_fullscreen_quad(expect->impl, texture_of(texture), to_sampler(*sampler),
                                         {s0, t0}, {s1, t1});
     });
 }

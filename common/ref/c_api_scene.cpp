@@ -103,10 +103,10 @@ void gt_ref_scene_unit(gt_ref_scene *s, int unit, const gt_ref_texture *texture,
                        const gt_ref_sampler *sampler, const gt_ref_texenv *env) {
     record_errors(s->expect, [&] {
         gt::ref::SceneUnit &u = scene_unit(s, unit);
-        if (!texture) gt::ref::throw_missing_texture();
+        const auto &tex = gt::ref::texture_of(texture);
         u.enabled = true;
         if (!sampler || !env) throw std::invalid_argument("reference: unit needs sampler and env");
-        u.texture = texture->texture;
+        u.texture = tex;
         u.sampler = gt::ref::to_sampler(*sampler);
         u.env.mode = env->mode;
         for (int c = 0; c < 4; ++c)

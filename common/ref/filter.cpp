@@ -81,7 +81,13 @@ void check_complete(const Texture &tex, const Sampler &smp) {
         throw std::invalid_argument("reference: GL_TEXTURE_MIN_LOD " + std::to_string(smp.min_lod) +
                                     " > GL_TEXTURE_MAX_LOD " + std::to_string(smp.max_lod) +
                                     ": GL leaves lambda undefined");
-    if (smp.base_level < 0 || smp.base_level >= tex.level_count())
+    // GL 2.1 section 3.8.10. GL itself draws an incomplete texture as if texturing were
+    // disabled on its unit; the reference refuses it instead, naming the level: a demo that
+    // meant to texture must not pass by drawing untextured geometry.
+    bool base_image = smp.base_level >= 0 && smp.base_level < tex.level_count();
+    for (const auto &face : tex.faces)
+        base_image = base_image && face[smp.base_level].has_image();
+    if (!base_image)
         throw std::invalid_argument("texture incomplete: no image at base level " +
                                     std::to_string(smp.base_level));
     if (!is_mipmapped(smp.min_filter)) return;
@@ -95,6 +101,12 @@ void check_complete(const Texture &tex, const Sampler &smp) {
                 "texture incomplete: min filter " + token_name(smp.min_filter) + " needs level " +
                 std::to_string(l) + " (" + size_text(want, dims) + "), the texture has " +
                 std::to_string(tex.level_count()) + " levels");
+        for (const auto &face : tex.faces)
+            if (!face[l].has_image())
+                throw std::invalid_argument("texture incomplete: min filter " +
+                                            token_name(smp.min_filter) + " needs level " +
+                                            std::to_string(l) + " (" + size_text(want, dims) +
+                                            "), which has no image");
         for (const auto &face : tex.faces)
             if (level_size(face[l]) != want)
                 throw std::invalid_argument("texture incomplete: level " + std::to_string(l) +

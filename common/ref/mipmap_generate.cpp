@@ -230,7 +230,8 @@ Level generate_mipmap_level(const Level &src, MipmapGenerator generator) {
 
 void generate_mipmaps(Texture &tex, MipmapGenerator generator, int base_level) {
     for (auto &levels : tex.faces) {
-        if (base_level < 0 || base_level >= static_cast<int>(levels.size()))
+        if (base_level < 0 || base_level >= static_cast<int>(levels.size()) ||
+            !levels[static_cast<size_t>(base_level)].has_image())
             throw std::invalid_argument("generate_mipmaps: no base level " +
                                         std::to_string(base_level));
         levels.resize(static_cast<size_t>(base_level) + 1);

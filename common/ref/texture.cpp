@@ -85,4 +85,21 @@ Texture make_texture_2d(int width, int height, int components, const std::uint8_
     return make_texture(GL_TEXTURE_2D, format, make_level(width, height, 1, format, data));
 }
 
+void set_level(Texture &tex, int level, Level image) {
+    if (tex.target != GL_TEXTURE_1D && tex.target != GL_TEXTURE_2D)
+        throw std::invalid_argument("set_level: the texture is " + token_name(tex.target) +
+                                    ", not GL_TEXTURE_1D or GL_TEXTURE_2D");
+    if (level < 0 || level > kMaxTextureLevel)
+        throw std::invalid_argument("set_level: level " + std::to_string(level) +
+                                    " is outside 0.." + std::to_string(kMaxTextureLevel) +
+                                    " (log2 of GL_MAX_TEXTURE_SIZE 16384)");
+    if (tex.target == GL_TEXTURE_1D && image.height != 1)
+        throw std::invalid_argument("set_level: a GL_TEXTURE_1D level is one texel high, not " +
+                                    std::to_string(image.height));
+    std::vector<Level> &levels = tex.faces.at(0);
+    if (level >= static_cast<int>(levels.size()))
+        levels.resize(static_cast<size_t>(level) + 1, Level{0, 1, 1, {}});
+    levels[static_cast<size_t>(level)] = std::move(image);
+}
+
 } // namespace gt::ref

@@ -14,6 +14,7 @@ namespace gt::ref {
 using Texel = glm::u8vec4;
 
 // One mipmap level (of one cube face): width x height x depth texels, i fastest, then j, k.
+// width 0: no image was specified at this level (a gap set_level left below a higher one).
 struct Level {
     int width = 0;
     int height = 1;
@@ -25,6 +26,7 @@ struct Level {
     }
     const Texel &at(int i, int j, int k = 0) const { return texels[index(i, j, k)]; }
     Texel &at(int i, int j, int k = 0) { return texels[index(i, j, k)]; }
+    bool has_image() const { return width > 0; }
 };
 
 // A texture object's images: faces[f][l] is level l of face f. One face unless the target is
@@ -53,5 +55,17 @@ Texture make_texture(int target, int base_format, Level level0);
 
 // A 2D texture, level 0 only. components 3 (GL_RGB) or 4 (GL_RGBA).
 Texture make_texture_2d(int width, int height, int components, const std::uint8_t *data);
+
+// The highest level glTexImage accepts on Mesa 22.3.6's llvmpipe and softpipe:
+// log2(GL_MAX_TEXTURE_SIZE = 16384) (GL 2.1 section 3.8.1: a higher level is INVALID_VALUE).
+constexpr int kMaxTextureLevel = 14;
+
+// glTexImage1D/2D(target, level, ...) of a 1D or 2D texture: level `level` becomes image (in
+// the texture's base format), replacing one that was there; levels between the last one and
+// it stay without an image. Any size is stored, as GL stores it: whether the levels form a
+// complete chain (GL 2.1 section 3.8.10) is check_complete's question when a sampler reads
+// them. Throws std::invalid_argument for a level outside 0..kMaxTextureLevel, a cube map or 3D
+// texture, or a 1D image more than one texel high.
+void set_level(Texture &tex, int level, Level image);
 
 } // namespace gt::ref
