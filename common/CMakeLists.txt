@@ -24,7 +24,7 @@ target_compile_options(gltexlab_verify PRIVATE ${GLTEXLAB_WARNINGS})
 # Headless contexts. Order matters (see the top-level CMakeLists): OSMesa first, then GLU,
 # then EGL and GLFW; never libGL or libOpenGL.
 add_library(gltexlab_backends STATIC backend_gl.cpp backend_egl.cpp backend_osmesa.cpp
-  gl_state.cpp)
+  gl_state.cpp mip_chain.cpp)
 target_include_directories(gltexlab_backends PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(gltexlab_backends PRIVATE ${GLTEXLAB_WARNINGS})
 target_link_libraries(gltexlab_backends PUBLIC
@@ -32,7 +32,7 @@ target_link_libraries(gltexlab_backends PUBLIC
 
 # The harness: main(), command line, headless runs, the window. Linked into every demo.
 add_library(gltexlab_harness STATIC main.cpp cli.cpp variants.cpp headless.cpp window.cpp
-  gl_checks.cpp overlay.cpp report_csv.cpp view.cpp shader.cpp)
+  gl_checks.cpp overlay.cpp report_csv.cpp view.cpp shader.cpp notes.cpp)
 target_include_directories(gltexlab_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gltexlab_harness PRIVATE
   GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images"

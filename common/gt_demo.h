@@ -91,6 +91,22 @@ typedef struct gt_view {
 } gt_view;
 gt_view gt_current_view(void);
 
+/* A line for the student, printf-style: what the demo built or draws, which the picture
+ * alone does not say (a mipmap chain's sizes, what it costs). From init(): about what exists
+ * for the whole run; from draw(): about that frame's state. The harness places them: in the
+ * window's overlay under the options (init()'s, then the current frame's) and on stdout after
+ * the keys line; headless after the run's result line, each distinct line once. Called
+ * anywhere else, the line is printed at once. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 1, 2)))
+#endif
+void gt_note(const char *format, ...);
+/* Notes the mipmap chain of the texture bound to GL_TEXTURE_2D as GL holds it: label, each
+ * level's size (glGetTexLevelParameteriv, level 0 up to the first without an image), their
+ * total and how much more than base_texels that is, base_name saying whose ("level 0's",
+ * "the image's"): "label 64x64 32x32 ... 1x1 = 5461 texels, +33.33% over level 0's 4096". */
+void gt_note_mip_chain(const char *label, const char *base_name, long base_texels);
+
 /* The framebuffer object the harness renders every frame into (headless and in the window,
  * which then copies it to the screen): a demo that renders to a texture through its own FBO
  * binds this one back, not 0. */

@@ -2,6 +2,7 @@
 
 #include "backend.hpp"
 #include "gl_checks.hpp"
+#include "notes.hpp"
 #include "ref/c_api.hpp"
 #include "reference_views.hpp"
 #include "report_csv.hpp"
@@ -31,6 +32,7 @@ struct Renderer {
     int width, height;
 
     std::unique_ptr<GlErrorLog> errors;
+    std::vector<std::string> init_notes; // gt_note lines from init()
 
     Renderer(const gt_demo &d, const Settings &s)
         : demo(d), width(s.width ? s.width : d.width), height(s.height ? s.height : d.height) {
@@ -39,19 +41,27 @@ struct Renderer {
         context->resize(width, height);
         check_requirements(demo);
         errors = std::make_unique<GlErrorLog>();
-        if (demo.init) demo.init();
+        if (demo.init) {
+            NoteCapture capture(init_notes);
+            demo.init();
+        }
         const std::string e = errors->take("init()");
         if (!e.empty()) throw std::runtime_error(e); // no variant can be right after that
     }
 
     // Frame N of the demo: update(1/60 s) N-1 times, then one draw (frames in between are
-    // not drawn: nobody looks at them headless). *gl_error: the errors draw() raised.
-    Image render(const std::vector<gt_value> &values, int frames, std::string *gl_error) {
+    // not drawn: nobody looks at them headless). *gl_error: the errors draw() raised; *notes
+    // its gt_note lines.
+    Image render(const std::vector<gt_value> &values, int frames, std::string *gl_error,
+                 std::vector<std::string> *notes) {
         if (demo.update)
             for (int f = 1; f < frames; ++f)
                 demo.update(1.0 / 60.0);
         glViewport(0, 0, width, height);
-        demo.draw(values.data(), width, height);
+        {
+            NoteCapture capture(*notes);
+            demo.draw(values.data(), width, height);
+        }
         *gl_error = errors->take("draw()");
         return context->read_pixels();
     }
@@ -72,6 +82,7 @@ struct VariantResult {
     bool has_diff = false;   // diff and mask images were written
     std::string write_error; // a render, diff or mask that could not be written, and why
     double render_ms = 0, reference_ms = 0, verify_ms = 0;
+    std::vector<std::string> notes; // gt_note lines of its draw()
     bool pass() const { return reference_ok && verdict.pass() && golden_ok && write_error.empty(); }
 };
 
@@ -125,7 +136,7 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     auto t0 = Clock::now();
     std::string gl_error;
     const Image image =
-        renderer.render(option_values(demo, drawn), s.frames ? s.frames : 1, &gl_error);
+        renderer.render(option_values(demo, drawn), s.frames ? s.frames : 1, &gl_error, &r.notes);
     r.render_ms = ms_since(t0);
     if (!out_png.empty()) write(out_png, image);
     if (!s.verify && !s.all_variants && !s.mutation_test) return r;
@@ -177,6 +188,16 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     return r;
 }
 
+// The demo's notes, after the harness's lines: init()'s, then each distinct line its draw()
+// gave over the variants run, indented under the result.
+void print_notes(const Renderer &renderer, const std::vector<const VariantResult *> &results) {
+    std::vector<std::string> lines = renderer.init_notes;
+    for (const VariantResult *r : results)
+        add_distinct(lines, r->notes);
+    for (const auto &l : lines)
+        printf("  %s\n", l.c_str());
+}
+
 int run_single(Renderer &renderer, const Settings &s) {
     const gt_demo &demo = renderer.demo;
     Choices choices = default_choices(demo);
@@ -185,11 +206,15 @@ int run_single(Renderer &renderer, const Settings &s) {
     const VariantResult r =
         run_variant(renderer, s, choices, drawn_choices(demo, s, choices), s.out);
     if (!r.write_error.empty()) throw std::runtime_error(r.write_error);
-    if (!s.verify) return 0;
+    if (!s.verify) {
+        print_notes(renderer, {&r});
+        return 0;
+    }
     printf("%s %s [%s %s]: %s; max error %.2f/255, PSNR %.1f dB; golden: %s\n", demo.name,
            r.label.c_str(), s.backend.c_str(), renderer.renderer_name().c_str(),
            r.pass() ? "pass" : "FAIL", r.verdict.max_error, r.verdict.psnr, r.golden.c_str());
     if (!r.reference_ok || !r.verdict.pass()) printf("  reference: %s\n", r.reason.c_str());
+    print_notes(renderer, {&r});
     return r.pass() ? 0 : 1;
 }
 
@@ -256,6 +281,10 @@ int run_all(Renderer &renderer, const Settings &s) {
         else if (!r.golden_ok)
             printf("golden: %s\n", r.golden.c_str());
     }
+    std::vector<const VariantResult *> all;
+    for (const auto &r : results)
+        all.push_back(&r);
+    print_notes(renderer, all);
     const std::string csv_error = csv.finish();
     if (!csv_error.empty()) fprintf(stderr, "%s: %s\n", demo.name, csv_error.c_str());
     return passed == static_cast<int>(results.size()) && csv_error.empty() ? 0 : 1;

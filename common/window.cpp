@@ -3,6 +3,7 @@
 
 #include "backend.hpp"
 #include "gl_checks.hpp"
+#include "notes.hpp"
 #include "overlay.hpp"
 #include "ref/gl_tokens.hpp"
 #include "reference_views.hpp"
@@ -55,6 +56,7 @@ struct WindowState {
     bool dragging = false;
     double drag_x = 0, drag_y = 0;
     std::string status; // the last thing the window did: a screenshot written, a GL error
+    std::vector<std::string> init_notes, frame_notes; // gt_note lines of init(), the last draw()
 };
 
 std::string title(const gt_demo &demo, const Choices &choices) {
@@ -217,6 +219,10 @@ std::vector<OverlayLine> overlay_lines(const gt_demo &demo, const WindowState &s
     std::vector<OverlayLine> lines{{demo.title, false}};
     for (int k = 0; k < demo.option_count; ++k)
         lines.push_back({option_line(demo, st.choices, k), k == st.selected});
+    std::vector<std::string> notes = st.init_notes;
+    add_distinct(notes, st.frame_notes);
+    for (const auto &n : notes)
+        lines.push_back({n, false});
     lines.push_back({std::string("[V] view: ") + view_name(st.view), false});
     if (st.view != View::gl) lines.push_back({"  " + comparison, false});
     if (st.paused) lines.push_back({"paused (Space)", true});
@@ -276,13 +282,18 @@ int run_window(const gt_demo &demo, const Settings &s) {
                       f.height); // bound before init(): a render-to-texture demo binds it back
     }
     GlErrorLog errors;
-    if (demo.init) demo.init();
+    if (demo.init) {
+        NoteCapture capture(st.init_notes);
+        demo.init();
+    }
     st.status = errors.take("init()");
     printf("%s: %s\nkeys:", demo.name, demo.title);
     for (int k = 0; k < demo.option_count; ++k)
         printf(" %c %s,", std::toupper(demo.options[k].key), demo.options[k].name);
     printf(" Shift+key back, Up/Down/Tab numbers, H overlay, V view, R reset, P screenshot, "
            "Esc/Q quit\n");
+    for (const auto &n : st.init_notes)
+        printf("note: %s\n", n.c_str());
 
     Image last;
     std::string comparison, shown_overlay, shown_state;
@@ -309,7 +320,11 @@ int run_window(const gt_demo &demo, const Settings &s) {
             const Frame f = fit(fw, fh, w, h);
             frame->resize(f.width, f.height);
             glViewport(0, 0, f.width, f.height);
-            demo.draw(option_values(demo, st.choices).data(), f.width, f.height);
+            st.frame_notes.clear();
+            {
+                NoteCapture capture(st.frame_notes);
+                demo.draw(option_values(demo, st.choices).data(), f.width, f.height);
+            }
             const std::string gl_error = errors.take("draw()");
             if (!gl_error.empty()) {
                 st.status = gl_error;

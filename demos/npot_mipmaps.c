@@ -2,9 +2,10 @@
  * of two. gluBuild2DMipmaps (left) first rescales it to the nearest powers of two, 256x256,
  * with a box filter, then halves that to 1x1; GL 2.0 takes non-power-of-two textures, and
  * glGenerateMipmap (right) halves 300x200 itself, each size rounded down: 150x100, 75x50,
- * 37x25, ... 1x1. Both have 9 levels; init() prints them. Level L of each is shown alone
- * (GL_TEXTURE_BASE_LEVEL = _MAX_LEVEL = L) on a 300x200 quad: the grid of one-texel lines
- * smears in the rescaled image and stays sharp in the kept one.
+ * 37x25, ... 1x1. Both have 9 levels; init() notes them and what they cost (the overlay
+ * shows it). Level L of each is shown alone (GL_TEXTURE_BASE_LEVEL = _MAX_LEVEL = L) on a
+ * 300x200 quad: the grid of one-texel lines smears in the rescaled image and stays sharp in
+ * the kept one.
  * Keys: L level (Up/Down), F filter, Esc quit.  --set level=0..8 --set filter=nearest|linear
  * Example: build/demos/npot_mipmaps --headless --set level=2 --out a.png */
 #include "gt_demo.h"
@@ -13,7 +14,6 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/glu.h>
-#include <stdio.h>
 
 enum { LEVEL, FILTER };
 static const double levels[] = {0, 2, 5};
@@ -43,20 +43,6 @@ static void quad(int k, gt_ref_vertex v[4]) {
                                {{corner[c][0], corner[c][1], 0, 1}}};
 }
 
-/* The bound texture's levels as GL reports them, and what they hold against the image. */
-static void print_levels(const char *how) {
-    long texels = 0;
-    printf("%-18s", how);
-    for (GLint l = 0, w, h;; ++l, texels += (long)w * h) {
-        glGetTexLevelParameteriv(GL_TEXTURE_2D, l, GL_TEXTURE_WIDTH, &w);
-        glGetTexLevelParameteriv(GL_TEXTURE_2D, l, GL_TEXTURE_HEIGHT, &h);
-        if (w == 0) break;
-        printf(" %dx%d", w, h);
-    }
-    printf("; %ld texels, %+.1f%% of the image's %d\n", texels, 100.0 * texels / (W * H) - 100,
-           W * H);
-}
-
 static void init(void) {
     gt_pattern_grid(image, W, H, 10);
     glGenTextures(2, tex_id);
@@ -65,11 +51,11 @@ static void init(void) {
      * opposite edge, a band as wide as half a texel of the level shown. */
     glBindTexture(GL_TEXTURE_2D, tex_id[0]);
     gluBuild2DMipmaps(GL_TEXTURE_2D, 3, W, H, GL_RGB, GL_UNSIGNED_BYTE, image);
-    print_levels("gluBuild2DMipmaps:");
+    gt_note_mip_chain("gluBuild2DMipmaps:", "the image's", W * H);
     glBindTexture(GL_TEXTURE_2D, tex_id[1]);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, W, H, 0, GL_RGB, GL_UNSIGNED_BYTE, image);
     glGenerateMipmap(GL_TEXTURE_2D);
-    print_levels("glGenerateMipmap:");
+    gt_note_mip_chain("glGenerateMipmap: ", "the image's", W * H);
 }
 
 static void draw(const gt_value *opt, int width, int height) {

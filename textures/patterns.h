@@ -34,6 +34,14 @@ void gt_pattern_stripes(unsigned char *rgb, int size, int stripe);
  * (gluBuild2DMipmaps' power of two) the lines smear unevenly; kept, they stay one texel. */
 void gt_pattern_grid(unsigned char *rgb, int width, int height, int cell);
 
+/* Level `level` of a colour-coded mipmap chain (the redbook's mipmap.c, slide "Mipmaps"),
+ * width x height: one hue a level, red, orange, yellow, green, cyan, blue, violet, magenta,
+ * grey (then again from red), in a checkerboard of that hue and a darker shade with squares
+ * of 4 x 4 texels at every level. The hue says which level a pixel reads and a blend between
+ * hues the trilinear mix; the squares, the same in texels everywhere, are twice as large on
+ * screen one level up, and their edges show the filter within a level (NEAREST or LINEAR). */
+void gt_pattern_mip_level(unsigned char *rgb, int width, int height, int level);
+
 #ifdef __cplusplus
 }
 #endif
