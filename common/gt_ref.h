@@ -84,8 +84,7 @@ void gt_expect_fullscreen_quad(gt_expect *expect, const gt_ref_texture *texture,
 void gt_expect_color(gt_expect *expect, int x, int y, const float rgba[4]);
 /* The same, naming where the color comes from ("clear color", "glColor"): a failing pixel's
  * message says "value from: clear color (0.3, 0.3, 0.3, 1)". */
-void gt_expect_color_from(gt_expect *expect, int x, int y, const float rgba[4],
-                          const char *source);
+void gt_expect_color_from(gt_expect *expect, int x, int y, const float rgba[4], const char *source);
 
 /* glTexEnv state of a unit. Start from gt_ref_texenv_defaults() (GL_MODULATE, and GL's
  * initial GL_COMBINE state). */
@@ -186,7 +185,7 @@ typedef struct gt_ref_lighting {
     gt_ref_light lights[2];
     int light_count; /* lights[0 .. light_count) are enabled */
     float emission[4], ambient[4], diffuse[4], specular[4], shininess; /* GL_FRONT material */
-    float model_ambient[4];                                             /* GL_LIGHT_MODEL_AMBIENT */
+    float model_ambient[4];                                            /* GL_LIGHT_MODEL_AMBIENT */
     int local_viewer;   /* GL_LIGHT_MODEL_LOCAL_VIEWER */
     int color_material; /* glColorMaterial's mode if GL_COLOR_MATERIAL is enabled, else 0 */
     int normalize;      /* GL_NORMALIZE */

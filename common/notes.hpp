@@ -11,13 +11,13 @@ namespace gt {
 // While one lives, gt_note appends to `into` instead of printing; the previous target comes
 // back when it goes.
 class NoteCapture {
-public:
+  public:
     explicit NoteCapture(std::vector<std::string> &into);
     ~NoteCapture();
     NoteCapture(const NoteCapture &) = delete;
     NoteCapture &operator=(const NoteCapture &) = delete;
 
-private:
+  private:
     std::vector<std::string> *previous_;
 };
 

@@ -21,9 +21,8 @@ static const gt_choice filters[] = {{"nearest_mipmap_nearest", GL_NEAREST_MIPMAP
                                     {"nearest_mipmap_linear", GL_NEAREST_MIPMAP_LINEAR},
                                     {"linear_mipmap_linear", GL_LINEAR_MIPMAP_LINEAR}};
 static const gt_choice textures[] = {{"128x128", 0}, {"300x200", 1}};
-static const gt_option options[] = {
-    {"filter", 'f', "GL_TEXTURE_MIN_FILTER", GT_TOKENS(filters)},
-    {"texture", 't', "level 0", GT_TOKENS(textures)}};
+static const gt_option options[] = {{"filter", 'f', "GL_TEXTURE_MIN_FILTER", GT_TOKENS(filters)},
+                                    {"texture", 't', "level 0", GT_TOKENS(textures)}};
 
 static const int sizes[2][2] = {{128, 128}, {300, 200}}; /* level 0 of each texture */
 static unsigned char image[300 * 200 * 3];
@@ -51,24 +50,21 @@ static int half(int n) {
 }
 
 static void init(void) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1); /* rows of 2, 75, 37 texels: no multiple of 4 bytes */
     glGenTextures(2, tex_id);
     for (int k = 0; k < 2; ++k) {
         glBindTexture(GL_TEXTURE_2D, tex_id[k]);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR); /* min: in draw() */
         /* The pyramid by hand, down to 1x1: a level missing or of the wrong size leaves the
-         * texture incomplete, and GL then draws the floor untextured (GL 2.1 3.8.10). Rows of
-         * 2, 75 or 37 RGB texels are no multiple of 4 bytes: unpack them tightly packed. */
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+         * texture incomplete, and GL then draws the floor untextured (GL 2.1 3.8.10). */
         for (int level = 0, w = sizes[k][0], h = sizes[k][1];; ++level, w = half(w), h = half(h)) {
             gt_pattern_mip_level(image, w, h, level);
             glTexImage2D(GL_TEXTURE_2D, level, GL_RGB8, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE, image);
             if (w == 1 && h == 1) break;
         }
     }
-    glTexEnvf(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
 }
 
 static void draw(const gt_value *opt, int width, int height) {
@@ -86,7 +82,7 @@ static void draw(const gt_value *opt, int width, int height) {
     glBindTexture(GL_TEXTURE_2D, tex_id[k]);
     gt_note_mip_chain("levels:", "level 0's", (long)sizes[k][0] * sizes[k][1]);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, opt[FILTER].gl);
-    glEnable(GL_TEXTURE_2D);
+    glEnable(GL_TEXTURE_2D); /* GL's initial GL_MODULATE by white: the texel itself */
     glBegin(GL_QUADS);
     for (int c = 0; c < 4; ++c) {
         glTexCoord4dv(floor_quad[c].texcoord[0]);
@@ -111,8 +107,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
         }
     gt_ref_sampler sampler = gt_ref_sampler_defaults(); /* GL_REPEAT, mag GL_LINEAR */
     sampler.min_filter = opt[FILTER].gl;
-    gt_ref_texenv env = gt_ref_texenv_defaults();
-    env.mode = GL_DECAL;
+    gt_ref_texenv env = gt_ref_texenv_defaults(); /* GL_MODULATE, glColor white */
     double projection[16], modelview[16];
     matrices(projection, modelview);
     gt_ref_scene *scene = gt_ref_scene_begin(expect, sky, projection, modelview);

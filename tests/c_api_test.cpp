@@ -91,9 +91,9 @@ namespace {
 std::vector<unsigned char> solid_level(int k, int width, int height) {
     std::vector<unsigned char> rgb;
     for (int n = 0; n < width * height; ++n)
-        rgb.insert(rgb.end(), {static_cast<unsigned char>(40 * k + 10),
-                               static_cast<unsigned char>(200 - 30 * k),
-                               static_cast<unsigned char>(17 * k)});
+        rgb.insert(rgb.end(),
+                   {static_cast<unsigned char>(40 * k + 10),
+                    static_cast<unsigned char>(200 - 30 * k), static_cast<unsigned char>(17 * k)});
     return rgb;
 }
 glm::dvec3 solid_color(int k) {

@@ -6,6 +6,7 @@
 // The tests also show that this exactness discriminates: the other driver's model, GLU's chain
 // and a missing GL_GENERATE_MIPMAP all disagree with what GL stored.
 #include "backend.hpp"
+#include "mip_chain.hpp"
 #include "ref/mipmap.hpp"
 
 #define GL_GLEXT_PROTOTYPES
@@ -14,10 +15,12 @@
 #include <GL/glu.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -469,6 +472,78 @@ TEST_F(GlMipmap, WithoutGenerateMipmapTheChainIsNotThere) {
     glDeleteTextures(1, &tex);
     // Levels 1..4 (8x2, 4x1, 2x1, 1x1) are missing: (16 + 4 + 2 + 1) * 4 = 92 bytes.
     EXPECT_EQ(diff.differing, 92u) << diff.first;
+}
+
+// ---- What a chain costs, as GL holds it (common/mip_chain.hpp; slide "Mipmapping: Memory
+// requirements") ----------------------------------------------------------------------------
+
+// A chain uploaded as demos/mip_levels.c uploads it: one glTexImage2D a level, each half the
+// one below rounded down (at least 1), down to 1x1.
+void upload_chain_by_hand(int width, int height) {
+    const std::vector<std::uint8_t> rgb(static_cast<size_t>(width) * height * 3, 100);
+    for (int level = 0, w = width, h = height;; ++level) {
+        glTexImage2D(GL_TEXTURE_2D, level, GL_RGB8, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+        if (w == 1 && h == 1) break;
+        w = std::max(w / 2, 1);
+        h = std::max(h / 2, 1);
+    }
+}
+
+TEST_F(GlMipmap, ChainTexelsAreWhatTheReferenceComputesForEachBuilder) {
+    // gl_mip_chain sums what glGetTexLevelParameteriv reports; mip_memory (mipmap_memory.cpp)
+    // computes the chain from the size alone: two computations that must agree, for chains
+    // uploaded by hand, by gluBuild2DMipmaps (GLU's power of two first) and by
+    // glGenerateMipmap.
+    const std::pair<int, int> sizes[] = {{128, 128}, {300, 200}, {64, 16}, {5, 3}, {1, 7}};
+    for (auto [w, h] : sizes) {
+        for (int builder = 0; builder < 3; ++builder) {
+            const GLuint tex = bound_texture(GL_TEXTURE_2D);
+            const std::vector<std::uint8_t> rgb(static_cast<size_t>(w) * h * 3, 100);
+            if (builder == 0) upload_chain_by_hand(w, h);
+            if (builder == 1)
+                gluBuild2DMipmaps(GL_TEXTURE_2D, 3, w, h, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+            if (builder == 2) {
+                glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, w, h, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                             rgb.data());
+                glGenerateMipmap(GL_TEXTURE_2D);
+            }
+            const gt::GlMipChain chain = gt::gl_mip_chain(GL_TEXTURE_2D);
+            glDeleteTextures(1, &tex);
+            const auto kind =
+                builder == 1 ? gt::ref::MipChain::glu_power_of_two : gt::ref::MipChain::gl_floor;
+            const gt::ref::MipMemory m = gt::ref::mip_memory(w, h, 1, kind);
+            const glm::ivec3 base =
+                builder == 1 ? gt::ref::glu_power_of_two_size(w, h) : glm::ivec3(w, h, 1);
+            const std::string what =
+                std::to_string(w) + "x" + std::to_string(h) + " builder " + std::to_string(builder);
+            EXPECT_EQ(chain.texels(), static_cast<long>(m.total_texels)) << what;
+            ASSERT_EQ(static_cast<int>(chain.sizes.size()),
+                      gt::ref::mip_level_count(base.x, base.y))
+                << what;
+            EXPECT_EQ(chain.sizes.front(), std::make_pair(base.x, base.y)) << what;
+            EXPECT_EQ(chain.sizes.back(), std::make_pair(1, 1)) << what;
+        }
+    }
+}
+
+TEST_F(GlMipmap, ASquareChainIsAThirdMoreThanItsBase) {
+    // 2^n x 2^n: sum over k of 4^k = (4^(n+1) - 1) / 3 texels, and the text says so.
+    for (int n = 0; n <= 8; ++n) {
+        const GLuint tex = bound_texture(GL_TEXTURE_2D);
+        upload_chain_by_hand(1 << n, 1 << n);
+        const gt::GlMipChain chain = gt::gl_mip_chain(GL_TEXTURE_2D);
+        glDeleteTextures(1, &tex);
+        EXPECT_EQ(chain.texels(), ((4L << (2 * n)) - 1) / 3) << n;
+    }
+    const GLuint tex = bound_texture(GL_TEXTURE_2D);
+    upload_chain_by_hand(128, 128);
+    EXPECT_EQ(gt::mip_chain_text(gt::gl_mip_chain(GL_TEXTURE_2D), "level 0's", 128 * 128),
+              "128x128 64x64 32x32 16x16 8x8 4x4 2x2 1x1 = 21845 texels, +33.33% over level "
+              "0's 16384");
+    // A level left out: the chain GL reports ends below it (its texels are not counted).
+    glTexImage2D(GL_TEXTURE_2D, 3, GL_RGB8, 0, 0, 0, GL_RGB, GL_UNSIGNED_BYTE, nullptr);
+    EXPECT_EQ(gt::gl_mip_chain(GL_TEXTURE_2D).sizes.size(), 3u);
+    glDeleteTextures(1, &tex);
 }
 
 } // namespace

@@ -57,9 +57,9 @@ void gt_pattern_grid(unsigned char *rgb, int width, int height, int cell) {
 }
 
 void gt_pattern_mip_level(unsigned char *rgb, int width, int height, int level) {
-    static const unsigned char hues[9][3] = {
-        {230, 40, 40},  {245, 140, 20}, {235, 220, 40},  {60, 190, 60},  {40, 200, 210},
-        {50, 90, 230},  {140, 60, 210}, {225, 60, 170}, {200, 200, 200}};
+    static const unsigned char hues[9][3] = {{230, 40, 40},  {245, 140, 20}, {235, 220, 40},
+                                             {60, 190, 60},  {40, 200, 210}, {50, 90, 230},
+                                             {140, 60, 210}, {225, 60, 170}, {200, 200, 200}};
     const unsigned char *hue = hues[level % 9];
     for (int j = 0; j < height; ++j)
         for (int i = 0; i < width; ++i)
