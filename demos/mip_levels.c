@@ -5,10 +5,10 @@
  * footprint of A texels (the spec's lambda = log2 rho). *_MIPMAP_NEAREST gives bands of one
  * colour, *_MIPMAP_LINEAR blends two (trilinear); the first NEAREST or LINEAR shows at the
  * edges of each level's 4-texel squares. Not twice the memory but a third more: draw() notes
- * each level's size as GL holds it and the total, 64x64 +33.33%; 300x200's floors +33.27%.
+ * each level's size as GL holds it and the total: 128x128 +33.33%, 300x200 (floors) +33.27%.
  * Keys: F min filter, T texture, Esc quit.
  * --set filter=nearest_mipmap_nearest|linear_mipmap_nearest|nearest_mipmap_linear|
- *              linear_mipmap_linear   --set texture=64x64|300x200
+ *              linear_mipmap_linear   --set texture=128x128|300x200
  * Example: build/demos/mip_levels --headless --set filter=linear_mipmap_linear --out a.png */
 #include "gt_demo.h"
 #include "patterns.h"
@@ -29,22 +29,24 @@ static unsigned char image[300 * 200 * 3];
 static GLuint tex_id[2];
 static const float sky[4] = {140 / 255.f, 179 / 255.f, 230 / 255.f, 1}; /* whole bytes */
 
-/* The floor of demos/minification.c: y = -1 from z = -1 to z = -60, a repeat every 2.5 units. */
+/* The floor of demos/minification.c, y = 0 from z = -1 to z = -60 seen from 1 above it, one
+ * texture repeat every 2.5 units. */
 #define S(x) ((x) / 2.5)
 static const gt_ref_vertex floor_quad[4] = {
-    {{-50, -1, -1, 1}, {1, 1, 1, 1}, {{S(-50), S(1), 0, 1}}},
-    {{50, -1, -1, 1}, {1, 1, 1, 1}, {{S(50), S(1), 0, 1}}},
-    {{50, -1, -60, 1}, {1, 1, 1, 1}, {{S(50), S(60), 0, 1}}},
-    {{-50, -1, -60, 1}, {1, 1, 1, 1}, {{S(-50), S(60), 0, 1}}}};
+    {{-50, 0, -1, 1}, {1, 1, 1, 1}, {{S(-50), S(1), 0, 1}}},
+    {{50, 0, -1, 1}, {1, 1, 1, 1}, {{S(50), S(1), 0, 1}}},
+    {{50, 0, -60, 1}, {1, 1, 1, 1}, {{S(50), S(60), 0, 1}}},
+    {{-50, 0, -60, 1}, {1, 1, 1, 1}, {{S(-50), S(60), 0, 1}}}};
 
 static void matrices(double projection[16], double modelview[16]) {
     const double n = 0.5, top = n * 0.57735, right = top * 4.0 / 3.0; /* tan 30 degrees */
     gt_ref_matrix_identity(projection);
     gt_ref_matrix_frustum(projection, -right, right, -top, top, n, 100);
     gt_ref_matrix_identity(modelview);
+    gt_ref_matrix_translate(modelview, 0, -1, 0); /* the eye 1 above the floor */
 }
 
-/* One level up: half the size, rounded down, at least 1 (GL 2.1 eq. 3.20 with GL 2.0 NPOT). */
+/* One level up: half the size, rounded down, at least 1 (GL 2.1 section 3.8.8, Mipmapping). */
 static int half(int n) {
     return n > 1 ? n / 2 : 1;
 }
@@ -80,7 +82,7 @@ static void draw(const gt_value *opt, int width, int height) {
 
     const int k = opt[TEXTURE].gl;
     glBindTexture(GL_TEXTURE_2D, tex_id[k]);
-    gt_note_mip_chain("levels:", "level 0's", (long)sizes[k][0] * sizes[k][1]);
+    gt_note_mip_chain("levels:", "level 0's", (long)sizes[k][0] * sizes[k][1]); /* overlay */
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, opt[FILTER].gl);
     glEnable(GL_TEXTURE_2D); /* GL's initial GL_MODULATE by white: the texel itself */
     glBegin(GL_QUADS);

@@ -526,6 +526,13 @@ TEST_F(GlMipmap, ChainTexelsAreWhatTheReferenceComputesForEachBuilder) {
     }
 }
 
+TEST_F(GlMipmap, TheReferencesHighestLevelIsThisDriversLog2MaxTextureSize) {
+    // gt_ref_texture_set_level refuses levels above kMaxTextureLevel as glTexImage2D does.
+    GLint max_size = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    EXPECT_EQ(max_size, 1 << gt::ref::kMaxTextureLevel);
+}
+
 TEST_F(GlMipmap, ASquareChainIsAThirdMoreThanItsBase) {
     // 2^n x 2^n: sum over k of 4^k = (4^(n+1) - 1) / 3 texels, and the text says so.
     for (int n = 0; n <= 8; ++n) {
