@@ -207,6 +207,7 @@ renders_unchanged() { # renders_unchanged DIR: every render in DIR equals the re
   done
 }
 strict() { awk -v d="$name" '$1 == "strict" { for (i = 2; i <= NF; ++i) if ($i == d) found = 1 } END { exit !found }' "$(dirname "$0")/token_swap_equivalences.txt"; }
+no_effect=0
 try_recorded() { # try_recorded CLASS FROM TO
   k=$((k + 1))
   GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
