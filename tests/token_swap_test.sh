@@ -9,7 +9,9 @@
 # verifier can see it: GL_DECAL and GL_REPLACE on an RGB texture, a min filter in a magnified
 # scene, a hint Mesa ignores); one that alters pixels the verifier accepts, or raises a GL
 # error, is "MISSED" and fails the test. Swaps never make GL read past the client's image:
-# formats only lose components, types keep their size.
+# formats only lose components, types keep their size. Swapped runs verify with
+# GT_VERIFY_STOP_AT_FIRST=1: a caught change needs one pixel outside, not all of them bounded
+# (the softpipe cube-wrap swaps compare counts and verify every pixel).
 # usage: token_swap_test.sh SHIM.so DEMO_EXE WORKDIR
 set -uo pipefail
 shim=$1 exe=$2 work=$3
@@ -70,7 +72,12 @@ targets() { # targets CLASS FROM
     GLU_FORMAT | TEX_FORMAT)
       for to in $format_to; do
         [ "$to" != "$from" ] && [ "$(components "$to")" -le "$(components "$from")" ] && echo "$to"
-      done ;;
+      done
+      # A one-component image (a height map in GL_LUMINANCE) has no smaller format: it becomes
+      # another one-component one, GL_RED or GL_ALPHA (the same bytes, another channel).
+      if [ "$(components "$from")" -eq 1 ]; then
+        for to in 0x1903 0x1906; do [ "$to" != "$from" ] && echo "$to"; done
+      fi ;;
     GLU_TYPE | TEX_TYPE) # UNSIGNED_BYTE <-> BYTE: the same size, other values
       case $from in 0x1401) echo 0x1400 ;; 0x1400) echo 0x1401 ;; esac ;;
     PRIM) # a quad as a fan is the same quad split along v0-v2: conforming, not a change
@@ -122,7 +129,7 @@ try() { # try CLASS FROM TO FRAME
   local cls=$1 from=$2 to=$3 frame=$4 d f
   k=$((k + 1)) d=$work/$k
   # shellcheck disable=SC2086 # the --set words split on purpose
-  GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless --verify \
+  GT_VERIFY_STOP_AT_FIRST=1 GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless --verify \
     ${variant_sets[$frame]} --out "$d.png" --references "$work/none" </dev/null >"$d.log" 2>&1
   rm -f "$d.png"
   if grep -q 'pixels outside the bound' "$d.log"; then
@@ -130,7 +137,7 @@ try() { # try CLASS FROM TO FRAME
     echo "caught     $cls $from -> $to: $(grep -o '[0-9]* pixels outside the bound' "$d.log") (${variant_sets[$frame]:-default})"
     return
   fi
-  GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless \
+  GT_VERIFY_STOP_AT_FIRST=1 GT_SWAP="$cls $from $to" GT_SWAP_LOG="$d.swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless \
     --all-variants --out-dir "$d" --references "$work/none" </dev/null >"$d.log" 2>&1
   local same=1 n; n=$(newly_failing "$d/report.csv")
   for f in "${variant_stems[@]}"; do cmp -s "$d/$f.png" "$work/base/$f.png" || same=0; done
@@ -207,10 +214,9 @@ renders_unchanged() { # renders_unchanged DIR: every render in DIR equals the re
   done
 }
 strict() { awk -v d="$name" '$1 == "strict" { for (i = 2; i <= NF; ++i) if ($i == d) found = 1 } END { exit !found }' "$(dirname "$0")/token_swap_equivalences.txt"; }
-no_effect=0
 try_recorded() { # try_recorded CLASS FROM TO
   k=$((k + 1))
-  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
+  GT_VERIFY_STOP_AT_FIRST=1 GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
     "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
   local rc=$? swaps
   swaps=$(cat "$work/swaps" 2>/dev/null || echo 0)
@@ -239,7 +245,7 @@ listed_equivalent() {
 equivalent=0
 try_equivalent() {
   k=$((k + 1))
-  GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
+  GT_VERIFY_STOP_AT_FIRST=1 GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
     "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
   local f differ=0
   for f in "$work/record"/*.png; do

@@ -36,10 +36,10 @@ glm::ivec3 base_size(const Texture &tex, const Sampler &smp, int face = 0) {
     return {l.width, l.height, l.depth};
 }
 
-// One cube face's (s, t, 0) and the texel derivatives there from r's (exact or finite).
+// One cube face's (s, t, 0) and the texel derivatives GL may use there.
 struct FaceLookup {
     glm::dvec3 st;
-    TexelDerivatives d[5];
+    TexelDerivatives d[5 * 4 * 6];
     int count;
     glm::dvec3 error;
 };
@@ -49,14 +49,20 @@ FaceLookup face_lookup(const SceneUnit &u, int face, const UnitCoordinates &c) {
     const CubeFaceCoord fc = cube_face_coord(face, c.str);
     f.st = {fc.s, fc.t, 0};
     // The derivatives of r, exact or the quad's finite differences of r, through the face
-    // mapping's Jacobian at this pixel (cube_map.hpp), as llvmpipe's cube lookup does. Finite
-    // differences of the face coordinates themselves would be meaningless across a face edge.
+    // mapping's Jacobian (cube_map.hpp), as llvmpipe's cube lookup does. Finite differences of
+    // the face coordinates themselves would be meaningless across a face edge. GL shares one
+    // LOD across the 2x2 quad (llvmpipe computes it at the quad's first pixel, through that
+    // pixel's face), and the Jacobian depends on r and the face: so every pixel of the quad,
+    // through each face it may select, gives candidates (all faces are the same size).
     TexelDerivatives dr[5];
-    f.count = quad_derivative_candidates(c.d_dx, c.d_dy, c.quad.data(), 3, {1, 1, 1}, dr);
-    for (int k = 0; k < f.count; ++k) {
-        const CubeFaceDerivatives d = cube_face_derivatives(face, c.str, dr[k].dx, dr[k].dy);
-        f.d[k] = texel_derivatives({d.d_dx, 0}, {d.d_dy, 0}, 2, size);
-    }
+    const int n = quad_derivative_candidates(c.d_dx, c.d_dy, c.quad.data(), 3, {1, 1, 1}, dr);
+    f.count = 0;
+    for (const glm::dvec3 &r : c.quad)
+        for (int quad_face : cube_faces_within(r, c.error))
+            for (int k = 0; k < n; ++k) {
+                const CubeFaceDerivatives d = cube_face_derivatives(quad_face, r, dr[k].dx, dr[k].dy);
+                f.d[f.count++] = texel_derivatives({d.d_dx, 0}, {d.d_dy, 0}, 2, size);
+            }
     // s = (sc / |ma| + 1) / 2: an error e in each component moves s by at most
     // (e + |s c| e / |ma|) / (2 |ma|) (first order; the errors are tiny).
     const double ma = std::abs(fc.ma), e = std::max({c.error.x, c.error.y, c.error.z});
@@ -236,22 +242,26 @@ void Scene::add(const std::vector<Hit> &hits, int decompositions) {
     }
 }
 
-void Scene::add_triangle(const RasterVertex v[3], const SceneState &state) {
+void Scene::add_triangle(const RasterVertex v[3], const SceneState &state, double vertex_latitude) {
     const int s = state_slot(state);
     const int attributes = texcoord_attribute(kSceneUnits);
     const int shape = static_cast<int>(shape_is_quad_.size());
     shape_is_quad_.push_back(false);
-    primitives_.push_back({RasterTriangle(v, attributes, viewport_, state.interpolation), s, shape});
+    primitives_.push_back(
+        {RasterTriangle(v, attributes, viewport_, state.interpolation, vertex_latitude), s, shape});
     const int id = static_cast<int>(primitives_.size() - 1);
     std::vector<Hit> hits;
-    rasterize_triangle(v, attributes, viewport_, state.interpolation, [&](const Fragment &f) {
-        const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
-        hits.push_back({pixel, id, f.edge, f.inside, true});
-    });
+    rasterize_triangle(
+        v, attributes, viewport_, state.interpolation,
+        [&](const Fragment &f) {
+            const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
+            hits.push_back({pixel, id, f.edge, f.inside, true});
+        },
+        vertex_latitude);
     add(hits, 1);
 }
 
-void Scene::add_quad(const RasterVertex v[4], const SceneState &state) {
+void Scene::add_quad(const RasterVertex v[4], const SceneState &state, double vertex_latitude) {
     const int s = state_slot(state);
     const int attributes = texcoord_attribute(kSceneUnits);
     // Both conforming splits (raster.hpp: llvmpipe v0-v2, softpipe v1-v3), as four triangles.
@@ -262,18 +272,21 @@ void Scene::add_quad(const RasterVertex v[4], const SceneState &state) {
     for (const auto &k : corners) {
         const RasterVertex t[3] = {v[k[0]], v[k[1]], v[k[2]]};
         primitives_.push_back(
-            {RasterTriangle(t, attributes, viewport_, state.interpolation), s, shape});
+            {RasterTriangle(t, attributes, viewport_, state.interpolation, vertex_latitude), s,
+             shape});
     }
     std::vector<Hit> hits;
     for (int d = 0; d < 2; ++d) {
         rasterize_quad(
             v, d == 0 ? QuadDiagonal::v0_v2 : QuadDiagonal::v1_v3, attributes, viewport_,
-            state.interpolation, [&](const Fragment &f) {
+            state.interpolation,
+            [&](const Fragment &f) {
                 const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
                 // A seam pixel is emitted by both triangles, both non-edge: covered
                 // for sure, by either.
                 hits.push_back({pixel, first + 2 * d + f.triangle, f.edge, f.inside, d == 0});
-            });
+            },
+            vertex_latitude);
     }
     add(hits, 2);
 }
