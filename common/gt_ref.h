@@ -34,6 +34,16 @@ gt_ref_texture *gt_ref_texture_glu_mipmaps(int target, int format, int width, in
 /* Adds levels 1.. to texture as glGenerateMipmap (or GL_GENERATE_MIPMAP) does on the driver
  * the expectation is for (llvmpipe or softpipe). */
 void gt_ref_texture_generate_mipmaps(gt_expect *expect, gt_ref_texture *texture);
+/* glTexImage1D/2D of one more level of a GL_TEXTURE_1D or _2D texture made above: level
+ * `level` (0 .. 14; 0 replaces the base image) becomes width x height texels (height 1 for 1D)
+ * in the texture's format, as glTexImage2D(target, level, ...) stores it, one call a level.
+ * Any sizes are kept, as GL keeps them: if the levels a mipmapped min filter reads do not halve
+ * from the base level (GL 2.1 section 3.8.10: each max(1, floor(base / 2^k)), none missing),
+ * sampling is refused with the level that breaks the chain, where GL would draw the unit as
+ * untextured. A bad call (a level out of range, a size <= 0, NULL texels, a 3D or cube map
+ * texture) leaves the texture unusable: its next use reports the call and the reason. */
+void gt_ref_texture_set_level(gt_ref_texture *texture, int level, int width, int height,
+                              const unsigned char *texels);
 
 /* The sampling state of a texture object and its unit. Start from gt_ref_sampler_defaults()
  * (GL's initial state) and set what the demo sets with glTexParameter / glTexEnv. */
@@ -83,8 +93,7 @@ void gt_expect_fullscreen_quad(gt_expect *expect, const gt_ref_texture *texture,
 void gt_expect_color(gt_expect *expect, int x, int y, const float rgba[4]);
 /* The same, naming where the color comes from ("clear color", "glColor"): a failing pixel's
  * message says "value from: clear color (0.3, 0.3, 0.3, 1)". */
-void gt_expect_color_from(gt_expect *expect, int x, int y, const float rgba[4],
-                          const char *source);
+void gt_expect_color_from(gt_expect *expect, int x, int y, const float rgba[4], const char *source);
 
 /* glTexEnv state of a unit. Start from gt_ref_texenv_defaults() (GL_MODULATE, and GL's
  * initial GL_COMBINE state). */
@@ -209,7 +218,7 @@ typedef struct gt_ref_lighting {
     gt_ref_light lights[2];
     int light_count; /* lights[0 .. light_count) are enabled */
     float emission[4], ambient[4], diffuse[4], specular[4], shininess; /* GL_FRONT material */
-    float model_ambient[4];                                             /* GL_LIGHT_MODEL_AMBIENT */
+    float model_ambient[4];                                            /* GL_LIGHT_MODEL_AMBIENT */
     int local_viewer;   /* GL_LIGHT_MODEL_LOCAL_VIEWER */
     int color_material; /* glColorMaterial's mode if GL_COLOR_MATERIAL is enabled, else 0 */
     int normalize;      /* GL_NORMALIZE */
