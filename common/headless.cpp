@@ -58,13 +58,14 @@ struct Renderer {
     // not drawn: nobody looks at them headless). *gl_error: the errors draw() raised; *notes
     // its gt_note lines.
     Image render(const std::vector<gt_value> &values, int frames, std::string *gl_error,
-                 std::vector<std::string> *notes) {
+                 std::vector<std::string> *notes = nullptr) {
+        std::vector<std::string> discarded; // the shader mutation test prints no notes
         if (demo.update)
             for (int f = 1; f < frames; ++f)
                 demo.update(1.0 / 60.0);
         glViewport(0, 0, width, height);
         {
-            NoteCapture capture(*notes);
+            NoteCapture capture(notes ? *notes : discarded);
             demo.draw(values.data(), width, height);
         }
         *gl_error = errors->take("draw()");
