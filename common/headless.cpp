@@ -89,6 +89,7 @@ struct VariantResult {
     std::string write_error; // a render, diff or mask that could not be written, and why
     double render_ms = 0, reference_ms = 0, verify_ms = 0;
     std::vector<std::string> notes; // gt_note lines of its draw()
+    Image render;                   // kept only where run_variant returns a mask
     bool pass() const { return reference_ok && verdict.pass() && golden_ok && write_error.empty(); }
 };
 
@@ -125,8 +126,10 @@ Choices drawn_choices(const gt_demo &demo, const Settings &s, Choices c) {
     return c;
 }
 
+// outside_mask, when given: every pixel is verified and the failure mask returned there.
 VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &choices,
-                          const Choices &drawn, const std::string &out_png) {
+                          const Choices &drawn, const std::string &out_png,
+                          Image *outside_mask = nullptr) {
     const gt_demo &demo = renderer.demo;
     VariantResult r;
     r.label = describe(demo, choices);
@@ -156,10 +159,12 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     // GT_VERIFY_STOP_AT_FIRST=1 (the token-change test) and --mutation-test need only know
     // whether a pixel is outside; a noticed change would otherwise pay for bounds everywhere.
     const char *stop_env = getenv("GT_VERIFY_STOP_AT_FIRST");
-    const VerifyExtent extent = s.mutation_test || (stop_env && !strcmp(stop_env, "1"))
-                                    ? VerifyExtent::stop_at_first_outside
-                                    : VerifyExtent::every_pixel;
-    r.verdict = verify(expect->impl, image, nullptr, extent);
+    const VerifyExtent extent =
+        !outside_mask && (s.mutation_test || (stop_env && !strcmp(stop_env, "1")))
+            ? VerifyExtent::stop_at_first_outside
+            : VerifyExtent::every_pixel;
+    r.verdict = verify(expect->impl, image, outside_mask, extent);
+    if (outside_mask) r.render = image;
     // A GL error fails the variant even where the image happens to pass: the state it was
     // meant to set was not set.
     r.reference_ok = gl_error.empty();
@@ -304,30 +309,72 @@ int run_all(Renderer &renderer, const Settings &s) {
 
 // For every variant and every option, each other value drawn in GL while the reference keeps
 // the declared one must fail verification: the check sees every token its options set.
+// Pixels outside in mask (verify's failure mask: outside is pure red, the rest the render
+// dimmed to at most 63) that are inside in base.
+long newly_outside(const Image &mask, const Image &base) {
+    long n = 0;
+    for (int y = 0; y < mask.height; ++y)
+        for (int x = 0; x < mask.width; ++x)
+            n += mask.pixel(x, y)[0] == 255 && base.pixel(x, y)[0] != 255;
+    return n;
+}
+
 int run_mutations(Renderer &renderer, const Settings &s) {
     const gt_demo &demo = renderer.demo;
-    int cases = 0, caught = 0;
+    int cases = 0, caught = 0, same = 0;
     for (const Choices &c : all_variants(demo)) {
+        // The variant as declared first: a Mesa defect may make it fail unchanged (an expected
+        // failure). Then a change is caught only by pixels outside that the unchanged render
+        // keeps inside, so every pixel of both is verified; otherwise the first pixel outside
+        // is enough.
+        Image base_mask;
+        const VariantResult base = run_variant(renderer, s, c, c, "", &base_mask);
+        const bool base_fails = !base.reference_ok || !base.verdict.pass();
         for (int k = 0; k < demo.option_count; ++k) {
             for (int alt : verified_indices(demo.options[k])) {
                 if (alt == c[k]) continue;
                 Choices drawn = c;
                 drawn[k] = alt;
-                const VariantResult r = run_variant(renderer, s, c, drawn, "");
+                Image mask;
+                const VariantResult r =
+                    run_variant(renderer, s, c, drawn, "", base_fails ? &mask : nullptr);
                 ++cases;
-                const bool detected = r.reference_ok && !r.verdict.pass();
+                const long outside = base_fails ? newly_outside(mask, base_mask) : r.verdict.outside;
+                const bool detected = r.reference_ok && outside > 0;
                 caught += detected;
+                // Where the unchanged variant fails (a Mesa defect) and the driver draws the
+                // change byte for byte as the unchanged variant, no check can see it: reported,
+                // not counted as caught. A passing variant drawn the same is missed.
+                if (!detected && base_fails && r.reference_ok && r.render.rgba == base.render.rgba) {
+                    ++same;
+                    printf("  %-8s %s, GL drew %s=%s: byte-identical to the unchanged render, which "
+                           "fails already (%s)\n",
+                           "same", r.label.c_str(), demo.options[k].name,
+                           value_label(demo.options[k], alt).c_str(), base.reason.c_str());
+                    continue;
+                }
+                const std::string what =
+                    base_fails ? std::to_string(outside) + " pixels outside that the unchanged "
+                                                           "render (failing already: " +
+                                     std::to_string(base.verdict.outside) + ") keeps inside"
+                           : r.verdict.stopped_at_first
+                               ? "a pixel outside at (" + std::to_string(r.verdict.worst_x) + ", " +
+                                     std::to_string(r.verdict.worst_y) + ")"
+                               : std::to_string(outside) + " pixels outside";
                 printf("  %-8s %s, GL drew %s=%s: %s\n", detected ? "caught" : "MISSED",
                        r.label.c_str(), demo.options[k].name,
                        value_label(demo.options[k], alt).c_str(),
-                       detected ? (std::to_string(r.verdict.outside) + " pixels outside").c_str()
-                                : r.reason.c_str());
+                       detected ? what.c_str() : r.reason.c_str());
             }
         }
     }
-    printf("%s: %d of %d one-token mutations caught [%s %s]\n", demo.name, caught, cases,
-           s.backend.c_str(), renderer.renderer_name().c_str());
-    return cases > 0 && caught == cases ? 0 : 1;
+    printf("%s: %d of %d one-token mutations caught", demo.name, caught, cases);
+    if (same)
+        printf(", %d drawn byte-identical to an unchanged variant that fails already (a Mesa "
+               "defect: no check can see them)",
+               same);
+    printf(" [%s %s]\n", s.backend.c_str(), renderer.renderer_name().c_str());
+    return cases > 0 && caught + same == cases && caught > 0 ? 0 : 1;
 }
 
 // Shader mutants listed as equivalent (GT_SHADER_EQUIVALENCES names the file): lines
