@@ -127,12 +127,20 @@ Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm:
         const double dv = j + 0.5 - p.y;
         double du_lo, du_hi;
         chord(e, dv, du_lo, du_hi);
+        // fetch(level, smp, 2, {i, j, 0}, false) with the row wrapped once: the same texel.
+        const int row = wrap_index(smp.wrap_t, j, level.height, false);
+        const Texel *texels = row == kBorderTexel
+                                  ? nullptr
+                                  : level.texels.data() + static_cast<size_t>(row) * level.width;
+        const double v_term = e.m00 * dv * dv;
         for (int i = first_index(p.x + du_lo); i <= last_index(p.x + du_hi); ++i) {
             const double du = i + 0.5 - p.x;
-            const double r2 = (e.m11 * du * du - 2 * e.m01 * du * dv + e.m00 * dv * dv) / e.det;
+            const double r2 = (e.m11 * du * du - 2 * e.m01 * du * dv + v_term) / e.det;
             if (r2 > 1) continue;
             const double w = std::exp(-2 * r2); // Heckbert's Gaussian, alpha = 2
-            sum += w * fetch(level, smp, 2, {i, j, 0}, false);
+            const int column =
+                texels ? wrap_index(smp.wrap_s, i, level.width, false) : kBorderTexel;
+            sum += w * (column == kBorderTexel ? smp.border : Color(texels[column]));
             weights += w;
         }
     }
@@ -237,9 +245,16 @@ ColorRange footprint_hull(const Level &level, const Sampler &smp, glm::dvec2 p,
             for (int a = m; a > 0 && spans[a].first < spans[a - 1].first; --a)
                 std::swap(spans[a], spans[a - 1]);
         int next = INT_MIN; // first index not yet visited in this row
+        // fetch(level, smp, 2, {i, j, 0}, false) with the row wrapped once: the same texel.
+        const int row = wrap_index(smp.wrap_t, j, level.height, false);
+        const Texel *texels = row == kBorderTexel
+                                  ? nullptr
+                                  : level.texels.data() + static_cast<size_t>(row) * level.width;
         for (int m = 0; m < n; ++m) {
             for (int i = std::max(spans[m].first, next); i <= spans[m].second; ++i) {
-                const Color c = fetch(level, smp, 2, {i, j, 0}, false);
+                const int column =
+                    texels ? wrap_index(smp.wrap_s, i, level.width, false) : kBorderTexel;
+                const Color c = column == kBorderTexel ? smp.border : Color(texels[column]);
                 if (!inside(r, c)) include(r, c);
                 if (!both_wraps) continue;
                 const Color c_linear = fetch(level, smp, 2, {i, j, 0}, true);

@@ -182,8 +182,21 @@ ColorRange sample_lod_range_unrounded(const Texture &tex, const Sampler &sampler
     if (undefined_lookup(str, dims, lambda_lo, lambda_hi)) return hull_of_levels(tex, smp, face);
     const double c = magnification_switch(smp);
     ColorRange r{Color(HUGE_VAL), Color(-HUGE_VAL)};
+    // Each (level, filter) once: the mag filter's level is often the first min level, and each
+    // pair of levels shares one with the next pair. A copy of a computed value: the same bits.
+    constexpr int kCached = 32;
+    ColorRange cached[2][kCached];
+    bool have[2][kCached] = {};
     auto level_range = [&](int level, int filter) {
-        return filter_level_range(tex.level(level, face), smp, dims, filter, str, coord_error);
+        const int f = filter == GL_LINEAR;
+        if (level < 0 || level >= kCached)
+            return filter_level_range(tex.level(level, face), smp, dims, filter, str, coord_error);
+        if (!have[f][level]) {
+            cached[f][level] =
+                filter_level_range(tex.level(level, face), smp, dims, filter, str, coord_error);
+            have[f][level] = true;
+        }
+        return cached[f][level];
     };
     if (lambda_lo <= c) {
         include(r, widened(level_range(base, smp.mag_filter), filter_arithmetic(smp.mag_filter)));

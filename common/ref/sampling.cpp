@@ -5,6 +5,7 @@
 #include "wrap.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 namespace gt::ref {
 
@@ -15,33 +16,39 @@ int size_of(const Level &level, int axis) {
 int wrap_of(const Sampler &smp, int axis) {
     return axis == 0 ? smp.wrap_s : axis == 1 ? smp.wrap_t : smp.wrap_r;
 }
+// f(std::integral_constant<int, dims>): the texel-space helpers below are templates on dims, so
+// their loops over axes and corners unroll (the same operations in the same order as a loop).
+template <class F> auto with_dims(int dims, F f) {
+    switch (dims) {
+    case 1:
+        return f(std::integral_constant<int, 1>());
+    case 2:
+        return f(std::integral_constant<int, 2>());
+    default:
+        return f(std::integral_constant<int, 3>());
+    }
+}
 } // namespace
 
-Color fetch(const Level &level, const Sampler &smp, int dims, glm::ivec3 ijk, bool linear) {
-    glm::ivec3 w(0);
-    for (int a = 0; a < dims; ++a) {
-        w[a] = wrap_index(wrap_of(smp, a), ijk[a], size_of(level, a), linear);
-        if (w[a] == kBorderTexel) return smp.border;
-    }
-    return Color(level.at(w.x, w.y, w.z));
-}
-
 // Texel-space position: (s, t, r) after GL_CLAMP's coordinate clamp, times the level size.
-static glm::dvec3 texel_space(const Level &level, const Sampler &smp, int dims, glm::dvec3 str) {
+template <int dims>
+static glm::dvec3 texel_space(const Level &level, const Sampler &smp, glm::dvec3 str) {
     glm::dvec3 u(0);
     for (int a = 0; a < dims; ++a)
         u[a] = wrap_coordinate(wrap_of(smp, a), str[a]) * size_of(level, a);
     return u;
 }
 
-static Color nearest_texel_space(const Level &level, const Sampler &smp, int dims, glm::dvec3 u) {
+template <int dims>
+static Color nearest_texel_space(const Level &level, const Sampler &smp, glm::dvec3 u) {
     return fetch(level, smp, dims, {floor_to_int(u.x), floor_to_int(u.y), floor_to_int(u.z)},
                  false);
 }
 
 // Linear in texel space at p = (u, v, w) - 1/2, the slide's (p_u, p_v): the weights of the
 // 2^dims corners are products of (1 - frac) and frac per axis.
-static Color linear_texel_space(const Level &level, const Sampler &smp, int dims, glm::dvec3 p) {
+template <int dims>
+static Color linear_texel_space(const Level &level, const Sampler &smp, glm::dvec3 p) {
     const glm::ivec3 i0(floor_to_int(p.x), floor_to_int(p.y), floor_to_int(p.z));
     const glm::dvec3 f = p - glm::dvec3(i0);
     Color sum(0.0);
@@ -59,11 +66,15 @@ static Color linear_texel_space(const Level &level, const Sampler &smp, int dims
 }
 
 Color filter_nearest(const Level &level, const Sampler &smp, int dims, glm::dvec3 str) {
-    return nearest_texel_space(level, smp, dims, texel_space(level, smp, dims, str));
+    return with_dims(dims, [&](auto d) {
+        return nearest_texel_space<d()>(level, smp, texel_space<d()>(level, smp, str));
+    });
 }
 
 Color filter_linear(const Level &level, const Sampler &smp, int dims, glm::dvec3 str) {
-    return linear_texel_space(level, smp, dims, texel_space(level, smp, dims, str) - 0.5);
+    return with_dims(dims, [&](auto d) {
+        return linear_texel_space<d()>(level, smp, texel_space<d()>(level, smp, str) - 0.5);
+    });
 }
 
 Color filter_level(const Level &level, const Sampler &smp, int dims, int filter, glm::dvec3 str) {
@@ -141,10 +152,11 @@ ColorRange filter_level_range(const Level &level, const Sampler &smp, int dims, 
 }
 
 namespace {
-ColorRange filter_level_range_at(const Level &level, const Sampler &smp, int dims, int filter,
-                                 glm::dvec3 str, glm::dvec3 coord_error) {
+template <int dims>
+ColorRange filter_level_range_d(const Level &level, const Sampler &smp, int filter, glm::dvec3 str,
+                                glm::dvec3 coord_error) {
     const bool linear = filter == GL_LINEAR;
-    const glm::dvec3 u = texel_space(level, smp, dims, str) - (linear ? 0.5 : 0.0);
+    const glm::dvec3 u = texel_space<dims>(level, smp, str) - (linear ? 0.5 : 0.0);
     Candidates axis[3];
     for (int a = 0; a < 3; ++a) {
         if (a < dims) {
@@ -160,14 +172,21 @@ ColorRange filter_level_range_at(const Level &level, const Sampler &smp, int dim
         for (int b = 0; b < axis[1].n; ++b) {
             for (int c = 0; c < axis[2].n; ++c) {
                 const glm::dvec3 p(axis[0].x[a], axis[1].x[b], axis[2].x[c]);
-                const Color v = linear ? linear_texel_space(level, smp, dims, p)
-                                       : nearest_texel_space(level, smp, dims, p);
+                const Color v = linear ? linear_texel_space<dims>(level, smp, p)
+                                       : nearest_texel_space<dims>(level, smp, p);
                 r.lo = glm::min(r.lo, v);
                 r.hi = glm::max(r.hi, v);
             }
         }
     }
     return r;
+}
+
+ColorRange filter_level_range_at(const Level &level, const Sampler &smp, int dims, int filter,
+                                 glm::dvec3 str, glm::dvec3 coord_error) {
+    return with_dims(dims, [&](auto d) {
+        return filter_level_range_d<d()>(level, smp, filter, str, coord_error);
+    });
 }
 } // namespace
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "texture.hpp"
+#include "wrap.hpp"
 
 #include <glm/glm.hpp>
 
@@ -55,7 +56,18 @@ inline ColorRange widened(ColorRange r, double slack) {
 }
 
 // Texel (i, j, k) after wrapping, or the border color. Only the first dims indices count.
-Color fetch(const Level &level, const Sampler &smp, int dims, glm::ivec3 ijk, bool linear);
+// Inline: every texel the bounds and the EWA ideal read comes through here, and a call with a
+// constant dims (2 for the anisotropic paths) unrolls to two wraps and one load.
+inline Color fetch(const Level &level, const Sampler &smp, int dims, glm::ivec3 ijk, bool linear) {
+    const int wraps[3] = {smp.wrap_s, smp.wrap_t, smp.wrap_r};
+    const int sizes[3] = {level.width, level.height, level.depth};
+    glm::ivec3 w(0);
+    for (int a = 0; a < dims; ++a) {
+        w[a] = wrap_index(wraps[a], ijk[a], sizes[a], linear);
+        if (w[a] == kBorderTexel) return smp.border;
+    }
+    return Color(level.at(w.x, w.y, w.z));
+}
 
 // NEAREST: texel floor(u), floor(v), floor(w) with (u, v, w) = (s, t, r) times the level size.
 Color filter_nearest(const Level &level, const Sampler &smp, int dims, glm::dvec3 str);
