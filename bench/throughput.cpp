@@ -31,12 +31,14 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -129,7 +131,14 @@ int run_gl(const std::string &driver, int frames) {
 struct Row {
     std::string filter, engine;
     double seconds;
+    double cpu_seconds = 0; // the process's CPU time over the same interval (all threads)
 };
+
+double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 std::vector<Row> run_reference(int frames) {
     const auto tex = reference_texture();
@@ -137,12 +146,25 @@ std::vector<Row> run_reference(int frames) {
     std::vector<Row> rows;
     for (const FilterCase &f : kCases) {
         const gt::ref::Sampler smp = sampler(f);
-        std::vector<double> ideal, bounds;
+        std::vector<double> ideal, bounds, ideal1, cpu1, cpu2;
+        // The ideal on one thread and on the default count (one per CPU), frame by frame
+        // alternating, with the CPU time each took: wall / CPU tells waiting for a CPU apart
+        // from work that grows with the threads (memory bandwidth, a shared core).
         for (int k = 0; k < frames; ++k) {
-            gt::ref::Expectation e(g_size, g_size);
+            gt::ref::Expectation e1(g_size, g_size);
+            gt::ref::set_ideal_threads(1);
             auto t0 = std::chrono::steady_clock::now();
+            double c0 = cpu_seconds();
+            gt::ref::expect_projective(e1, tex, smp, map, 0, 0, g_size, g_size);
+            ideal1.push_back(seconds_since(t0));
+            cpu1.push_back(cpu_seconds() - c0);
+            gt::ref::set_ideal_threads(0);
+            gt::ref::Expectation e(g_size, g_size);
+            t0 = std::chrono::steady_clock::now();
+            c0 = cpu_seconds();
             gt::ref::expect_projective(e, tex, smp, map, 0, 0, g_size, g_size);
             ideal.push_back(seconds_since(t0));
+            cpu2.push_back(cpu_seconds() - c0);
             if (k > 0) continue; // the bounds are slow and stable: once is enough
             t0 = std::chrono::steady_clock::now();
             glm::u8vec4 lo, hi;
@@ -156,8 +178,9 @@ std::vector<Row> run_reference(int frames) {
             std::fprintf(stderr, "  %s: mean bound width %.1f/255\n", f.name,
                          static_cast<double>(width) / (g_size * g_size));
         }
-        rows.push_back({f.name, "reference ideal", median(ideal)});
-        rows.push_back({f.name, "reference bounds (1 thread)", median(bounds)});
+        rows.push_back({f.name, "reference ideal", median(ideal), median(cpu2)});
+        rows.push_back({f.name, "reference ideal (1 thread)", median(ideal1), median(cpu1)});
+        rows.push_back({f.name, "reference bounds (1 thread)", median(bounds), median(bounds)});
     }
     return rows;
 }
@@ -225,13 +248,14 @@ int main(int argc, char **argv) try {
     if (!gl_driver.empty()) return run_gl(gl_driver, frames);
 
     // Every round measures every engine; each row is the median of its rounds.
-    std::map<std::pair<std::string, std::string>, std::vector<double>> per_round;
+    std::map<std::pair<std::string, std::string>, std::vector<double>> per_round, cpu_round;
     std::vector<Row> order;
     auto add = [&](const std::vector<Row> &more) {
         for (const Row &r : more) {
             auto &v = per_round[{r.filter, r.engine}];
             if (v.empty()) order.push_back(r);
             v.push_back(r.seconds);
+            cpu_round[{r.filter, r.engine}].push_back(r.cpu_seconds);
         }
     };
     for (int round = 0; round < rounds; ++round) {
@@ -245,6 +269,7 @@ int main(int argc, char **argv) try {
     std::vector<Row> rows;
     for (Row r : order) {
         r.seconds = median(per_round[{r.filter, r.engine}]);
+        r.cpu_seconds = median(cpu_round[{r.filter, r.engine}]);
         rows.push_back(r);
     }
     const std::filesystem::path dir = out_dir;
@@ -255,10 +280,37 @@ int main(int argc, char **argv) try {
     std::printf("%-10s %-28s %10s %10s\n", "filter", "engine", "ms/frame", "Mpixel/s");
     for (const Row &r : rows) {
         const double mpix = double(g_size) * g_size / r.seconds / 1e6;
-        out << r.filter << "," << r.engine << "," << g_size << "," << r.seconds * 1e3 << ","
-            << mpix << "\n";
+        out << r.filter << "," << r.engine << "," << g_size << "," << r.seconds * 1e3 << "," << mpix
+            << "\n";
         std::printf("%-10s %-28s %10.2f %10.1f\n", r.filter.c_str(), r.engine.c_str(),
                     r.seconds * 1e3, mpix);
+    }
+    // Thread scaling of the ideal: speedup = (CPU time on 1 thread / CPU time on N) x (CPUs
+    // busy on N / CPUs busy on 1); the first factor is work lost to sharing (memory, caches,
+    // a hyperthread sibling, imbalance shows in the second), the second is CPUs obtained.
+    const std::string scaling_csv = (dir / "thread_scaling.csv").string();
+    std::ofstream scaling(scaling_csv);
+    scaling << "filter,threads,wall_ms,cpu_ms,cpus_busy\n";
+    for (const Row &r : rows) {
+        if (r.engine.rfind("reference ideal", 0) != 0) continue;
+        const bool one = r.engine.find("1 thread") != std::string::npos;
+        const unsigned n =
+            one ? 1 : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+        scaling << r.filter << "," << n << "," << r.seconds * 1e3 << "," << r.cpu_seconds * 1e3
+                << "," << r.cpu_seconds / r.seconds << "\n";
+    }
+    for (const FilterCase &f : kCases) {
+        auto find = [&](const char *engine) {
+            for (const Row &r : rows)
+                if (r.filter == f.name && r.engine == engine) return r;
+            return Row{};
+        };
+        const Row one = find("reference ideal (1 thread)"), all = find("reference ideal");
+        if (one.seconds <= 0 || all.seconds <= 0 || all.cpu_seconds <= 0) continue;
+        std::printf("%-10s ideal scaling %.2fx = work %.2fx (CPU time 1 thread / all) x CPUs busy "
+                    "%.2f / %.2f\n",
+                    f.name, one.seconds / all.seconds, one.cpu_seconds / all.cpu_seconds,
+                    all.cpu_seconds / all.seconds, one.cpu_seconds / one.seconds);
     }
     std::printf("wrote %s (plot: bench/plot.py throughput %s)\n", csv.c_str(), csv.c_str());
     return out ? 0 : 1;

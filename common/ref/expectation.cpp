@@ -5,6 +5,7 @@
 #include "precision.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -16,6 +17,14 @@
 #include <thread>
 
 namespace gt::ref {
+
+namespace {
+std::atomic<int> g_ideal_threads{0};
+}
+
+void set_ideal_threads(int threads) {
+    g_ideal_threads = std::clamp(threads, 0, 8);
+}
 
 Expectation::Expectation(int width, int height)
     : width_(width), height_(height), ideal_(static_cast<size_t>(width) * height),
@@ -96,8 +105,7 @@ class TextureLookupModel : public PixelModel {
     std::string describe(int, int) const override {
         char at[96];
         std::snprintf(at, sizeof at, " at (%.6g, %.6g, %.6g)", l_.str.x, l_.str.y, l_.str.z);
-        return "texture (" + describe_texture(*l_.texture, l_.sampler) + ")" + at +
-               ", GL_REPLACE";
+        return "texture (" + describe_texture(*l_.texture, l_.sampler) + ")" + at + ", GL_REPLACE";
     }
     ColorRange bounds(int, int) const override {
         return sample_lod_range(*l_.texture, l_.sampler, l_.face, l_.str, l_.lambda_range.lo,
@@ -149,9 +157,12 @@ void Expectation::set_model(int x0, int y0, int w, int h, std::shared_ptr<const 
         }
     };
     // Threads pay off from about a 128x128 region; each writes its own rows.
-    const int threads = static_cast<long>(w) * h >= 16384
-                            ? std::max(1u, std::min(8u, std::thread::hardware_concurrency()))
-                            : 1;
+    const int chosen = g_ideal_threads;
+    const int threads =
+        static_cast<long>(w) * h < 16384 ? 1
+        : chosen > 0
+            ? chosen
+            : static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
     std::vector<std::thread> pool;
     std::exception_ptr failure;
     std::mutex failure_lock;

@@ -52,6 +52,11 @@ std::string describe_color(const Color &c);
 // GL_REPEAT, border (1, 0, 1, 1)": a texture and the sampler state that decides its values.
 std::string describe_texture(const Texture &tex, const Sampler &smp);
 
+// How many threads set_model may use for a large region: 0 (the default) for one per CPU, up to
+// 8. For benchmarks that measure the scaling; the results do not depend on it (each thread
+// writes whole rows, computed as one thread computes them).
+void set_ideal_threads(int threads);
+
 class Expectation {
   public:
     Expectation(int width, int height);
