@@ -47,22 +47,48 @@ static Color nearest_texel_space(const Level &level, const Sampler &smp, glm::dv
 
 // Linear in texel space at p = (u, v, w) - 1/2, the slide's (p_u, p_v): the weights of the
 // 2^dims corners are products of (1 - frac) and frac per axis.
+// In two steps: the corners' texels of cell i0 (which the bounds reuse while their candidate
+// points stay in one cell), then their weighted sum at p.
+template <int dims> struct LinearCell {
+    glm::ivec3 i0{0};
+    Color corner[1 << dims];
+};
+
 template <int dims>
-static Color linear_texel_space(const Level &level, const Sampler &smp, glm::dvec3 p) {
-    const glm::ivec3 i0(floor_to_int(p.x), floor_to_int(p.y), floor_to_int(p.z));
-    const glm::dvec3 f = p - glm::dvec3(i0);
+static void fetch_cell(const Level &level, const Sampler &smp, glm::ivec3 i0,
+                       LinearCell<dims> &cell) {
+    cell.i0 = i0;
+    for (int corner = 0; corner < (1 << dims); ++corner) {
+        glm::ivec3 ijk = i0;
+        for (int a = 0; a < dims; ++a)
+            ijk[a] += (corner >> a) & 1;
+        cell.corner[corner] = fetch(level, smp, dims, ijk, true);
+    }
+}
+
+template <int dims> static Color weigh_cell(const LinearCell<dims> &cell, glm::dvec3 p) {
+    const glm::dvec3 f = p - glm::dvec3(cell.i0);
     Color sum(0.0);
     for (int corner = 0; corner < (1 << dims); ++corner) {
         double weight = 1;
-        glm::ivec3 ijk = i0;
         for (int a = 0; a < dims; ++a) {
             const int bit = (corner >> a) & 1;
-            ijk[a] += bit;
             weight *= bit ? f[a] : 1 - f[a];
         }
-        sum += weight * fetch(level, smp, dims, ijk, true);
+        sum += weight * cell.corner[corner];
     }
     return sum;
+}
+
+template <int dims> static glm::ivec3 cell_of(glm::dvec3 p) {
+    return {floor_to_int(p.x), floor_to_int(p.y), floor_to_int(p.z)};
+}
+
+template <int dims>
+static Color linear_texel_space(const Level &level, const Sampler &smp, glm::dvec3 p) {
+    LinearCell<dims> cell;
+    fetch_cell<dims>(level, smp, cell_of<dims>(p), cell);
+    return weigh_cell<dims>(cell, p);
 }
 
 Color filter_nearest(const Level &level, const Sampler &smp, int dims, glm::dvec3 str) {
@@ -96,8 +122,10 @@ struct Candidates {
     bool too_many = false;
 };
 
-Candidates candidates(double x, double d) {
-    Candidates c;
+// Filled in place: a returned copy (34 doubles per axis) cost more than the search.
+void candidates(double x, double d, Candidates &c) {
+    c.n = 0;
+    c.too_many = false;
     c.x[c.n++] = x - d;
     for (double k = std::ceil(x - d); k <= x + d; k += 1.0) {
         if (c.n == Candidates::kMax - 1) {
@@ -107,7 +135,6 @@ Candidates candidates(double x, double d) {
         c.x[c.n++] = k;
     }
     c.x[c.n++] = x + d;
-    return c;
 }
 
 ColorRange hull_of_level(const Level &level, const Sampler &smp) {
@@ -160,7 +187,7 @@ ColorRange filter_level_range_d(const Level &level, const Sampler &smp, int filt
     Candidates axis[3];
     for (int a = 0; a < 3; ++a) {
         if (a < dims) {
-            axis[a] = candidates(u[a], kSubTexel + coord_error[a] * size_of(level, a));
+            candidates(u[a], kSubTexel + coord_error[a] * size_of(level, a), axis[a]);
             if (axis[a].too_many) return hull_of_level(level, smp);
         } else {
             axis[a].x[0] = 0;
@@ -168,12 +195,21 @@ ColorRange filter_level_range_d(const Level &level, const Sampler &smp, int filt
         }
     }
     ColorRange r{Color(1e300), Color(-1e300)};
+    LinearCell<dims> cell; // the candidate points mostly share one cell: its texels read once
+    bool have_cell = false;
     for (int a = 0; a < axis[0].n; ++a) {
         for (int b = 0; b < axis[1].n; ++b) {
             for (int c = 0; c < axis[2].n; ++c) {
                 const glm::dvec3 p(axis[0].x[a], axis[1].x[b], axis[2].x[c]);
-                const Color v = linear ? linear_texel_space<dims>(level, smp, p)
-                                       : nearest_texel_space<dims>(level, smp, p);
+                Color v;
+                if (linear) {
+                    const glm::ivec3 i0 = cell_of<dims>(p);
+                    if (!have_cell || i0 != cell.i0) fetch_cell<dims>(level, smp, i0, cell);
+                    have_cell = true;
+                    v = weigh_cell<dims>(cell, p);
+                } else {
+                    v = nearest_texel_space<dims>(level, smp, p);
+                }
                 r.lo = glm::min(r.lo, v);
                 r.hi = glm::max(r.hi, v);
             }
