@@ -32,6 +32,9 @@ std::string usage(const gt_demo &demo) {
         "                          the default size)\n"
         "  --mutate-gl NAME=VALUE  draw with VALUE but verify against the declared one\n"
         "  --mutation-test         every one-option change must fail verification\n"
+        "  --no-skips              headless: allocate, draw and verify everything (for timing\n"
+        "                          what the skips save; also GLTEXLAB_NO_SKIPS=1)\n"
+        "  --frame-times FILE.csv  window: each frame's time in ms (no vsync), with --frames\n"
         "  --describe              print the options and keys\n\n"
         "options:\n";
     for (int k = 0; k < demo.option_count; ++k) {
@@ -85,6 +88,9 @@ static void refuse_outputs_among_goldens(const Settings &s) {
 Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
     Settings s;
     s.references = std::string(GT_REFERENCE_DIR) + "/" + demo.name;
+    // The environment reaches every demo that ./gltexlab run starts, unchanged.
+    const char *no_skips = std::getenv("GLTEXLAB_NO_SKIPS");
+    s.no_skips = no_skips && *no_skips && std::string(no_skips) != "0";
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         auto value = [&]() -> std::string {
@@ -128,17 +134,24 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
             s.update_references = true;
         else if (a == "--no-golden")
             s.no_golden = true;
+        else if (a == "--no-skips")
+            s.no_skips = true;
+        else if (a == "--frame-times")
+            s.frame_times = value();
         else if (a == "--describe")
             s.describe = true;
         else if (a == "--help" || a == "-h")
             s.help = true;
         else
-            throw UsageError(
-                a + ": unknown option; valid: --headless --backend --size --set "
-                    "--frames --out --verify --all-variants --out-dir --references "
-                    "--update-references --no-golden --mutate-gl --mutation-test --describe "
-                    "--help");
+            throw UsageError(a + ": unknown option; valid: --headless --backend --size --set "
+                                 "--frames --out --verify --all-variants --out-dir --references "
+                                 "--update-references --no-golden --mutate-gl --mutation-test "
+                                 "--no-skips --frame-times --describe "
+                                 "--help");
     }
+    if (!s.frame_times.empty() && (s.headless || s.frames == 0))
+        throw UsageError("--frame-times " + s.frame_times +
+                         ": times a window's frames; give --frames N, without --headless");
     // Validate the assignments now, so a typo fails before any context is made.
     Choices scratch = default_choices(demo);
     for (const auto &a : s.sets)

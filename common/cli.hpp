@@ -23,6 +23,13 @@ struct Settings {
     std::string references; // golden images of this demo
     bool update_references = false;
     bool no_golden = false; // verify against the reference only (e.g. at another --size)
+    // Every skip off (--no-skips or GLTEXLAB_NO_SKIPS=1), to measure what the skips save: a
+    // depth and stencil buffer for every demo, a fresh context and init() per variant, every
+    // animation frame drawn, bounds computed and checked on every pixel, the mask pass always.
+    bool no_skips = false;
+    // Window: write each drawn frame's time (ms since the previous swap) to this CSV, with the
+    // swap interval 0 so the number is what the demo and driver take, not the display's rate.
+    std::string frame_times;
     bool describe = false;
     bool help = false;
 };

@@ -32,10 +32,21 @@ struct Renderer {
 
     std::unique_ptr<GlErrorLog> errors;
 
+    const Settings &settings;
+
     Renderer(const gt_demo &d, const Settings &s)
-        : demo(d), width(s.width ? s.width : d.width), height(s.height ? s.height : d.height) {
-        context = s.backend == "osmesa" ? make_osmesa_context(d.needs_depth)
-                                        : make_egl_context(d.needs_depth);
+        : demo(d), width(s.width ? s.width : d.width), height(s.height ? s.height : d.height),
+          settings(s) {
+        start();
+    }
+
+    // A context (with depth and stencil only where the demo needs them) and the demo's init().
+    void start() {
+        const bool depth = demo.needs_depth || settings.no_skips;
+        errors.reset();
+        context.reset(); // the old context goes before the new one is made current
+        context =
+            settings.backend == "osmesa" ? make_osmesa_context(depth) : make_egl_context(depth);
         context->resize(width, height);
         check_requirements(demo);
         errors = std::make_unique<GlErrorLog>();
@@ -47,9 +58,14 @@ struct Renderer {
     // Frame N of the demo: update(1/60 s) N-1 times, then one draw (frames in between are
     // not drawn: nobody looks at them headless). *gl_error: the errors draw() raised.
     Image render(const std::vector<gt_value> &values, int frames, std::string *gl_error) {
+        if (settings.no_skips) start(); // no context, texture or shader shared with a variant
         if (demo.update)
-            for (int f = 1; f < frames; ++f)
+            for (int f = 1; f < frames; ++f) {
                 demo.update(1.0 / 60.0);
+                if (!settings.no_skips) continue;
+                glViewport(0, 0, width, height); // --no-skips: the frames between drawn too
+                demo.draw(values.data(), width, height);
+            }
         glViewport(0, 0, width, height);
         demo.draw(values.data(), width, height);
         *gl_error = errors->take("draw()");
@@ -136,7 +152,7 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     r.reference_ms = ms_since(t0);
     if (!expect) return r;
     t0 = Clock::now();
-    r.verdict = verify(expect->impl, image);
+    r.verdict = verify(expect->impl, image, nullptr, s.no_skips);
     // A GL error fails the variant even where the image happens to pass: the state it was
     // meant to set was not set.
     r.reference_ok = gl_error.empty();
@@ -145,11 +161,16 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
         write(s.out_dir + "/" + r.stem + ".expected.png", ideal_image(expect->impl));
         if (!r.verdict.pass()) {
             Image mask; // only failures pay for a second pass that paints the mask
-            verify(expect->impl, image, &mask);
+            verify(expect->impl, image, &mask, s.no_skips);
             write(s.out_dir + "/" + r.stem + ".diff.png",
                   amplified_difference(expect->impl, image));
             write(s.out_dir + "/" + r.stem + ".mask.png", mask);
             r.has_diff = true;
+        } else if (s.no_skips) { // the same work for a pass, not written (its outputs stay)
+            Image mask;
+            verify(expect->impl, image, &mask, true);
+            encode_png(amplified_difference(expect->impl, image));
+            encode_png(mask);
         }
     }
     if (s.mutation_test || s.no_golden) {

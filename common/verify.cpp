@@ -17,7 +17,8 @@ std::string Verdict::reason() const {
            (worst_source.empty() ? "" : "; value from: " + worst_source);
 }
 
-Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask) {
+Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask,
+               bool bounds_everywhere) {
     Verdict v;
     if (image.width != expect.width() || image.height != expect.height()) {
         v.unset = static_cast<long>(expect.width()) * expect.height();
@@ -48,7 +49,7 @@ Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask) 
                 sum_sq += e * e;
                 near_ideal = near_ideal && e <= 0.5; // the correctly rounded ideal: conforming
             }
-            if (near_ideal) continue;
+            if (near_ideal && !bounds_everywhere) continue;
             glm::u8vec4 lo, hi;
             expect.byte_bounds(x, y, lo, hi);
             bool inside = true;

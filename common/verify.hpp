@@ -31,7 +31,10 @@ struct Verdict {
 };
 
 // mask, when given, receives a failure mask: outside pixels red, the rest the render dimmed.
-Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask = nullptr);
+// bounds_everywhere: compute and check each pixel's bounds even where it is within 0.5 of the
+// ideal (which is conforming: the skip --no-skips turns off).
+Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask = nullptr,
+               bool bounds_everywhere = false);
 
 // |image - ideal| per channel, amplified 16x, alpha opaque: where the render strays, visibly.
 Image amplified_difference(const ref::Expectation &expect, const Image &image);
