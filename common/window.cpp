@@ -21,6 +21,7 @@
 #include <memory>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace gt {
 namespace {
@@ -262,7 +263,7 @@ int run_window(const gt_demo &demo, const Settings &s) {
     glfwSetScrollCallback(window, on_scroll);
     glfwSetWindowRefreshCallback(window, on_refresh);
     glfwMakeContextCurrent(window);
-    glfwSwapInterval(1);
+    glfwSwapInterval(s.frame_times.empty() ? 1 : 0);
     check_requirements(demo);
     // Every frame is drawn into an FBO like the headless ones (so it rasterizes exactly as they
     // do: Mesa draws window-system framebuffers upside down, with other rounding), then copied
@@ -288,6 +289,8 @@ int run_window(const gt_demo &demo, const Settings &s) {
     std::string comparison, shown_overlay, shown_state;
     int frames = 0;
     double t_prev = glfwGetTime();
+    std::vector<double> frame_ms; // --frame-times: swap to swap
+    double t_swap = t_prev;
     while (!glfwWindowShouldClose(window)) {
         const bool animate = demo.update && !st.paused;
         // --frames N counts drawn frames: a static demo is redrawn until it has N.
@@ -358,6 +361,12 @@ int run_window(const gt_demo &demo, const Settings &s) {
                 shown_overlay = text;
             }
             glfwSwapBuffers(window);
+            if (!s.frame_times.empty()) {
+                glFinish(); // the frame is on the screen before its time is taken
+                const double now = glfwGetTime();
+                frame_ms.push_back(1e3 * (now - t_swap));
+                t_swap = now;
+            }
             frame->bind(); // the demo's next draw() finds its framebuffer bound, as headless
             ++frames;
             if (s.frames && frames >= s.frames) break;
@@ -372,6 +381,15 @@ int run_window(const gt_demo &demo, const Settings &s) {
     glfwDestroyWindow(window);
     glfwTerminate();
     if (!s.out.empty() && last.width) write_png(s.out, last);
+    if (!s.frame_times.empty()) {
+        FILE *f = fopen(s.frame_times.c_str(), "w");
+        if (!f) throw std::runtime_error("--frame-times " + s.frame_times + ": cannot write it");
+        fprintf(f, "demo,frame,width,height,ms\n");
+        for (size_t k = 0; k < frame_ms.size(); ++k)
+            fprintf(f, "%s,%zu,%d,%d,%.3f\n", demo.name, k + 1, w, h, frame_ms[k]);
+        if (fclose(f) != 0)
+            throw std::runtime_error("--frame-times " + s.frame_times + ": write failed");
+    }
     return 0;
 }
 
