@@ -23,12 +23,14 @@ NUMERIC = {"cores", "size", "anisotropy", "supersample", "texel_fetches_per_pixe
            "rounds", "ms_median", "ms_min", "ms_max", "rmse", "max_error", "mean_abs_error",
            "rmse_gauss", "max_error_gauss", "ssim", "flip", "mpixel_per_s", "ms_per_frame",
            "exact_fraction", "ms", "processes", "variants", "mismatches", "rms_difference",
-           "max_difference", "seconds", "check_seconds", "footprint_texels_per_pixel"}
+           "max_difference", "seconds", "check_seconds", "footprint_texels_per_pixel",
+           "cpu_ms_per_frame", "mpixel_per_cpu_s"}
 CSVS = {
     "filters/filters.csv": FILTERS,
     "filters/truth.csv": ["scene", "size", "truth", "seconds", "footprint_texels_per_pixel",
                           "check", "check_seconds", "rms_difference", "max_difference"],
-    "throughput.csv": ["filter", "engine", "size", "ms_per_frame", "mpixel_per_s"],
+    "throughput.csv": ["filter", "engine", "size", "ms_per_frame", "mpixel_per_s",
+                       "cpu_ms_per_frame", "mpixel_per_cpu_s"],
     "profile.csv": ["group", "name", "channels", "exact_fraction", "within_one_fraction",
                     "worst_miss"],
     "profile_chart.csv": ["renderer", "filter", "series", "exact_fraction"],

@@ -6,26 +6,31 @@
 #                   reference / verify ms per variant, worst error
 #   suite.{png,svg} render time per variant against worst error, one dot each (bench/plot.py)
 #   naive.csv       way,rep,ms,processes,variants,mismatches: in each repetition, interleaved,
-#                   the wall time of every demo variant run three ways (llvmpipe, EGL):
+#                   the wall time of every demo variant run four ways (llvmpipe, EGL):
 #                     suite: one process per demo, --all-variants (what ./gltexlab run does)
+#                     suite, skips off: the same with GLTEXLAB_NO_SKIPS=1 (depth and stencil
+#                       for every demo, a fresh context and init() per variant, every animation
+#                       frame drawn, bounds on every pixel, the mask pass on every variant)
 #                     per-variant --verify: one process per variant, reference and golden checks
 #                     per-variant render + idiff: one process per variant that only renders, then
 #                       OpenImageIO's idiff of the PNG against its golden image (no reference)
 #   naive.{png,svg} those wall times (bench/plot.py)
-# usage: bench/suite_timing.sh [--quick] [--out DIR] [--build DIR] [REPS]   (after the build)
+# usage: bench/suite_timing.sh [--quick] [--naive-only] [--out DIR] [--build DIR] [REPS]
+#   (after the build); --naive-only: only naive.csv (the four ways), not the per-driver table
 #   --quick: one repetition, llvmpipe and EGL only, the first demo and at most 2 of its variants
 #            (for the test that the outputs are well formed; no timing is asserted)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 . bench/python.sh
-reps=5 res=bench/results build=build drivers="llvmpipe softpipe" backends="egl osmesa" quick=0
+reps=5 res=bench/results build=build drivers="llvmpipe softpipe" backends="egl osmesa" quick=0 naive_only=0
 while [ $# -gt 0 ]; do
   case $1 in
     --quick) reps=1 drivers=llvmpipe backends=egl quick=1 ;;
+    --naive-only) naive_only=1 ;;
     --out) res=$2; shift ;;
     --build) build=$2; shift ;;
     [0-9]*) reps=$1 ;;
-    *) echo "suite_timing.sh: unknown argument $1 (use --quick, --out DIR, --build DIR, REPS)" >&2; exit 2 ;;
+    *) echo "suite_timing.sh: unknown argument $1 (use --quick, --naive-only, --out DIR, --build DIR, REPS)" >&2; exit 2 ;;
   esac
   shift
 done
@@ -39,10 +44,12 @@ ms_now() { echo $(($(date +%s%N) / 1000000)); }
 
 raw=$res/suite_raw.csv
 echo "demo,variant,backend,renderer,pass,max_error,mean_error,psnr_db,outside,golden,render_ms,reference_ms,verify_ms,file,reason,rep,process_ms" >"$raw"
+# --naive-only: one repetition of the suite on llvmpipe and EGL, for the variant list only.
+[ "$naive_only" = 0 ] || drivers=llvmpipe backends=egl
 for driver in $drivers; do
   for backend in $backends; do
     for d in $demos; do
-      for rep in $(seq "$reps"); do
+      for rep in $(seq "$([ "$naive_only" = 1 ] && echo 1 || echo "$reps")"); do
         printf '\r\033[Ksuite_timing: %s %s %s rep %d/%d' "$d" "$backend" "$driver" "$rep" "$reps" >&2
         rm -rf "$tmp/$d"
         t0=$(ms_now)
@@ -90,6 +97,16 @@ for rep in $(seq "$reps"); do
     n=$((n + $(tail -n +2 "$tmp/suite/$d/report.csv" | wc -l)))
   done
   echo "suite (--all-variants),$rep,$(($(ms_now) - t0)),$procs,$n,$bad" >>"$naive"
+  # the same, every skip off
+  t0=$(ms_now) n=0 procs=0 bad=0
+  for d in $demos; do
+    rm -rf "$tmp/noskip/$d"
+    GLTEXLAB_NO_SKIPS=1 "$build"/demos/"$d" --headless --all-variants --out-dir "$tmp/noskip/$d" \
+      --references "reference_images/$d" >/dev/null || bad=$((bad + 1))
+    procs=$((procs + 1))
+    n=$((n + $(tail -n +2 "$tmp/noskip/$d/report.csv" | wc -l)))
+  done
+  echo "suite, skips off (GLTEXLAB_NO_SKIPS=1),$rep,$(($(ms_now) - t0)),$procs,$n,$bad" >>"$naive"
   # one process per variant, --verify; then render only + idiff
   for way in verify idiff; do
     t0=$(ms_now) n=0 procs=0 bad=0

@@ -89,6 +89,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The process's CPU time, all threads: on a shared machine, the work a frame took whatever
+// share of the CPUs the process got.
+double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
@@ -115,15 +123,19 @@ int run_gl(const std::string &driver, int frames) {
     const gt::ref::ProjectiveMap map = ground_plane();
     for (const FilterCase &f : kCases) {
         gt::gl_apply_sampler(GL_TEXTURE_2D, sampler(f));
-        std::vector<double> times;
+        std::vector<double> times, cpu;
         for (int k = 0; k < frames + 3; ++k) {
             const auto t0 = std::chrono::steady_clock::now();
+            const double c0 = cpu_seconds(); // llvmpipe's threads are this process's too
             glClear(GL_COLOR_BUFFER_BIT);
             gt::gl_draw_projective_quad(map, 0, 0, g_size, g_size);
             glFinish();
-            if (k >= 3) times.push_back(seconds_since(t0));
+            if (k >= 3) {
+                times.push_back(seconds_since(t0));
+                cpu.push_back(cpu_seconds() - c0);
+            }
         }
-        std::printf("%s,%s,%.6f\n", f.name, driver.c_str(), median(times));
+        std::printf("%s,%s,%.6f,%.6f\n", f.name, driver.c_str(), median(times), median(cpu));
     }
     return glGetError() == GL_NO_ERROR ? 0 : 1;
 }
@@ -133,12 +145,6 @@ struct Row {
     double seconds;
     double cpu_seconds = 0; // the process's CPU time over the same interval (all threads)
 };
-
-double cpu_seconds() {
-    timespec t{};
-    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
 
 std::vector<Row> run_reference(int frames) {
     const auto tex = reference_texture();
@@ -194,9 +200,9 @@ std::vector<Row> run_driver(const char *self, const std::string &driver, int fra
     char line[256];
     while (std::fgets(line, sizeof line, pipe)) {
         char filter[64], engine[64];
-        double seconds;
-        if (std::sscanf(line, "%63[^,],%63[^,],%lf", filter, engine, &seconds) == 3)
-            rows.push_back({filter, engine, seconds});
+        double seconds, cpu = 0;
+        if (std::sscanf(line, "%63[^,],%63[^,],%lf,%lf", filter, engine, &seconds, &cpu) >= 3)
+            rows.push_back({filter, engine, seconds, cpu});
     }
     if (pclose(pipe) != 0 || rows.empty()) {
         std::fprintf(stderr, "bench_throughput: %s failed\n", command.c_str());
@@ -276,14 +282,17 @@ int main(int argc, char **argv) try {
     std::filesystem::create_directories(dir);
     const std::string csv = (dir / "throughput.csv").string();
     std::ofstream out(csv);
-    out << "filter,engine,size,ms_per_frame,mpixel_per_s\n";
-    std::printf("%-10s %-28s %10s %10s\n", "filter", "engine", "ms/frame", "Mpixel/s");
+    out << "filter,engine,size,ms_per_frame,mpixel_per_s,cpu_ms_per_frame,mpixel_per_cpu_s\n";
+    std::printf("%-10s %-28s %10s %10s %10s %10s\n", "filter", "engine", "ms/frame", "Mpixel/s",
+                "CPU ms", "Mpx/CPU-s");
     for (const Row &r : rows) {
         const double mpix = double(g_size) * g_size / r.seconds / 1e6;
+        const double cpu_mpix =
+            r.cpu_seconds > 0 ? double(g_size) * g_size / r.cpu_seconds / 1e6 : 0;
         out << r.filter << "," << r.engine << "," << g_size << "," << r.seconds * 1e3 << "," << mpix
-            << "\n";
-        std::printf("%-10s %-28s %10.2f %10.1f\n", r.filter.c_str(), r.engine.c_str(),
-                    r.seconds * 1e3, mpix);
+            << "," << r.cpu_seconds * 1e3 << "," << cpu_mpix << "\n";
+        std::printf("%-10s %-28s %10.2f %10.1f %10.2f %10.1f\n", r.filter.c_str(), r.engine.c_str(),
+                    r.seconds * 1e3, mpix, r.cpu_seconds * 1e3, cpu_mpix);
     }
     // Thread scaling of the ideal: speedup = (CPU time on 1 thread / CPU time on N) x (CPUs
     // busy on N / CPUs busy on 1); the first factor is work lost to sharing (memory, caches,
