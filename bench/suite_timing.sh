@@ -54,7 +54,8 @@ for driver in $drivers; do
         rm -rf "$tmp/$d"
         t0=$(ms_now)
         GALLIUM_DRIVER=$driver "$build"/demos/"$d" --headless --all-variants --backend "$backend" \
-          --out-dir "$tmp/$d" --references "reference_images/$d" >/dev/null
+          --out-dir "$tmp/$d" --references "reference_images/$d" >/dev/null ||
+          true # a listed Mesa defect fails its variants (tests/expected_failures.txt): timed all the same
         ms=$(($(ms_now) - t0))
         tail -n +2 "$tmp/$d/report.csv" | sed "s/\$/,$rep,$ms/" >>"$raw"
         if [ "$driver.$backend" = llvmpipe.egl ]; then # the variant list for the naive way

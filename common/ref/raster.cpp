@@ -200,6 +200,14 @@ Attributes RasterTriangle::interpolate(glm::dvec2 p) const {
 }
 
 Fragment RasterTriangle::fragment(int x, int y) const {
+    return make_fragment<true>(x, y);
+}
+
+Fragment RasterTriangle::fragment_values(int x, int y) const {
+    return make_fragment<false>(x, y);
+}
+
+template <bool with_bounds> Fragment RasterTriangle::make_fragment(int x, int y) const {
     Fragment frag;
     frag.x = x;
     frag.y = y;
@@ -230,10 +238,12 @@ Fragment RasterTriangle::fragment(int x, int y) const {
         frag.value[j] = f;
         frag.ddx[j] = grad_f.x;
         frag.ddy[j] = grad_f.y;
+        if (!with_bounds) continue;
         frag.slack[j] = (d > 0.0 && !fragile_) ? snap_slack(grad_n, grad_d, f, d, rho) +
                                                      float_slack(p, n, grad_n, d, grad_d, f)
                                                : kInfinity;
     }
+    if (!with_bounds) return frag;
     const int qx = x & ~1, qy = y & ~1;
     for (int corner = 0; corner < 4; ++corner)
         frag.quad[corner] = interpolate(pixel_centre(qx + (corner & 1), qy + (corner >> 1)));
@@ -241,9 +251,10 @@ Fragment RasterTriangle::fragment(int x, int y) const {
 }
 
 void rasterize_triangle(const RasterVertex v[3], int attribute_count, const Viewport &viewport,
-                        Interpolation interpolation, const FragmentSink &emit) {
+                        Interpolation interpolation, const FragmentSink &emit,
+                        FragmentDetail detail) {
     const RasterVertex outline[3] = {v[0], v[1], v[2]};
-    rasterize_polygon(outline, 3, attribute_count, viewport, interpolation, emit);
+    rasterize_polygon(outline, 3, attribute_count, viewport, interpolation, emit, detail);
 }
 
 namespace {
@@ -252,7 +263,7 @@ namespace {
 void rasterize_triangles(const RasterVertex *v, int vertex_count,
                          const std::vector<std::array<int, 3>> &triangles, int attribute_count,
                          const Viewport &viewport, Interpolation interpolation,
-                         const FragmentSink &emit) {
+                         const FragmentSink &emit, FragmentDetail detail) {
     std::vector<glm::dvec2> outline(static_cast<size_t>(vertex_count));
     for (int i = 0; i < vertex_count; ++i) {
         check_vertex(v[i], i);
@@ -288,7 +299,14 @@ void rasterize_triangles(const RasterVertex *v, int vertex_count,
                 }
                 const bool inside = tri.covers(p);
                 if (!inside && own > kSnapDistance) continue;
-                Fragment frag = tri.fragment(x, y);
+                Fragment frag;
+                if (detail == FragmentDetail::full) {
+                    frag = tri.fragment(x, y);
+                } else {
+                    frag.x = x;
+                    frag.y = y;
+                    frag.inside = inside; // tri.fragment's own covers(p)
+                }
                 frag.edge = outline_distance(p) <= kSnapDistance;
                 frag.seam = seam <= kSnapDistance;
                 frag.triangle = static_cast<int>(t);
@@ -302,21 +320,22 @@ void rasterize_triangles(const RasterVertex *v, int vertex_count,
 
 void rasterize_polygon(const RasterVertex *v, int vertex_count, int attribute_count,
                        const Viewport &viewport, Interpolation interpolation,
-                       const FragmentSink &emit) {
+                       const FragmentSink &emit, FragmentDetail detail) {
     if (vertex_count < 3) return;
     std::vector<std::array<int, 3>> fan;
     for (int i = 1; i + 1 < vertex_count; ++i)
         fan.push_back({0, i, i + 1});
-    rasterize_triangles(v, vertex_count, fan, attribute_count, viewport, interpolation, emit);
+    rasterize_triangles(v, vertex_count, fan, attribute_count, viewport, interpolation, emit,
+                        detail);
 }
 
 void rasterize_quad(const RasterVertex v[4], QuadDiagonal diagonal, int attribute_count,
-                    const Viewport &viewport, Interpolation interpolation,
-                    const FragmentSink &emit) {
+                    const Viewport &viewport, Interpolation interpolation, const FragmentSink &emit,
+                    FragmentDetail detail) {
     const std::vector<std::array<int, 3>> split =
         diagonal == QuadDiagonal::v0_v2 ? std::vector<std::array<int, 3>>{{0, 1, 2}, {0, 2, 3}}
                                         : std::vector<std::array<int, 3>>{{0, 1, 3}, {1, 2, 3}};
-    rasterize_triangles(v, 4, split, attribute_count, viewport, interpolation, emit);
+    rasterize_triangles(v, 4, split, attribute_count, viewport, interpolation, emit, detail);
 }
 
 } // namespace gt::ref

@@ -34,8 +34,8 @@ struct Viewport {
 enum class Interpolation { perspective, affine };
 
 // Snapping latitude. GL lets the implementation snap window coordinates to a sub-pixel grid
-// (GL_SUBPIXEL_BITS); Mesa reports 8 bits on llvmpipe and 4 on softpipe (glGetIntegerv), and we take
-// the coarser, 2^-4 pixel. llvmpipe rounds to nearest (subpixel_snap = util_iround(256 * x),
+// (GL_SUBPIXEL_BITS); Mesa reports 8 bits on llvmpipe and 4 on softpipe (glGetIntegerv), and we
+// take the coarser, 2^-4 pixel. llvmpipe rounds to nearest (subpixel_snap = util_iround(256 * x),
 // moving a coordinate at most 2^-9); softpipe scans in float and moves nothing. The spec does not
 // say round or truncate, so we allow a whole grid step per axis, 2^-4, which also absorbs the
 // float32 vertex transform (under 2^-10 pixel for |window coordinates| < 4096). A vertex thus
@@ -112,6 +112,10 @@ class RasterTriangle {
     Attributes interpolate(glm::dvec2 p) const;
     // Everything Fragment holds for pixel (x, y) except edge and seam, whether or not covered.
     Fragment fragment(int x, int y) const;
+    // What the ideal reads of it: inside, value, ddx and ddy, computed as fragment() computes
+    // them (the same bits); slack and quad stay zero. The slack's snap and float terms and the
+    // quad's four interpolations were most of the scene ideal's time.
+    Fragment fragment_values(int x, int y) const;
 
   private:
     glm::dvec2 window_[3];
@@ -125,13 +129,20 @@ class RasterTriangle {
     bool fragile_ = false;
 
     double edge_function(int k, glm::dvec2 p) const;
+    template <bool with_bounds> Fragment make_fragment(int x, int y) const;
     bool owns_tie(int k) const;
 };
+
+// What an emitted Fragment holds: everything, or only its coverage (x, y, inside, edge, seam,
+// triangle; the attributes zero), for a caller that computes the values later where it needs
+// them (the scene, which keeps the triangle).
+enum class FragmentDetail { full, coverage };
 
 // Rasterizes one triangle: calls emit for each pixel inside the viewport that the triangle
 // covers or that lies within kSnapDistance of its edges, rows bottom-up.
 void rasterize_triangle(const RasterVertex v[3], int attribute_count, const Viewport &viewport,
-                        Interpolation interpolation, const FragmentSink &emit);
+                        Interpolation interpolation, const FragmentSink &emit,
+                        FragmentDetail detail = FragmentDetail::full);
 
 // A convex polygon (GL_POLYGON) as the triangle fan (0, i, i+1), what both Mesa drivers draw
 // (measured, tests/gl_raster_test.cpp). GL 2.1 section 3.5.1 only requires that each fragment's
@@ -140,7 +151,7 @@ void rasterize_triangle(const RasterVertex v[3], int attribute_count, const View
 // affine.
 void rasterize_polygon(const RasterVertex *v, int vertex_count, int attribute_count,
                        const Viewport &viewport, Interpolation interpolation,
-                       const FragmentSink &emit);
+                       const FragmentSink &emit, FragmentDetail detail = FragmentDetail::full);
 
 // Which diagonal splits a quadrilateral (GL_QUADS). Measured on Mesa 22.3.6
 // (tests/gl_raster_test.cpp): llvmpipe splits along v0-v2, drawing (0, 1, 2) and (0, 2, 3)
@@ -152,7 +163,7 @@ void rasterize_polygon(const RasterVertex *v, int vertex_count, int attribute_co
 enum class QuadDiagonal { v0_v2, v1_v3 };
 
 void rasterize_quad(const RasterVertex v[4], QuadDiagonal diagonal, int attribute_count,
-                    const Viewport &viewport, Interpolation interpolation,
-                    const FragmentSink &emit);
+                    const Viewport &viewport, Interpolation interpolation, const FragmentSink &emit,
+                    FragmentDetail detail = FragmentDetail::full);
 
 } // namespace gt::ref

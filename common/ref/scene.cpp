@@ -14,7 +14,7 @@
 
 namespace gt::ref {
 
-UnitCoordinates unit_coordinates(const Fragment &f, int unit) {
+UnitCoordinates unit_coordinates_ideal(const Fragment &f, int unit) {
     const int a = texcoord_attribute(unit);
     const glm::dvec3 n(f.value[a], f.value[a + 1], f.value[a + 2]);
     const double q = f.value[a + 3];
@@ -23,6 +23,13 @@ UnitCoordinates unit_coordinates(const Fragment &f, int unit) {
     // d(N/q) = (dN - (N/q) dq) / q (GL divides by q per fragment, GL 2.1 section 3.8.8).
     c.d_dx = (glm::dvec3(f.ddx[a], f.ddx[a + 1], f.ddx[a + 2]) - c.str * f.ddx[a + 3]) / q;
     c.d_dy = (glm::dvec3(f.ddy[a], f.ddy[a + 1], f.ddy[a + 2]) - c.str * f.ddy[a + 3]) / q;
+    return c;
+}
+
+UnitCoordinates unit_coordinates(const Fragment &f, int unit) {
+    const int a = texcoord_attribute(unit);
+    const double q = f.value[a + 3];
+    UnitCoordinates c = unit_coordinates_ideal(f, unit);
     const glm::dvec3 dn(f.slack[a], f.slack[a + 1], f.slack[a + 2]);
     c.error = quotient_error(c.str, dn, f.slack[a + 3], q);
     for (int k = 0; k < 4; ++k)
@@ -180,7 +187,8 @@ int Scene::state_slot(const SceneState &state) {
     }
     // Refused here, where the state is described, rather than at the first pixel it reaches:
     // a GL_TEXTUREn source on a disabled unit has no defined result (texenv.hpp).
-    if (state.shading == Shading::texenv) check_texenv_chain(units, kSceneUnits);
+    if (state.shading == Shading::texenv)
+        check_texenv_chain(units, kSceneUnits);
     else if (!state.units[0].enabled || !state.units[1].enabled)
         throw std::invalid_argument("scene: the bump shader reads units 0 and 1");
     states_.push_back(state);
@@ -241,13 +249,17 @@ void Scene::add_triangle(const RasterVertex v[3], const SceneState &state) {
     const int attributes = texcoord_attribute(kSceneUnits);
     const int shape = static_cast<int>(shape_is_quad_.size());
     shape_is_quad_.push_back(false);
-    primitives_.push_back({RasterTriangle(v, attributes, viewport_, state.interpolation), s, shape});
+    primitives_.push_back(
+        {RasterTriangle(v, attributes, viewport_, state.interpolation), s, shape});
     const int id = static_cast<int>(primitives_.size() - 1);
     std::vector<Hit> hits;
-    rasterize_triangle(v, attributes, viewport_, state.interpolation, [&](const Fragment &f) {
-        const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
-        hits.push_back({pixel, id, f.edge, f.inside, true});
-    });
+    rasterize_triangle(
+        v, attributes, viewport_, state.interpolation,
+        [&](const Fragment &f) {
+            const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
+            hits.push_back({pixel, id, f.edge, f.inside, true});
+        },
+        FragmentDetail::coverage); // the values come later, from the triangle kept above
     add(hits, 1);
 }
 
@@ -268,12 +280,14 @@ void Scene::add_quad(const RasterVertex v[4], const SceneState &state) {
     for (int d = 0; d < 2; ++d) {
         rasterize_quad(
             v, d == 0 ? QuadDiagonal::v0_v2 : QuadDiagonal::v1_v3, attributes, viewport_,
-            state.interpolation, [&](const Fragment &f) {
+            state.interpolation,
+            [&](const Fragment &f) {
                 const int pixel = (f.y - viewport_.y) * viewport_.width + (f.x - viewport_.x);
                 // A seam pixel is emitted by both triangles, both non-edge: covered
                 // for sure, by either.
                 hits.push_back({pixel, first + 2 * d + f.triangle, f.edge, f.inside, d == 0});
-            });
+            },
+            FragmentDetail::coverage);
     }
     add(hits, 2);
 }
@@ -281,14 +295,14 @@ void Scene::add_quad(const RasterVertex v[4], const SceneState &state) {
 Color Scene::primitive_color(int primitive, int x, int y) const {
     if (primitive < 0) return clear_;
     const Primitive &p = primitives_[primitive];
-    const Fragment f = p.triangle.fragment(x, y);
+    const Fragment f = p.triangle.fragment_values(x, y);
     const SceneState &state = states_[p.state];
     const Color primary(f.value[0], f.value[1], f.value[2], f.value[3]);
     TexUnit units[kSceneUnits];
     for (int k = 0; k < kSceneUnits; ++k) {
         const SceneUnit &u = state.units[k];
         units[k] = chain_unit(u);
-        if (u.enabled) units[k].texel = unit_texel(u, unit_coordinates(f, k));
+        if (u.enabled) units[k].texel = unit_texel(u, unit_coordinates_ideal(f, k));
     }
     if (state.shading == Shading::bump_diffuse)
         return bump_diffuse(primary, units[0].texel, units[1].texel);
@@ -323,8 +337,8 @@ ColorRange Scene::primitive_range(int primitive, int x, int y) const {
     // glColor's double becomes a float at the vertex (half a float32 ulp of v / 255, in bytes),
     // and the float colour a byte at the end (float_color_latitude of v).
     for (int k = 0; k < 4; ++k)
-        primary_slack[k] += float_color_latitude(primary[k]) +
-                            255.0 * float_color_latitude(primary[k] / 255.0);
+        primary_slack[k] +=
+            float_color_latitude(primary[k]) + 255.0 * float_color_latitude(primary[k] / 255.0);
     // Colors are clamped to [0, 255] before texturing (GL 2.1 section 2.14.6).
     const ColorRange primary_range{glm::clamp(primary - primary_slack, 0.0, 255.0),
                                    glm::clamp(primary + primary_slack, 0.0, 255.0)};
@@ -359,13 +373,14 @@ std::string Scene::describe_primitive(int primitive, int x, int y) const {
     const Fragment f = p.triangle.fragment(x, y);
     const SceneState &state = states_[p.state];
     std::string d = (shape_is_quad_[p.shape] ? "quad " : "triangle ") + std::to_string(p.shape) +
-                    ": glColor " + describe_color(Color(f.value[0], f.value[1], f.value[2],
-                                                        f.value[3]));
+                    ": glColor " +
+                    describe_color(Color(f.value[0], f.value[1], f.value[2], f.value[3]));
     for (int k = 0; k < kSceneUnits; ++k) {
         const SceneUnit &u = state.units[k];
         if (!u.enabled) continue;
-        d += ", texture unit " + std::to_string(k) + " (" + describe_texture(*u.texture, u.sampler) +
-             "), texture environment " + describe_texenv(u.env);
+        d += ", texture unit " + std::to_string(k) + " (" +
+             describe_texture(*u.texture, u.sampler) + "), texture environment " +
+             describe_texenv(u.env);
     }
     return d;
 }
@@ -439,12 +454,21 @@ bool destination_factor_modelled(int f) {
 // A factor in [0, 255] for channel value c and alpha a of the colour it reads.
 double factor(int f, double c, double a) {
     switch (f) {
-    case GL_ZERO: return 0;
-    case GL_ONE: return 255;
-    case GL_SRC_COLOR: case GL_DST_COLOR: return c;
-    case GL_ONE_MINUS_SRC_COLOR: case GL_ONE_MINUS_DST_COLOR: return 255 - c;
-    case GL_SRC_ALPHA: case GL_DST_ALPHA: return a;
-    default: return 255 - a; // GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_DST_ALPHA
+    case GL_ZERO:
+        return 0;
+    case GL_ONE:
+        return 255;
+    case GL_SRC_COLOR:
+    case GL_DST_COLOR:
+        return c;
+    case GL_ONE_MINUS_SRC_COLOR:
+    case GL_ONE_MINUS_DST_COLOR:
+        return 255 - c;
+    case GL_SRC_ALPHA:
+    case GL_DST_ALPHA:
+        return a;
+    default:
+        return 255 - a; // GL_ONE_MINUS_SRC_ALPHA, GL_ONE_MINUS_DST_ALPHA
     }
 }
 // Channel k of src * sfactor + dst * dfactor, 8-bit units, clamped.

@@ -164,6 +164,8 @@ struct UnitCoordinates {
     std::array<glm::dvec3, 4> quad{}; // at the 2x2 quad's centres, for finite differences
 };
 UnitCoordinates unit_coordinates(const Fragment &f, int unit);
+// str, d_dx and d_dy only (what the ideal reads), from RasterTriangle::fragment_values.
+UnitCoordinates unit_coordinates_ideal(const Fragment &f, int unit);
 
 // The texel a unit reads: ideal, and every value a conforming implementation may produce
 // (unrounded: the texture environment combines it further).
