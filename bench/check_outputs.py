@@ -24,7 +24,7 @@ NUMERIC = {"cores", "size", "anisotropy", "supersample", "texel_fetches_per_pixe
            "rmse_gauss", "max_error_gauss", "ssim", "flip", "mpixel_per_s", "ms_per_frame",
            "exact_fraction", "ms", "processes", "variants", "mismatches", "rms_difference",
            "max_difference", "seconds", "check_seconds", "footprint_texels_per_pixel",
-           "cpu_ms_per_frame", "mpixel_per_cpu_s"}
+           "cpu_ms_per_frame", "mpixel_per_cpu_s", "cpu_ms"}
 CSVS = {
     "filters/filters.csv": FILTERS,
     "filters/truth.csv": ["scene", "size", "truth", "seconds", "footprint_texels_per_pixel",
@@ -37,7 +37,7 @@ CSVS = {
     "suite_raw.csv": None,  # the demos' report.csv columns plus rep, process_ms
     "suite.csv": ["demo", "backend", "renderer", "variants", "process_ms_median",
                   "render_ms_median", "reference_ms_median", "verify_ms_median", "max_error"],
-    "naive.csv": ["way", "rep", "ms", "processes", "variants", "mismatches"],
+    "naive.csv": ["way", "rep", "ms", "processes", "variants", "mismatches", "cpu_ms"],
 }
 PLOTS = ["filters/filters", "filters/filters_gauss", "throughput", "profile", "suite", "naive"]
 # The methods every engine must have in filters.csv (texel_average: the reference only).

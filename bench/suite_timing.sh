@@ -41,6 +41,9 @@ demos=$(grep -Ev '^[[:space:]]*(#|$)' demos/demos.txt)
 max_variants=1000000
 if [ "$quick" = 1 ]; then demos=$(echo "$demos" | head -1) max_variants=2; fi
 ms_now() { echo $(($(date +%s%N) / 1000000)); }
+# CPU time (user + system, ms) of every child this shell has waited for: steadier than wall
+# time on a shared machine, where a session gets a share of the cores whatever it runs.
+cpu_now() { awk -v hz="$(getconf CLK_TCK)" '{ sub(/^.*\) /, ""); print int(($14 + $15) * 1000 / hz) }' /proc/$$/stat; }
 
 raw=$res/suite_raw.csv
 echo "demo,variant,backend,renderer,pass,max_error,mean_error,psnr_db,outside,golden,render_ms,reference_ms,verify_ms,file,reason,rep,process_ms" >"$raw"
@@ -84,12 +87,12 @@ done
 # The naive way against the suite, in the same run: the variants each demo's own report names
 # (its variant label "a=x b=y" gives the --set arguments, its stem the golden image).
 naive=$res/naive.csv
-echo "way,rep,ms,processes,variants,mismatches" >"$naive"
+echo "way,rep,ms,processes,variants,mismatches,cpu_ms" >"$naive"
 export GALLIUM_DRIVER=llvmpipe
 for rep in $(seq "$reps"); do
   printf '\r\033[Ksuite_timing: naive vs suite, rep %d/%d' "$rep" "$reps" >&2
   # suite
-  t0=$(ms_now) n=0 procs=0 bad=0
+  t0=$(ms_now) c0=$(cpu_now) n=0 procs=0 bad=0
   for d in $demos; do
     rm -rf "$tmp/suite/$d"
     "$build"/demos/"$d" --headless --all-variants --out-dir "$tmp/suite/$d" \
@@ -97,9 +100,9 @@ for rep in $(seq "$reps"); do
     procs=$((procs + 1))
     n=$((n + $(tail -n +2 "$tmp/suite/$d/report.csv" | wc -l)))
   done
-  echo "suite (--all-variants),$rep,$(($(ms_now) - t0)),$procs,$n,$bad" >>"$naive"
+  echo "suite (--all-variants),$rep,$(($(ms_now) - t0)),$procs,$n,$bad,$(($(cpu_now) - c0))" >>"$naive"
   # the same, every skip off
-  t0=$(ms_now) n=0 procs=0 bad=0
+  t0=$(ms_now) c0=$(cpu_now) n=0 procs=0 bad=0
   for d in $demos; do
     rm -rf "$tmp/noskip/$d"
     GLTEXLAB_NO_SKIPS=1 "$build"/demos/"$d" --headless --all-variants --out-dir "$tmp/noskip/$d" \
@@ -107,10 +110,10 @@ for rep in $(seq "$reps"); do
     procs=$((procs + 1))
     n=$((n + $(tail -n +2 "$tmp/noskip/$d/report.csv" | wc -l)))
   done
-  echo "suite, skips off (GLTEXLAB_NO_SKIPS=1),$rep,$(($(ms_now) - t0)),$procs,$n,$bad" >>"$naive"
+  echo "suite, skips off (GLTEXLAB_NO_SKIPS=1),$rep,$(($(ms_now) - t0)),$procs,$n,$bad,$(($(cpu_now) - c0))" >>"$naive"
   # one process per variant, --verify; then render only + idiff
   for way in verify idiff; do
-    t0=$(ms_now) n=0 procs=0 bad=0
+    t0=$(ms_now) c0=$(cpu_now) n=0 procs=0 bad=0
     for d in $demos; do
       mkdir -p "$tmp/$way/$d"
       while IFS=$'\t' read -r label stem; do
@@ -133,7 +136,7 @@ rows = list(csv.DictReader(open(sys.argv[1], newline="")))[: int(sys.argv[2])]
 for r in rows: print(r["variant"] + "\t" + r["stem"])' "$tmp/list/$d/report.csv" "$max_variants")
     done
     if [ "$way" = verify ]; then name="per-variant process --verify"; else name="per-variant render + idiff"; fi
-    echo "$name,$rep,$(($(ms_now) - t0)),$procs,$n,$bad" >>"$naive"
+    echo "$name,$rep,$(($(ms_now) - t0)),$procs,$n,$bad,$(($(cpu_now) - c0))" >>"$naive"
   done
 done
 echo >&2
@@ -147,9 +150,14 @@ suite = {r["rep"]: float(r["ms"]) for r in rows if r["way"] == ways[0]}
 for w in ways:
     ms = [float(r["ms"]) for r in rows if r["way"] == w]
     ratio = [float(r["ms"]) / suite[r["rep"]] for r in rows if r["way"] == w]
+    suite_cpu = {r["rep"]: float(r["cpu_ms"]) for r in rows if r["way"] == ways[0]}
+    cpu = [float(r["cpu_ms"]) for r in rows if r["way"] == w]
+    cpu_ratio = [float(r["cpu_ms"]) / suite_cpu[r["rep"]] for r in rows if r["way"] == w]
     r0 = next(r for r in rows if r["way"] == w)
     print(f"{w:30s} {statistics.median(ms):8.0f} ms median (min {min(ms):.0f}, max {max(ms):.0f}), "
-          f"{statistics.median(ratio):5.2f} x the suite; {r0['processes']} processes, "
+          f"{statistics.median(ratio):5.2f} x the suite [{min(ratio):.2f}-{max(ratio):.2f}]; CPU "
+          f"{statistics.median(cpu):8.0f} ms, {statistics.median(cpu_ratio):5.2f} x "
+          f"[{min(cpu_ratio):.2f}-{max(cpu_ratio):.2f}]; {r0['processes']} processes, "
           f"{r0['variants']} variants, {r0['mismatches']} failed")
 PY
 [ "$quick" = 0 ] || echo "(--quick: the naive ways ran $max_variants variants, the suite all: not comparable)"
