@@ -110,7 +110,7 @@ for rep in $(seq "$reps"); do
     procs=$((procs + 1))
     n=$((n + $(tail -n +2 "$tmp/noskip/$d/report.csv" | wc -l)))
   done
-  echo "suite, skips off (GLTEXLAB_NO_SKIPS=1),$rep,$(($(ms_now) - t0)),$procs,$n,$bad,$(($(cpu_now) - c0))" >>"$naive"
+  echo "suite with skips off (GLTEXLAB_NO_SKIPS=1),$rep,$(($(ms_now) - t0)),$procs,$n,$bad,$(($(cpu_now) - c0))" >>"$naive"
   # one process per variant, --verify; then render only + idiff
   for way in verify idiff; do
     t0=$(ms_now) c0=$(cpu_now) n=0 procs=0 bad=0

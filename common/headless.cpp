@@ -92,8 +92,12 @@ struct VariantResult {
 };
 
 // The golden image passes if it is itself a conforming render of the current reference:
-// then it and the new render differ by at most each pixel's interval width.
-void check_golden(const ref::Expectation &expect, const std::string &path, VariantResult &r) {
+// then it and the new render differ by at most each pixel's interval width. A golden image
+// byte-identical to the render (r.verdict's image) has the render's verdict, since verify
+// depends only on the expectation and the bytes: it is not verified twice unless --no-skips
+// asks.
+void check_golden(const ref::Expectation &expect, const std::string &path, VariantResult &r,
+                  const Image &render, bool no_skips) {
     if (!file_exists(path)) {
         r.golden = "missing " + path +
                    " (look at the render, then accept it with "
@@ -112,7 +116,8 @@ void check_golden(const ref::Expectation &expect, const std::string &path, Varia
                    std::to_string(golden.height) + " differs from the render";
         return;
     }
-    const Verdict g = verify(expect, golden);
+    const bool same = !no_skips && golden.rgba == render.rgba;
+    const Verdict g = same ? r.verdict : verify(expect, golden, nullptr, no_skips);
     r.golden_ok = g.pass();
     r.golden = g.pass() ? "ok" : path + " no longer matches the reference: " + g.reason();
 }
@@ -191,7 +196,7 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
         } else if (s.update_references) {
             r.golden = "not updated: the render fails the reference";
         } else {
-            check_golden(expect->impl, golden, r);
+            check_golden(expect->impl, golden, r, image, s.no_skips);
         }
     }
     r.verify_ms = ms_since(t0);
