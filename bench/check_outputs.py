@@ -24,7 +24,9 @@ NUMERIC = {"cores", "size", "anisotropy", "supersample", "texel_fetches_per_pixe
            "rmse_gauss", "max_error_gauss", "ssim", "flip", "mpixel_per_s", "ms_per_frame",
            "exact_fraction", "ms", "processes", "variants", "mismatches", "rms_difference",
            "max_difference", "seconds", "check_seconds", "footprint_texels_per_pixel",
-           "cpu_ms_per_frame", "mpixel_per_cpu_s", "cpu_ms"}
+           "cpu_ms_per_frame", "mpixel_per_cpu_s", "cpu_ms", "reps", "frames", "ms_p10", "ms_p90",
+           "fps_median", "fps_rep_min", "fps_rep_max", "load_start", "load_end", "rep", "frame",
+           "width", "height"}
 CSVS = {
     "filters/filters.csv": FILTERS,
     "filters/truth.csv": ["scene", "size", "truth", "seconds", "footprint_texels_per_pixel",
@@ -38,6 +40,9 @@ CSVS = {
     "suite.csv": ["demo", "backend", "renderer", "variants", "process_ms_median",
                   "render_ms_median", "reference_ms_median", "verify_ms_median", "max_error"],
     "naive.csv": ["way", "rep", "ms", "processes", "variants", "mismatches", "cpu_ms"],
+    "window_fps.csv": ["demo", "reps", "frames", "ms_median", "ms_p10", "ms_p90", "fps_median",
+                       "fps_rep_min", "fps_rep_max", "lp_threads", "load_start", "load_end"],
+    "window_frames.csv": ["demo", "rep", "frame", "width", "height", "ms"],
 }
 PLOTS = ["filters/filters", "filters/filters_gauss", "throughput", "profile", "suite", "naive"]
 # The methods every engine must have in filters.csv (texel_average: the reference only).

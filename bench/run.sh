@@ -33,20 +33,22 @@ mkdir -p "$out"
 t0=$(date +%s)
 step() { printf '\n== bench %s (%d s so far)\n' "$1" $(($(date +%s) - t0)) >&2; }
 
-step "1/4 filters: time against error of every filter"
+step "1/5 filters: time against error of every filter"
 "$build/bench/bench_filters" "${quick[@]}" --out-dir "$out/filters"
 "$python" bench/filters_report.py "$out/filters"
 
-step "2/4 throughput"
+step "2/5 throughput"
 "$build/bench/bench_throughput" "${quick[@]}" --out-dir "$out"
 "$python" bench/plot.py throughput "$out"
 
-step "3/4 llvmpipe profile"
+step "3/5 llvmpipe profile"
 GALLIUM_DRIVER=llvmpipe GT_BENCH_OUT=$out "$build/bench/bench_profile" "${quick[@]}" | tail -n 3
 "$python" bench/plot.py profile "$out"
 
-step "4/4 suite against one process per variant"
+step "4/5 suite against one process per variant"
 bench/suite_timing.sh "${quick[@]}" --out "$out" --build "$build"
+step "5/5 frames per second of every demo in a window (Xvfb)"
+bench/window_fps.sh "${quick[@]}" --out "$out" --build "$build"
 
 "$python" bench/check_outputs.py "$out"
 echo "bench/run.sh: done in $(($(date +%s) - t0)) s; results in $out (table: $out/filters/filters.md)"
