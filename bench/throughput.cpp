@@ -31,12 +31,14 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <memory>
 #include <random>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace {
@@ -87,6 +89,14 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// The process's CPU time, all threads: on a shared machine, the work a frame took whatever
+// share of the CPUs the process got.
+double cpu_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
@@ -113,15 +123,19 @@ int run_gl(const std::string &driver, int frames) {
     const gt::ref::ProjectiveMap map = ground_plane();
     for (const FilterCase &f : kCases) {
         gt::gl_apply_sampler(GL_TEXTURE_2D, sampler(f));
-        std::vector<double> times;
+        std::vector<double> times, cpu;
         for (int k = 0; k < frames + 3; ++k) {
             const auto t0 = std::chrono::steady_clock::now();
+            const double c0 = cpu_seconds(); // llvmpipe's threads are this process's too
             glClear(GL_COLOR_BUFFER_BIT);
             gt::gl_draw_projective_quad(map, 0, 0, g_size, g_size);
             glFinish();
-            if (k >= 3) times.push_back(seconds_since(t0));
+            if (k >= 3) {
+                times.push_back(seconds_since(t0));
+                cpu.push_back(cpu_seconds() - c0);
+            }
         }
-        std::printf("%s,%s,%.6f\n", f.name, driver.c_str(), median(times));
+        std::printf("%s,%s,%.6f,%.6f\n", f.name, driver.c_str(), median(times), median(cpu));
     }
     return glGetError() == GL_NO_ERROR ? 0 : 1;
 }
@@ -129,6 +143,7 @@ int run_gl(const std::string &driver, int frames) {
 struct Row {
     std::string filter, engine;
     double seconds;
+    double cpu_seconds = 0; // the process's CPU time over the same interval (all threads)
 };
 
 std::vector<Row> run_reference(int frames) {
@@ -137,12 +152,25 @@ std::vector<Row> run_reference(int frames) {
     std::vector<Row> rows;
     for (const FilterCase &f : kCases) {
         const gt::ref::Sampler smp = sampler(f);
-        std::vector<double> ideal, bounds;
+        std::vector<double> ideal, bounds, ideal1, cpu1, cpu2;
+        // The ideal on one thread and on the default count (one per CPU), frame by frame
+        // alternating, with the CPU time each took: wall / CPU tells waiting for a CPU apart
+        // from work that grows with the threads (memory bandwidth, a shared core).
         for (int k = 0; k < frames; ++k) {
-            gt::ref::Expectation e(g_size, g_size);
+            gt::ref::Expectation e1(g_size, g_size);
+            gt::ref::set_ideal_threads(1);
             auto t0 = std::chrono::steady_clock::now();
+            double c0 = cpu_seconds();
+            gt::ref::expect_projective(e1, tex, smp, map, 0, 0, g_size, g_size);
+            ideal1.push_back(seconds_since(t0));
+            cpu1.push_back(cpu_seconds() - c0);
+            gt::ref::set_ideal_threads(0);
+            gt::ref::Expectation e(g_size, g_size);
+            t0 = std::chrono::steady_clock::now();
+            c0 = cpu_seconds();
             gt::ref::expect_projective(e, tex, smp, map, 0, 0, g_size, g_size);
             ideal.push_back(seconds_since(t0));
+            cpu2.push_back(cpu_seconds() - c0);
             if (k > 0) continue; // the bounds are slow and stable: once is enough
             t0 = std::chrono::steady_clock::now();
             glm::u8vec4 lo, hi;
@@ -156,8 +184,9 @@ std::vector<Row> run_reference(int frames) {
             std::fprintf(stderr, "  %s: mean bound width %.1f/255\n", f.name,
                          static_cast<double>(width) / (g_size * g_size));
         }
-        rows.push_back({f.name, "reference ideal", median(ideal)});
-        rows.push_back({f.name, "reference bounds (1 thread)", median(bounds)});
+        rows.push_back({f.name, "reference ideal", median(ideal), median(cpu2)});
+        rows.push_back({f.name, "reference ideal (1 thread)", median(ideal1), median(cpu1)});
+        rows.push_back({f.name, "reference bounds (1 thread)", median(bounds), median(bounds)});
     }
     return rows;
 }
@@ -171,9 +200,9 @@ std::vector<Row> run_driver(const char *self, const std::string &driver, int fra
     char line[256];
     while (std::fgets(line, sizeof line, pipe)) {
         char filter[64], engine[64];
-        double seconds;
-        if (std::sscanf(line, "%63[^,],%63[^,],%lf", filter, engine, &seconds) == 3)
-            rows.push_back({filter, engine, seconds});
+        double seconds, cpu = 0;
+        if (std::sscanf(line, "%63[^,],%63[^,],%lf,%lf", filter, engine, &seconds, &cpu) >= 3)
+            rows.push_back({filter, engine, seconds, cpu});
     }
     if (pclose(pipe) != 0 || rows.empty()) {
         std::fprintf(stderr, "bench_throughput: %s failed\n", command.c_str());
@@ -225,13 +254,14 @@ int main(int argc, char **argv) try {
     if (!gl_driver.empty()) return run_gl(gl_driver, frames);
 
     // Every round measures every engine; each row is the median of its rounds.
-    std::map<std::pair<std::string, std::string>, std::vector<double>> per_round;
+    std::map<std::pair<std::string, std::string>, std::vector<double>> per_round, cpu_round;
     std::vector<Row> order;
     auto add = [&](const std::vector<Row> &more) {
         for (const Row &r : more) {
             auto &v = per_round[{r.filter, r.engine}];
             if (v.empty()) order.push_back(r);
             v.push_back(r.seconds);
+            cpu_round[{r.filter, r.engine}].push_back(r.cpu_seconds);
         }
     };
     for (int round = 0; round < rounds; ++round) {
@@ -245,20 +275,51 @@ int main(int argc, char **argv) try {
     std::vector<Row> rows;
     for (Row r : order) {
         r.seconds = median(per_round[{r.filter, r.engine}]);
+        r.cpu_seconds = median(cpu_round[{r.filter, r.engine}]);
         rows.push_back(r);
     }
     const std::filesystem::path dir = out_dir;
     std::filesystem::create_directories(dir);
     const std::string csv = (dir / "throughput.csv").string();
     std::ofstream out(csv);
-    out << "filter,engine,size,ms_per_frame,mpixel_per_s\n";
-    std::printf("%-10s %-28s %10s %10s\n", "filter", "engine", "ms/frame", "Mpixel/s");
+    out << "filter,engine,size,ms_per_frame,mpixel_per_s,cpu_ms_per_frame,mpixel_per_cpu_s\n";
+    std::printf("%-10s %-28s %10s %10s %10s %10s\n", "filter", "engine", "ms/frame", "Mpixel/s",
+                "CPU ms", "Mpx/CPU-s");
     for (const Row &r : rows) {
         const double mpix = double(g_size) * g_size / r.seconds / 1e6;
-        out << r.filter << "," << r.engine << "," << g_size << "," << r.seconds * 1e3 << ","
-            << mpix << "\n";
-        std::printf("%-10s %-28s %10.2f %10.1f\n", r.filter.c_str(), r.engine.c_str(),
-                    r.seconds * 1e3, mpix);
+        const double cpu_mpix =
+            r.cpu_seconds > 0 ? double(g_size) * g_size / r.cpu_seconds / 1e6 : 0;
+        out << r.filter << "," << r.engine << "," << g_size << "," << r.seconds * 1e3 << "," << mpix
+            << "," << r.cpu_seconds * 1e3 << "," << cpu_mpix << "\n";
+        std::printf("%-10s %-28s %10.2f %10.1f %10.2f %10.1f\n", r.filter.c_str(), r.engine.c_str(),
+                    r.seconds * 1e3, mpix, r.cpu_seconds * 1e3, cpu_mpix);
+    }
+    // Thread scaling of the ideal: speedup = (CPU time on 1 thread / CPU time on N) x (CPUs
+    // busy on N / CPUs busy on 1); the first factor is work lost to sharing (memory, caches,
+    // a hyperthread sibling, imbalance shows in the second), the second is CPUs obtained.
+    const std::string scaling_csv = (dir / "thread_scaling.csv").string();
+    std::ofstream scaling(scaling_csv);
+    scaling << "filter,threads,wall_ms,cpu_ms,cpus_busy\n";
+    for (const Row &r : rows) {
+        if (r.engine.rfind("reference ideal", 0) != 0) continue;
+        const bool one = r.engine.find("1 thread") != std::string::npos;
+        const unsigned n =
+            one ? 1 : std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+        scaling << r.filter << "," << n << "," << r.seconds * 1e3 << "," << r.cpu_seconds * 1e3
+                << "," << r.cpu_seconds / r.seconds << "\n";
+    }
+    for (const FilterCase &f : kCases) {
+        auto find = [&](const char *engine) {
+            for (const Row &r : rows)
+                if (r.filter == f.name && r.engine == engine) return r;
+            return Row{};
+        };
+        const Row one = find("reference ideal (1 thread)"), all = find("reference ideal");
+        if (one.seconds <= 0 || all.seconds <= 0 || all.cpu_seconds <= 0) continue;
+        std::printf("%-10s ideal scaling %.2fx = work %.2fx (CPU time 1 thread / all) x CPUs busy "
+                    "%.2f / %.2f\n",
+                    f.name, one.seconds / all.seconds, one.cpu_seconds / all.cpu_seconds,
+                    all.cpu_seconds / all.seconds, one.cpu_seconds / one.seconds);
     }
     std::printf("wrote %s (plot: bench/plot.py throughput %s)\n", csv.c_str(), csv.c_str());
     return out ? 0 : 1;

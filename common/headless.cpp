@@ -39,13 +39,25 @@ struct Renderer {
     std::unique_ptr<GlErrorLog> errors;
     std::vector<std::string> init_notes; // gt_note lines from init()
 
+    const Settings &settings;
+
     Renderer(const gt_demo &d, const Settings &s)
-        : demo(d), width(s.width ? s.width : d.width), height(s.height ? s.height : d.height) {
-        context = s.backend == "osmesa" ? make_osmesa_context(d.needs_depth)
-                                        : make_egl_context(d.needs_depth);
+        : demo(d), width(s.width ? s.width : d.width), height(s.height ? s.height : d.height),
+          settings(s) {
+        start();
+    }
+
+    // A context (with depth and stencil only where the demo needs them) and the demo's init().
+    void start() {
+        const bool depth = demo.needs_depth || settings.no_skips;
+        errors.reset();
+        context.reset(); // the old context goes before the new one is made current
+        context =
+            settings.backend == "osmesa" ? make_osmesa_context(depth) : make_egl_context(depth);
         context->resize(width, height);
         check_requirements(demo);
         errors = std::make_unique<GlErrorLog>();
+        init_notes.clear(); // --no-skips starts again per variant
         if (demo.init) {
             NoteCapture capture(init_notes);
             demo.init();
@@ -60,9 +72,14 @@ struct Renderer {
     Image render(const std::vector<gt_value> &values, int frames, std::string *gl_error,
                  std::vector<std::string> *notes = nullptr) {
         std::vector<std::string> discarded; // the shader mutation test prints no notes
+        if (settings.no_skips) start(); // no context, texture or shader shared with a variant
         if (demo.update)
-            for (int f = 1; f < frames; ++f)
+            for (int f = 1; f < frames; ++f) {
                 demo.update(1.0 / 60.0);
+                if (!settings.no_skips) continue;
+                glViewport(0, 0, width, height); // --no-skips: the frames between drawn too
+                demo.draw(values.data(), width, height);
+            }
         glViewport(0, 0, width, height);
         {
             NoteCapture capture(notes ? *notes : discarded);
@@ -94,8 +111,12 @@ struct VariantResult {
 };
 
 // The golden image passes if it is itself a conforming render of the current reference:
-// then it and the new render differ by at most each pixel's interval width.
-void check_golden(const ref::Expectation &expect, const std::string &path, VariantResult &r) {
+// then it and the new render differ by at most each pixel's interval width. A golden image
+// byte-identical to the render (r.verdict's image) has the render's verdict, since verify
+// depends only on the expectation and the bytes: it is not verified twice unless --no-skips
+// asks.
+void check_golden(const ref::Expectation &expect, const std::string &path, VariantResult &r,
+                  const Image &render, bool no_skips) {
     if (!file_exists(path)) {
         r.golden = "missing " + path +
                    " (look at the render, then accept it with "
@@ -114,7 +135,8 @@ void check_golden(const ref::Expectation &expect, const std::string &path, Varia
                    std::to_string(golden.height) + " differs from the render";
         return;
     }
-    const Verdict g = verify(expect, golden);
+    const bool same = !no_skips && golden.rgba == render.rgba;
+    const Verdict g = same ? r.verdict : verify(expect, golden, nullptr, VerifyExtent::every_pixel, no_skips);
     r.golden_ok = g.pass();
     r.golden = g.pass() ? "ok" : path + " no longer matches the reference: " + g.reason();
 }
@@ -160,10 +182,10 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     // whether a pixel is outside; a noticed change would otherwise pay for bounds everywhere.
     const char *stop_env = getenv("GT_VERIFY_STOP_AT_FIRST");
     const VerifyExtent extent =
-        !outside_mask && (s.mutation_test || (stop_env && !strcmp(stop_env, "1")))
+        !outside_mask && !s.no_skips && (s.mutation_test || (stop_env && !strcmp(stop_env, "1")))
             ? VerifyExtent::stop_at_first_outside
             : VerifyExtent::every_pixel;
-    r.verdict = verify(expect->impl, image, outside_mask, extent);
+    r.verdict = verify(expect->impl, image, outside_mask, extent, s.no_skips);
     if (outside_mask) r.render = image;
     // A GL error fails the variant even where the image happens to pass: the state it was
     // meant to set was not set.
@@ -173,11 +195,16 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
         write(s.out_dir + "/" + r.stem + ".expected.png", ideal_image(expect->impl));
         if (!r.verdict.pass() && !r.verdict.stopped_at_first) {
             Image mask; // only failures pay for a second pass that paints the mask
-            verify(expect->impl, image, &mask);
+            verify(expect->impl, image, &mask, VerifyExtent::every_pixel, s.no_skips);
             write(s.out_dir + "/" + r.stem + ".diff.png",
                   amplified_difference(expect->impl, image));
             write(s.out_dir + "/" + r.stem + ".mask.png", mask);
             r.has_diff = true;
+        } else if (s.no_skips) { // the same work for a pass, not written (its outputs stay)
+            Image mask;
+            verify(expect->impl, image, &mask, VerifyExtent::every_pixel, true);
+            encode_png(amplified_difference(expect->impl, image));
+            encode_png(mask);
         }
     }
     if (s.mutation_test || s.no_golden) {
@@ -198,7 +225,7 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
         } else if (s.update_references) {
             r.golden = "not updated: the render fails the reference";
         } else {
-            check_golden(expect->impl, golden, r);
+            check_golden(expect->impl, golden, r, image, s.no_skips);
         }
     }
     r.verify_ms = ms_since(t0);

@@ -20,7 +20,7 @@ std::string Verdict::reason() const {
 }
 
 Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask,
-               VerifyExtent extent) {
+               VerifyExtent extent, bool bounds_everywhere) {
     Verdict v;
     if (image.width != expect.width() || image.height != expect.height()) {
         v.unset = static_cast<long>(expect.width()) * expect.height();
@@ -51,7 +51,7 @@ Verdict verify(const ref::Expectation &expect, const Image &image, Image *mask,
                 sum_sq += e * e;
                 near_ideal = near_ideal && e <= 0.5; // the correctly rounded ideal: conforming
             }
-            if (near_ideal) continue;
+            if (near_ideal && !bounds_everywhere) continue;
             glm::u8vec4 lo, hi;
             expect.byte_bounds(x, y, lo, hi);
             bool inside = true;

@@ -116,6 +116,10 @@ class RasterTriangle {
     Attributes interpolate(glm::dvec2 p) const;
     // Everything Fragment holds for pixel (x, y) except edge and seam, whether or not covered.
     Fragment fragment(int x, int y) const;
+    // What the ideal reads of it: inside, value, ddx and ddy, computed as fragment() computes
+    // them (the same bits); slack and quad stay zero. The slack's snap and float terms and the
+    // quad's four interpolations were most of the scene ideal's time.
+    Fragment fragment_values(int x, int y) const;
 
   private:
     glm::dvec2 window_[3];
@@ -130,15 +134,22 @@ class RasterTriangle {
     bool fragile_ = false;
 
     double edge_function(int k, glm::dvec2 p) const;
+    template <bool with_bounds> Fragment make_fragment(int x, int y) const;
     bool owns_tie(int k) const;
 };
+
+// What an emitted Fragment holds: everything, or only its coverage (x, y, inside, edge, seam,
+// triangle; the attributes zero), for a caller that computes the values later where it needs
+// them (the scene, which keeps the triangle).
+enum class FragmentDetail { full, coverage };
 
 // Rasterizes one triangle: calls emit for each pixel inside the viewport that the triangle
 // covers or that lies within vertex_latitude (kSnapDistance unless GL computed the positions
 // with an error of their own) of its edges, rows bottom-up.
 void rasterize_triangle(const RasterVertex v[3], int attribute_count, const Viewport &viewport,
                         Interpolation interpolation, const FragmentSink &emit,
-                        double vertex_latitude = kSnapDistance);
+                        double vertex_latitude = kSnapDistance,
+                        FragmentDetail detail = FragmentDetail::full);
 
 // A convex polygon (GL_POLYGON) as the triangle fan (0, i, i+1), what both Mesa drivers draw
 // (measured, tests/gl_raster_test.cpp). GL 2.1 section 3.5.1 only requires that each fragment's
@@ -147,7 +158,8 @@ void rasterize_triangle(const RasterVertex v[3], int attribute_count, const View
 // affine.
 void rasterize_polygon(const RasterVertex *v, int vertex_count, int attribute_count,
                        const Viewport &viewport, Interpolation interpolation,
-                       const FragmentSink &emit, double vertex_latitude = kSnapDistance);
+                       const FragmentSink &emit, double vertex_latitude = kSnapDistance,
+                       FragmentDetail detail = FragmentDetail::full);
 
 // Which diagonal splits a quadrilateral (GL_QUADS). Measured on Mesa 22.3.6
 // (tests/gl_raster_test.cpp): llvmpipe splits along v0-v2, drawing (0, 1, 2) and (0, 2, 3)
@@ -160,6 +172,7 @@ enum class QuadDiagonal { v0_v2, v1_v3 };
 
 void rasterize_quad(const RasterVertex v[4], QuadDiagonal diagonal, int attribute_count,
                     const Viewport &viewport, Interpolation interpolation, const FragmentSink &emit,
-                    double vertex_latitude = kSnapDistance);
+                    double vertex_latitude = kSnapDistance,
+                    FragmentDetail detail = FragmentDetail::full);
 
 } // namespace gt::ref

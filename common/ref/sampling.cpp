@@ -5,6 +5,7 @@
 #include "wrap.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 namespace gt::ref {
 
@@ -15,55 +16,91 @@ int size_of(const Level &level, int axis) {
 int wrap_of(const Sampler &smp, int axis) {
     return axis == 0 ? smp.wrap_s : axis == 1 ? smp.wrap_t : smp.wrap_r;
 }
+// f(std::integral_constant<int, dims>): the texel-space helpers below are templates on dims, so
+// their loops over axes and corners unroll (the same operations in the same order as a loop).
+template <class F> auto with_dims(int dims, F f) {
+    switch (dims) {
+    case 1:
+        return f(std::integral_constant<int, 1>());
+    case 2:
+        return f(std::integral_constant<int, 2>());
+    default:
+        return f(std::integral_constant<int, 3>());
+    }
+}
 } // namespace
 
-Color fetch(const Level &level, const Sampler &smp, int dims, glm::ivec3 ijk, bool linear) {
-    glm::ivec3 w(0);
-    for (int a = 0; a < dims; ++a) {
-        w[a] = wrap_index(wrap_of(smp, a), ijk[a], size_of(level, a), linear);
-        if (w[a] == kBorderTexel) return smp.border;
-    }
-    return Color(level.at(w.x, w.y, w.z));
-}
-
 // Texel-space position: (s, t, r) after GL_CLAMP's coordinate clamp, times the level size.
-static glm::dvec3 texel_space(const Level &level, const Sampler &smp, int dims, glm::dvec3 str) {
+template <int dims>
+static glm::dvec3 texel_space(const Level &level, const Sampler &smp, glm::dvec3 str) {
     glm::dvec3 u(0);
     for (int a = 0; a < dims; ++a)
         u[a] = wrap_coordinate(wrap_of(smp, a), str[a]) * size_of(level, a);
     return u;
 }
 
-static Color nearest_texel_space(const Level &level, const Sampler &smp, int dims, glm::dvec3 u) {
+template <int dims>
+static Color nearest_texel_space(const Level &level, const Sampler &smp, glm::dvec3 u) {
     return fetch(level, smp, dims, {floor_to_int(u.x), floor_to_int(u.y), floor_to_int(u.z)},
                  false);
 }
 
 // Linear in texel space at p = (u, v, w) - 1/2, the slide's (p_u, p_v): the weights of the
 // 2^dims corners are products of (1 - frac) and frac per axis.
-static Color linear_texel_space(const Level &level, const Sampler &smp, int dims, glm::dvec3 p) {
-    const glm::ivec3 i0(floor_to_int(p.x), floor_to_int(p.y), floor_to_int(p.z));
-    const glm::dvec3 f = p - glm::dvec3(i0);
+// In two steps: the corners' texels of cell i0 (which the bounds reuse while their candidate
+// points stay in one cell), then their weighted sum at p.
+template <int dims> struct LinearCell {
+    glm::ivec3 i0{0};
+    Color corner[1 << dims];
+};
+
+template <int dims>
+static void fetch_cell(const Level &level, const Sampler &smp, glm::ivec3 i0,
+                       LinearCell<dims> &cell) {
+    cell.i0 = i0;
+    for (int corner = 0; corner < (1 << dims); ++corner) {
+        glm::ivec3 ijk = i0;
+        for (int a = 0; a < dims; ++a)
+            ijk[a] += (corner >> a) & 1;
+        cell.corner[corner] = fetch(level, smp, dims, ijk, true);
+    }
+}
+
+template <int dims> static Color weigh_cell(const LinearCell<dims> &cell, glm::dvec3 p) {
+    const glm::dvec3 f = p - glm::dvec3(cell.i0);
     Color sum(0.0);
     for (int corner = 0; corner < (1 << dims); ++corner) {
         double weight = 1;
-        glm::ivec3 ijk = i0;
         for (int a = 0; a < dims; ++a) {
             const int bit = (corner >> a) & 1;
-            ijk[a] += bit;
             weight *= bit ? f[a] : 1 - f[a];
         }
-        sum += weight * fetch(level, smp, dims, ijk, true);
+        sum += weight * cell.corner[corner];
     }
     return sum;
 }
 
+template <int dims> static glm::ivec3 cell_of(glm::dvec3 p) {
+    return {floor_to_int(p.x), floor_to_int(p.y), floor_to_int(p.z)};
+}
+
+template <int dims>
+static Color linear_texel_space(const Level &level, const Sampler &smp, glm::dvec3 p) {
+    LinearCell<dims> cell;
+    fetch_cell<dims>(level, smp, cell_of<dims>(p), cell);
+    return weigh_cell<dims>(cell, p);
+}
+
 Color filter_nearest(const Level &level, const Sampler &smp, int dims, glm::dvec3 str) {
-    return nearest_texel_space(level, smp, dims, texel_space(level, smp, dims, str));
+    return with_dims(dims, [&](auto d) {
+        return nearest_texel_space<d()>(level, smp, texel_space<d()>(level, smp, str));
+    });
 }
 
 Color filter_linear(const Level &level, const Sampler &smp, int dims, glm::dvec3 str) {
-    return linear_texel_space(level, smp, dims, texel_space(level, smp, dims, str) - 0.5);
+    return with_dims(dims, [&](auto d) {
+        return linear_texel_space<d()>(level, smp, texel_space<d()>(level, smp, str) - 0.5);
+    });
 }
 
 Color filter_level(const Level &level, const Sampler &smp, int dims, int filter, glm::dvec3 str) {
@@ -85,8 +122,10 @@ struct Candidates {
     bool too_many = false;
 };
 
-Candidates candidates(double x, double d) {
-    Candidates c;
+// Filled in place: a returned copy (34 doubles per axis) cost more than the search.
+void candidates(double x, double d, Candidates &c) {
+    c.n = 0;
+    c.too_many = false;
     c.x[c.n++] = x - d;
     for (double k = std::ceil(x - d); k <= x + d; k += 1.0) {
         if (c.n == Candidates::kMax - 1) {
@@ -96,7 +135,6 @@ Candidates candidates(double x, double d) {
         c.x[c.n++] = k;
     }
     c.x[c.n++] = x + d;
-    return c;
 }
 
 ColorRange hull_of_level(const Level &level, const Sampler &smp) {
@@ -141,14 +179,15 @@ ColorRange filter_level_range(const Level &level, const Sampler &smp, int dims, 
 }
 
 namespace {
-ColorRange filter_level_range_at(const Level &level, const Sampler &smp, int dims, int filter,
-                                 glm::dvec3 str, glm::dvec3 coord_error) {
+template <int dims>
+ColorRange filter_level_range_d(const Level &level, const Sampler &smp, int filter, glm::dvec3 str,
+                                glm::dvec3 coord_error) {
     const bool linear = filter == GL_LINEAR;
-    const glm::dvec3 u = texel_space(level, smp, dims, str) - (linear ? 0.5 : 0.0);
+    const glm::dvec3 u = texel_space<dims>(level, smp, str) - (linear ? 0.5 : 0.0);
     Candidates axis[3];
     for (int a = 0; a < 3; ++a) {
         if (a < dims) {
-            axis[a] = candidates(u[a], kSubTexel + coord_error[a] * size_of(level, a));
+            candidates(u[a], kSubTexel + coord_error[a] * size_of(level, a), axis[a]);
             if (axis[a].too_many) return hull_of_level(level, smp);
         } else {
             axis[a].x[0] = 0;
@@ -156,18 +195,34 @@ ColorRange filter_level_range_at(const Level &level, const Sampler &smp, int dim
         }
     }
     ColorRange r{Color(1e300), Color(-1e300)};
+    LinearCell<dims> cell; // the candidate points mostly share one cell: its texels read once
+    bool have_cell = false;
     for (int a = 0; a < axis[0].n; ++a) {
         for (int b = 0; b < axis[1].n; ++b) {
             for (int c = 0; c < axis[2].n; ++c) {
                 const glm::dvec3 p(axis[0].x[a], axis[1].x[b], axis[2].x[c]);
-                const Color v = linear ? linear_texel_space(level, smp, dims, p)
-                                       : nearest_texel_space(level, smp, dims, p);
+                Color v;
+                if (linear) {
+                    const glm::ivec3 i0 = cell_of<dims>(p);
+                    if (!have_cell || i0 != cell.i0) fetch_cell<dims>(level, smp, i0, cell);
+                    have_cell = true;
+                    v = weigh_cell<dims>(cell, p);
+                } else {
+                    v = nearest_texel_space<dims>(level, smp, p);
+                }
                 r.lo = glm::min(r.lo, v);
                 r.hi = glm::max(r.hi, v);
             }
         }
     }
     return r;
+}
+
+ColorRange filter_level_range_at(const Level &level, const Sampler &smp, int dims, int filter,
+                                 glm::dvec3 str, glm::dvec3 coord_error) {
+    return with_dims(dims, [&](auto d) {
+        return filter_level_range_d<d()>(level, smp, filter, str, coord_error);
+    });
 }
 } // namespace
 
