@@ -4,7 +4,8 @@ add_library(gltexlab_ref STATIC
   ref/gl_tokens.cpp ref/texture.cpp ref/mipmap.cpp ref/wrap.cpp ref/sampling.cpp ref/lod.cpp ref/filter.cpp
   ref/cube_map.cpp ref/texgen.cpp ref/texenv.cpp ref/raster.cpp ref/expectation.cpp
   ref/anisotropic.cpp ref/llvmpipe_profile.cpp ref/screen_quad.cpp ref/fast_sampler.cpp ref/scene.cpp
-  ref/projective.cpp ref/c_api.cpp ref/c_api_scene.cpp)
+  ref/projective.cpp ref/c_api.cpp ref/c_api_scene.cpp
+  ref/blend.cpp ref/c_api_blend.cpp)
 target_include_directories(gltexlab_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gltexlab_ref PUBLIC glm::glm Threads::Threads)
 target_compile_options(gltexlab_ref PRIVATE ${GLTEXLAB_WARNINGS})

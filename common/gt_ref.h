@@ -134,3 +134,43 @@ void gt_ref_sphere_map(const double eye_position[3], const double eye_normal[3],
 }
 #endif
 #endif
+
+/* ==== Blending, alpha test and glDrawPixels (sprites, billboards, particles) ==== */
+/* common/ref/blend.hpp derives the latitude: fixed-point source and destination (GL 2.1
+ * 4.1.8), 8-bit blend arithmetic, the alpha test's roundings (4.1.4), GL_BYTE's two
+ * conversion rules (GL 2.1 table 2.9, GL 4.2 2.3.5.1) and zoomed pixel rectangles (3.6.5). */
+#ifndef GT_REF_BLEND_H
+#define GT_REF_BLEND_H
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* glEnable(GL_BLEND) + glBlendFunc and glEnable(GL_ALPHA_TEST) + glAlphaFunc, GL's initial
+ * state from gt_ref_fragment_ops_defaults(). */
+typedef struct gt_ref_fragment_ops {
+    int blend;                  /* glEnable(GL_BLEND) */
+    int src_factor, dst_factor; /* glBlendFunc (GL_FUNC_ADD) */
+    int alpha_test;             /* glEnable(GL_ALPHA_TEST) */
+    int alpha_func;             /* glAlphaFunc(func, ref) */
+    float alpha_ref;
+    int write_alpha; /* glColorMask's alpha: 0 keeps the destination's alpha */
+} gt_ref_fragment_ops;
+gt_ref_fragment_ops gt_ref_fragment_ops_defaults(void);
+
+/* A canvas: the clear colour, then layers drawn in order, each through its fragment ops. */
+typedef struct gt_ref_canvas gt_ref_canvas;
+gt_ref_canvas *gt_ref_canvas_begin(gt_expect *expect, const float clear_color[4]);
+/* glDrawPixels(width, height, GL_RGBA, type, pixels) with the raster position at window
+ * (x, y), glPixelZoom(zoom_x, zoom_y) (> 0), GL_UNPACK_ROW_LENGTH row_length (0: width),
+ * GL_UNPACK_SKIP_PIXELS / _ROWS; type GL_BYTE or GL_UNSIGNED_BYTE. */
+void gt_ref_canvas_draw_pixels(gt_ref_canvas *canvas, double x, double y, double zoom_x,
+                               double zoom_y, int width, int height, int type, const void *pixels,
+                               int row_length, int skip_pixels, int skip_rows,
+                               const gt_ref_fragment_ops *ops);
+/* Every pixel of the image now expects the canvas; frees canvas. */
+void gt_ref_canvas_end(gt_ref_canvas *canvas);
+
+#ifdef __cplusplus
+}
+#endif
+#endif /* GT_REF_BLEND_H */

@@ -149,3 +149,9 @@ if(SHELLCHECK)
     ${CMAKE_CURRENT_SOURCE_DIR}/gallery_test.sh ${CMAKE_CURRENT_SOURCE_DIR}/readme_test.sh)
   set_tests_properties(unit.shellcheck.driver PROPERTIES LABELS unit)
 endif()
+
+# ==== Blending, alpha test, zoomed glDrawPixels (sprites, billboards, particles) ====
+add_executable(ref_blend_tests ref_blend_test.cpp)
+target_link_libraries(ref_blend_tests PRIVATE gltexlab_ref GTest::gtest_main)
+target_compile_options(ref_blend_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_blend_tests TEST_PREFIX unit. PROPERTIES LABELS unit)

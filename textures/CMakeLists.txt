@@ -1,4 +1,4 @@
 # The generators of every texture image the demos use.
-add_library(gltexlab_textures STATIC patterns.c)
+add_library(gltexlab_textures STATIC patterns.c sprite_patterns.c)
 target_include_directories(gltexlab_textures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(gltexlab_textures PRIVATE ${GLTEXLAB_WARNINGS})

@@ -1,0 +1,286 @@
+#include "blend.hpp"
+
+#include "gl_tokens.hpp"
+#include "precision.hpp"
+#include "raster.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+namespace gt::ref {
+
+double blend_factor(int factor, int c, const Color &src, const Color &dst) {
+    switch (factor) {
+    case GL_ZERO: return 0.0;
+    case GL_ONE: return 1.0;
+    case GL_SRC_COLOR: return src[c] / 255.0;
+    case GL_ONE_MINUS_SRC_COLOR: return 1.0 - src[c] / 255.0;
+    case GL_DST_COLOR: return dst[c] / 255.0;
+    case GL_ONE_MINUS_DST_COLOR: return 1.0 - dst[c] / 255.0;
+    case GL_SRC_ALPHA: return src.a / 255.0;
+    case GL_ONE_MINUS_SRC_ALPHA: return 1.0 - src.a / 255.0;
+    case GL_DST_ALPHA: return dst.a / 255.0;
+    case GL_ONE_MINUS_DST_ALPHA: return 1.0 - dst.a / 255.0;
+    default:
+        throw std::invalid_argument("reference: blend factor " + token_name(factor) +
+                                    " is not supported");
+    }
+}
+
+Color blend(const FragmentOps &ops, const Color &src, const Color &dst) {
+    Color out;
+    for (int c = 0; c < 4; ++c)
+        out[c] = std::clamp(src[c] * blend_factor(ops.src_factor, c, src, dst) +
+                                dst[c] * blend_factor(ops.dst_factor, c, src, dst),
+                            0.0, 255.0);
+    return out;
+}
+
+namespace {
+// The bytes a variable in [lo, hi] (integers) may take, or, for a wide range, the points
+// where a function at most quadratic in it (Cs * SRC_COLOR) has its extremes: the ends and
+// the integers beside the vertex 127.5.
+std::vector<double> sample_points(double lo, double hi) {
+    std::vector<double> v;
+    if (hi - lo <= 8) {
+        for (double b = lo; b <= hi; ++b)
+            v.push_back(b);
+    } else {
+        v = {lo, hi};
+        for (double b : {127.0, 128.0})
+            if (b > lo && b < hi) v.push_back(b);
+    }
+    return v;
+}
+bool integral(double v) {
+    return v == std::floor(v);
+}
+} // namespace
+
+ColorRange blend_range(const FragmentOps &ops, const ColorRange &s, const ColorRange &d) {
+    // softpipe blends in float32: a few roundings of half an ulp of 255 each; we allow 4.
+    const double float_slack = 4 * kFloatColorLatitudeMax;
+    ColorRange out{Color(HUGE_VAL), Color(-HUGE_VAL)};
+    for (int c = 0; c < 4; ++c) {
+        // Channel c depends on src[c], src.a, dst[c] and dst.a (for alpha, two variables).
+        for (double sv : sample_points(s.lo[c], s.hi[c]))
+            for (double sa : c == 3 ? std::vector<double>{sv} : sample_points(s.lo.a, s.hi.a))
+                for (double dv : sample_points(d.lo[c], d.hi[c]))
+                    for (double da :
+                         c == 3 ? std::vector<double>{dv} : sample_points(d.lo.a, d.hi.a)) {
+                        Color src(0.0), dst(0.0);
+                        src[c] = sv, src.a = sa, dst[c] = dv, dst.a = da;
+                        const double p1 = sv * blend_factor(ops.src_factor, c, src, dst);
+                        const double p2 = dv * blend_factor(ops.dst_factor, c, src, dst);
+                        const double v = std::clamp(p1 + p2, 0.0, 255.0);
+                        // Two rounded products: one rounding more than the final one.
+                        const double slack = kFramebufferRounding + float_slack +
+                                             (!integral(p1) && !integral(p2) ? kBlendArithmetic
+                                                                             : 0.0);
+                        out.lo[c] = std::min(out.lo[c], v - slack);
+                        out.hi[c] = std::max(out.hi[c], v + slack);
+                    }
+    }
+    return out;
+}
+
+ColorRange fixed_point_bytes(const ColorRange &v, double float_roundings) {
+    ColorRange b;
+    for (int c = 0; c < 4; ++c) {
+        const double lo = std::clamp(v.lo[c], 0.0, 255.0), hi = std::clamp(v.hi[c], 0.0, 255.0);
+        b.lo[c] = std::ceil(lo - kFramebufferRounding - float_roundings * float_color_latitude(lo));
+        b.hi[c] =
+            std::floor(hi + kFramebufferRounding + float_roundings * float_color_latitude(hi));
+        b.lo[c] = std::clamp(b.lo[c], 0.0, 255.0);
+        b.hi[c] = std::clamp(b.hi[c], 0.0, 255.0);
+    }
+    return b;
+}
+
+namespace {
+bool compare(int func, double a, double ref) {
+    switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return a < ref;
+    case GL_EQUAL: return a == ref;
+    case GL_LEQUAL: return a <= ref;
+    case GL_GREATER: return a > ref;
+    case GL_NOTEQUAL: return a != ref;
+    case GL_GEQUAL: return a >= ref;
+    case GL_ALWAYS: return true;
+    default:
+        throw std::invalid_argument("reference: alpha function " + token_name(func) +
+                                    " is not a comparison");
+    }
+}
+// glAlphaFunc's ref as the bytes it may become (clamped to [0, 1], then 2.14.9).
+void ref_bytes(const FragmentOps &ops, double &lo, double &hi) {
+    const double r = std::clamp(ops.alpha_ref, 0.0, 1.0) * 255.0;
+    const ColorRange b = fixed_point_bytes({Color(r), Color(r)});
+    lo = b.lo.a, hi = b.hi.a;
+}
+} // namespace
+
+void alpha_test_outcomes(const FragmentOps &ops, double alo, double ahi, bool &may_pass,
+                         bool &may_fail) {
+    if (!ops.alpha_test) {
+        may_pass = true, may_fail = false;
+        return;
+    }
+    double rlo = 0, rhi = 0;
+    ref_bytes(ops, rlo, rhi);
+    may_pass = may_fail = false;
+    for (double a = alo; a <= ahi; ++a)
+        for (double r = rlo; r <= rhi; ++r)
+            (compare(ops.alpha_func, a, r) ? may_pass : may_fail) = true;
+}
+
+bool alpha_test_ideal(const FragmentOps &ops, double alpha) {
+    if (!ops.alpha_test) return true;
+    return compare(ops.alpha_func, std::round(alpha),
+                   std::round(std::clamp(ops.alpha_ref, 0.0, 1.0) * 255.0));
+}
+
+DrawPixelsLayer::DrawPixelsLayer(double xrp, double yrp, double zoom_x, double zoom_y, int width,
+                                 int height, int type, const void *pixels, int row_length,
+                                 int skip_pixels, int skip_rows)
+    : xrp_(xrp), yrp_(yrp), zx_(zoom_x), zy_(zoom_y), width_(width), height_(height),
+      type_(type) {
+    if (!(zoom_x > 0) || !(zoom_y > 0))
+        throw std::invalid_argument("reference: glPixelZoom must be positive here");
+    if (type != GL_BYTE && type != GL_UNSIGNED_BYTE)
+        throw std::invalid_argument("reference: glDrawPixels type " + token_name(type) +
+                                    " is not GL_BYTE or GL_UNSIGNED_BYTE");
+    if (width <= 0 || height <= 0 || !pixels)
+        throw std::invalid_argument("reference: glDrawPixels needs a non-empty image");
+    const int row = row_length > 0 ? row_length : width;
+    for (int j = 0; j < height; ++j)
+        for (int i = 0; i < width; ++i) {
+            const size_t at = (static_cast<size_t>(j + skip_rows) * row + i + skip_pixels) * 4;
+            Color ideal, lo, hi;
+            for (int c = 0; c < 4; ++c) {
+                if (type == GL_UNSIGNED_BYTE) {
+                    const double v = static_cast<const unsigned char *>(pixels)[at + c];
+                    ideal[c] = lo[c] = hi[c] = v; // c / 255, exact in 8-bit units
+                } else {
+                    const int b = static_cast<const signed char *>(pixels)[at + c];
+                    // GL 4.2+ max(c / 127, -1) and GL 2.1 (2c + 1) / 255, then the clamp to
+                    // [0, 1] of the pixel path's final colour.
+                    const double later = std::clamp(std::max(b / 127.0, -1.0), 0.0, 1.0) * 255,
+                                 gl21 = std::clamp((2.0 * b + 1) / 255.0, 0.0, 1.0) * 255;
+                    ideal[c] = later;
+                    lo[c] = std::min(later, gl21);
+                    hi[c] = std::max(later, gl21);
+                }
+                lo[c] -= kDrawPixelsFloatRoundings * float_color_latitude(lo[c]);
+                hi[c] += kDrawPixelsFloatRoundings * float_color_latitude(hi[c]);
+            }
+            ideal_.push_back(ideal);
+            group_.push_back({lo, hi});
+        }
+}
+
+bool DrawPixelsLayer::ideal(int x, int y, Color &color) const {
+    const int i = static_cast<int>(std::floor((x + 0.5 - xrp_) / zx_)),
+              j = static_cast<int>(std::floor((y + 0.5 - yrp_) / zy_));
+    if (i < 0 || j < 0 || i >= width_ || j >= height_) return false;
+    color = ideal_[static_cast<size_t>(j) * width_ + i];
+    return true;
+}
+
+void DrawPixelsLayer::candidates(int x, int y, std::vector<ColorRange> &colors,
+                                 bool &may_be_absent) const {
+    const double s = kSnapPerAxis;
+    const int i0 = static_cast<int>(std::floor((x + 0.5 - xrp_ - s) / zx_)),
+              i1 = static_cast<int>(std::floor((x + 0.5 - xrp_ + s) / zx_)),
+              j0 = static_cast<int>(std::floor((y + 0.5 - yrp_ - s) / zy_)),
+              j1 = static_cast<int>(std::floor((y + 0.5 - yrp_ + s) / zy_));
+    may_be_absent = false;
+    for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+            if (i < 0 || j < 0 || i >= width_ || j >= height_)
+                may_be_absent = true;
+            else
+                colors.push_back(group_[static_cast<size_t>(j) * width_ + i]);
+        }
+}
+
+std::string DrawPixelsLayer::describe(int x, int y) const {
+    char s[160];
+    const int i = static_cast<int>(std::floor((x + 0.5 - xrp_) / zx_)),
+              j = static_cast<int>(std::floor((y + 0.5 - yrp_) / zy_));
+    std::snprintf(s, sizeof s, "glDrawPixels %dx%d %s at (%g, %g), zoom (%g, %g), pixel (%d, %d)",
+                  width_, height_, token_name(type_).c_str(), xrp_, yrp_, zx_, zy_, i, j);
+    return s;
+}
+
+Color Canvas::ideal(int x, int y) const {
+    Color cur = clear_;
+    for (const auto &layer : layers_) {
+        Color src;
+        if (!layer->ideal(x, y, src)) continue;
+        // Source and destination are fixed-point (4.1.8): the correctly rounded bytes.
+        src = glm::round(glm::clamp(src, 0.0, 255.0));
+        if (!alpha_test_ideal(layer->ops, src.a)) continue;
+        const Color dst = glm::round(glm::clamp(cur, 0.0, 255.0));
+        const double keep = cur.a;
+        cur = layer->ops.blend ? blend(layer->ops, src, dst) : src;
+        if (!layer->ops.write_alpha) cur.a = keep;
+    }
+    return cur;
+}
+
+ColorRange Canvas::bounds(int x, int y) const {
+    ColorRange dst = fixed_point_bytes({clear_, clear_}); // glClearColor's floats
+    std::vector<ColorRange> colors;
+    for (const auto &layer : layers_) {
+        colors.clear();
+        bool absent = false;
+        layer->candidates(x, y, colors, absent);
+        if (colors.empty()) continue;
+        ColorRange next{Color(HUGE_VAL), Color(-HUGE_VAL)};
+        if (absent) include(next, dst);
+        for (const ColorRange &c : colors) {
+            const ColorRange src = fixed_point_bytes(c);
+            bool may_pass = false, may_fail = false;
+            alpha_test_outcomes(layer->ops, src.lo.a, src.hi.a, may_pass, may_fail);
+            if (may_fail) include(next, dst);
+            if (may_pass)
+                include(next, layer->ops.blend ? blend_range(layer->ops, src, dst) : src);
+        }
+        if (!layer->ops.write_alpha) next.lo.a = dst.lo.a, next.hi.a = dst.hi.a;
+        // The bytes written: blend_range's values already include the final rounding.
+        for (int c = 0; c < 4; ++c) {
+            next.lo[c] = std::clamp(std::ceil(next.lo[c]), 0.0, 255.0);
+            next.hi[c] = std::clamp(std::floor(next.hi[c]), 0.0, 255.0);
+        }
+        dst = next;
+    }
+    return dst;
+}
+
+std::string Canvas::describe(int x, int y) const {
+    std::string d = "clear colour " + describe_color(clear_);
+    for (const auto &layer : layers_) {
+        std::vector<ColorRange> colors;
+        bool absent = false;
+        layer->candidates(x, y, colors, absent);
+        if (colors.empty()) continue;
+        const FragmentOps &o = layer->ops;
+        d += ", then " + layer->describe(x, y);
+        if (o.alpha_test) {
+            char a[64];
+            std::snprintf(a, sizeof a, " alpha test %s %g", token_name(o.alpha_func).c_str(),
+                          o.alpha_ref);
+            d += a;
+        }
+        if (o.blend)
+            d += " blended " + token_name(o.src_factor) + ", " + token_name(o.dst_factor);
+    }
+    return d;
+}
+
+} // namespace gt::ref

@@ -1,0 +1,21 @@
+/* Sprite images the project makes itself (no asset is downloaded): RGBA, rows bottom-up,
+ * tightly packed. */
+#ifndef GT_SPRITE_PATTERNS_H
+#define GT_SPRITE_PATTERNS_H
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* An animation map: GT_SHEET_FRAMES frames of a walking figure side by side, each
+ * GT_SHEET_FRAME x GT_SHEET_FRAME texels, in one image GT_SHEET_FRAMES * GT_SHEET_FRAME wide.
+ * Transparent background (alpha 0), opaque figure, a half-transparent shadow (alpha 96) under
+ * its feet so blending shows. Every frame differs from the others (legs and arms swing). */
+#define GT_SHEET_FRAME 16
+#define GT_SHEET_FRAMES 4
+void gt_sprite_sheet_walk(unsigned char *rgba); /* GT_SHEET_FRAMES * FRAME * FRAME * 4 bytes */
+
+#ifdef __cplusplus
+}
+#endif
+#endif
