@@ -5,7 +5,7 @@ add_library(gltexlab_ref STATIC
   ref/cube_map.cpp ref/texgen.cpp ref/texenv.cpp ref/raster.cpp ref/expectation.cpp
   ref/anisotropic.cpp ref/llvmpipe_profile.cpp ref/screen_quad.cpp ref/fast_sampler.cpp ref/scene.cpp
   ref/projective.cpp ref/c_api.cpp ref/c_api_scene.cpp
-  ref/blend.cpp ref/c_api_blend.cpp)
+  ref/blend.cpp ref/quad_layer.cpp ref/c_api_blend.cpp)
 target_include_directories(gltexlab_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gltexlab_ref PUBLIC glm::glm Threads::Threads)
 target_compile_options(gltexlab_ref PRIVATE ${GLTEXLAB_WARNINGS})
@@ -41,3 +41,10 @@ target_link_libraries(gltexlab_harness PUBLIC gltexlab_backends glfw)
 # gt_report: out/report.md and the gallery out/index.html from each demo's report.csv, and the
 # README's demo table.
 add_subdirectory(report)
+
+# Simulations and geometry the demos share with their tests (billboards, particles, boids).
+add_library(gltexlab_sim STATIC sim/billboard.c)
+target_include_directories(gltexlab_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim)
+target_compile_options(gltexlab_sim PRIVATE ${GLTEXLAB_WARNINGS} -ffp-contract=off) # bit-exact steps
+target_link_libraries(gltexlab_sim PUBLIC m)
+target_link_libraries(gltexlab_harness PUBLIC gltexlab_sim)

@@ -154,6 +154,9 @@ typedef struct gt_ref_fragment_ops {
     int alpha_func;             /* glAlphaFunc(func, ref) */
     float alpha_ref;
     int write_alpha; /* glColorMask's alpha: 0 keeps the destination's alpha */
+    int depth_test;  /* glEnable(GL_DEPTH_TEST): the canvas has a depth buffer cleared to 1 */
+    int depth_func;  /* glDepthFunc */
+    int depth_mask;  /* glDepthMask */
 } gt_ref_fragment_ops;
 gt_ref_fragment_ops gt_ref_fragment_ops_defaults(void);
 
@@ -167,6 +170,13 @@ void gt_ref_canvas_draw_pixels(gt_ref_canvas *canvas, double x, double y, double
                                double zoom_y, int width, int height, int type, const void *pixels,
                                int row_length, int skip_pixels, int skip_rows,
                                const gt_ref_fragment_ops *ops);
+/* glBegin(GL_QUADS) with one quad through projection * modelview, unit 0 textured with
+ * texture, sampler and env (GL_REPLACE, GL_MODULATE, GL_DECAL, GL_BLEND, GL_ADD; all three
+ * NULL: untextured), perspective-correct, vertices in front of the near plane. */
+void gt_ref_canvas_quad(gt_ref_canvas *canvas, const double projection[16],
+                        const double modelview[16], const gt_ref_vertex v[4],
+                        const gt_ref_texture *texture, const gt_ref_sampler *sampler,
+                        const gt_ref_texenv *env, const gt_ref_fragment_ops *ops);
 /* Every pixel of the image now expects the canvas; frees canvas. */
 void gt_ref_canvas_end(gt_ref_canvas *canvas);
 

@@ -155,3 +155,8 @@ add_executable(ref_blend_tests ref_blend_test.cpp)
 target_link_libraries(ref_blend_tests PRIVATE gltexlab_ref GTest::gtest_main)
 target_compile_options(ref_blend_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(ref_blend_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+# The billboard orientations by their defining properties.
+add_executable(sim_billboard_tests sim_billboard_test.cpp)
+target_link_libraries(sim_billboard_tests PRIVATE gltexlab_sim GTest::gtest_main)
+target_compile_options(sim_billboard_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(sim_billboard_tests TEST_PREFIX unit. PROPERTIES LABELS unit)

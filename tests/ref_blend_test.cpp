@@ -70,14 +70,15 @@ TEST(DrawPixels, ZoomedGroupsCoverWholePixels) {
     const signed char m[16] = {127, 0, 0, 127, 0, 127, 0, 0, 0, 0, 127, 127, 127, 127, 0, 0};
     DrawPixelsLayer layer(10, 20, 8, 8, 2, 2, GL_BYTE, m, 0, 0, 0);
     Color c;
-    EXPECT_FALSE(layer.ideal(9, 20, c));
-    ASSERT_TRUE(layer.ideal(10, 20, c));
+    double z = 0;
+    EXPECT_FALSE(layer.ideal(9, 20, c, z));
+    ASSERT_TRUE(layer.ideal(10, 20, c, z));
     EXPECT_EQ(c, Color(255, 0, 0, 255));
-    ASSERT_TRUE(layer.ideal(18, 27, c)); // group (1, 0)
+    ASSERT_TRUE(layer.ideal(18, 27, c, z)); // group (1, 0)
     EXPECT_EQ(c, Color(0, 255, 0, 0));
-    EXPECT_TRUE(layer.ideal(25, 35, c));
-    EXPECT_FALSE(layer.ideal(26, 35, c));
-    EXPECT_FALSE(layer.ideal(25, 36, c));
+    EXPECT_TRUE(layer.ideal(25, 35, c, z));
+    EXPECT_FALSE(layer.ideal(26, 35, c, z));
+    EXPECT_FALSE(layer.ideal(25, 36, c, z));
 }
 
 TEST(DrawPixels, ByteZeroIsZeroOrGl21sOneOver255) {

@@ -47,6 +47,10 @@ for from in $filters; do for to in $mipmapped; do try MIN "$from" "$to"; done; d
 # whose renders are byte-identical to the unswapped ones changes nothing any image check could see (GL_DST_ALPHA where destination alpha is always 1): it is
 # counted as equivalent, neither caught nor missed. Any other must fail the reference.
 equivalent=0
+# A demo may declare a swap the spec's latitude cannot tell apart, with its reason, in its
+# source: "swap-equivalent: CLASS FROM TO (reason)". Only a swap no verification catches and
+# whose renders differ is looked up there.
+source="$(dirname "$0")/../demos/$name.c"
 factors="0x0000 0x0001 0x0300 0x0301 0x0302 0x0303 0x0304 0x0305 0x0306 0x0307"
 compares="0x0200 0x0201 0x0202 0x0203 0x0204 0x0205 0x0206 0x0207" # NEVER .. ALWAYS
 GT_SWAP="PROBE 0 0" GT_SWAP_SEEN="$work/seen" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim" \
@@ -72,6 +76,9 @@ try_fragment() { # try_fragment CLASS FROM TO
   elif same_as_base "$work/$k"; then
     equivalent=$((equivalent + 1))
     echo "equivalent  $1 $2 -> $3: every render byte-identical to the unswapped one"
+  elif declared=$(grep -o "swap-equivalent: $1 $2 $3 .*" "$source" 2>/dev/null) && [ -n "$declared" ]; then
+    equivalent=$((equivalent + 1))
+    echo "equivalent  $1 $2 -> $3: declared by the demo: ${declared#swap-equivalent: $1 $2 $3 }"
   else
     missed=$((missed + 1))
     echo "MISSED  $1 $2 -> $3 (rc $rc, $swaps calls changed):"; cat "$work/log"

@@ -2,3 +2,4 @@
 add_library(gltexlab_textures STATIC patterns.c sprite_patterns.c)
 target_include_directories(gltexlab_textures PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_options(gltexlab_textures PRIVATE ${GLTEXLAB_WARNINGS})
+target_link_libraries(gltexlab_textures PUBLIC m) # sqrt, fabs

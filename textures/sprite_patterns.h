@@ -15,6 +15,17 @@ extern "C" {
 #define GT_SHEET_FRAMES 4
 void gt_sprite_sheet_walk(unsigned char *rgba); /* GT_SHEET_FRAMES * FRAME * FRAME * 4 bytes */
 
+/* A tree for billboards, size x size RGBA: a brown trunk and a layered green canopy, opaque
+ * (alpha 255) on a transparent background (alpha 0), hard edges. */
+void gt_sprite_tree(unsigned char *rgba, int size);
+/* A cloud, size x size RGBA: white, alpha falling off smoothly from 240 in the middle to 0,
+ * so blending shows it soft and an alpha test cuts it at its ref. */
+void gt_sprite_cloud(unsigned char *rgba, int size);
+
+/* A particle's glow, size x size RGBA: white, alpha 255 * (1 - r)^2 of the distance r from
+ * the centre in units of half the size, 0 outside: round and soft. */
+void gt_sprite_glow(unsigned char *rgba, int size);
+
 #ifdef __cplusplus
 }
 #endif

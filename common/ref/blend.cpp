@@ -183,7 +183,8 @@ DrawPixelsLayer::DrawPixelsLayer(double xrp, double yrp, double zoom_x, double z
         }
 }
 
-bool DrawPixelsLayer::ideal(int x, int y, Color &color) const {
+bool DrawPixelsLayer::ideal(int x, int y, Color &color, double &depth) const {
+    depth = 0.0; // the raster position's z; these demos draw pixels without depth test
     const int i = static_cast<int>(std::floor((x + 0.5 - xrp_) / zx_)),
               j = static_cast<int>(std::floor((y + 0.5 - yrp_) / zy_));
     if (i < 0 || j < 0 || i >= width_ || j >= height_) return false;
@@ -191,7 +192,7 @@ bool DrawPixelsLayer::ideal(int x, int y, Color &color) const {
     return true;
 }
 
-void DrawPixelsLayer::candidates(int x, int y, std::vector<ColorRange> &colors,
+void DrawPixelsLayer::candidates(int x, int y, std::vector<CanvasFragment> &out,
                                  bool &may_be_absent) const {
     const double s = kSnapPerAxis;
     const int i0 = static_cast<int>(std::floor((x + 0.5 - xrp_ - s) / zx_)),
@@ -204,7 +205,7 @@ void DrawPixelsLayer::candidates(int x, int y, std::vector<ColorRange> &colors,
             if (i < 0 || j < 0 || i >= width_ || j >= height_)
                 may_be_absent = true;
             else
-                colors.push_back(group_[static_cast<size_t>(j) * width_ + i]);
+                out.push_back({group_[static_cast<size_t>(j) * width_ + i], 0.0});
         }
 }
 
@@ -217,58 +218,112 @@ std::string DrawPixelsLayer::describe(int x, int y) const {
     return s;
 }
 
+bool depth_passes(int func, double z, double stored) {
+    switch (func) {
+    case GL_NEVER: return false;
+    case GL_LESS: return z < stored;
+    case GL_EQUAL: return z == stored;
+    case GL_LEQUAL: return z <= stored;
+    case GL_GREATER: return z > stored;
+    case GL_NOTEQUAL: return z != stored;
+    case GL_GEQUAL: return z >= stored;
+    case GL_ALWAYS: return true;
+    default:
+        throw std::invalid_argument("reference: depth function " + token_name(func) +
+                                    " is not a comparison");
+    }
+}
+
 Color Canvas::ideal(int x, int y) const {
     Color cur = clear_;
+    double stored = 1.0; // glClearDepth's default
     for (const auto &layer : layers_) {
         Color src;
-        if (!layer->ideal(x, y, src)) continue;
+        double z = 0;
+        if (!layer->ideal(x, y, src, z)) continue;
+        const FragmentOps &o = layer->ops;
         // Source and destination are fixed-point (4.1.8): the correctly rounded bytes.
         src = glm::round(glm::clamp(src, 0.0, 255.0));
-        if (!alpha_test_ideal(layer->ops, src.a)) continue;
+        if (!alpha_test_ideal(o, src.a)) continue;
+        if (o.depth_test && !depth_passes(o.depth_func, z, stored)) continue;
         const Color dst = glm::round(glm::clamp(cur, 0.0, 255.0));
         const double keep = cur.a;
-        cur = layer->ops.blend ? blend(layer->ops, src, dst) : src;
-        if (!layer->ops.write_alpha) cur.a = keep;
+        cur = o.blend ? blend(o, src, dst) : src;
+        if (!o.write_alpha) cur.a = keep;
+        if (o.depth_test && o.depth_mask) stored = z;
     }
     return cur;
 }
 
-ColorRange Canvas::bounds(int x, int y) const {
-    ColorRange dst = fixed_point_bytes({clear_, clear_}); // glClearColor's floats
-    std::vector<ColorRange> colors;
-    for (const auto &layer : layers_) {
-        colors.clear();
-        bool absent = false;
-        layer->candidates(x, y, colors, absent);
-        if (colors.empty()) continue;
-        ColorRange next{Color(HUGE_VAL), Color(-HUGE_VAL)};
-        if (absent) include(next, dst);
-        for (const ColorRange &c : colors) {
-            const ColorRange src = fixed_point_bytes(c);
-            bool may_pass = false, may_fail = false;
-            alpha_test_outcomes(layer->ops, src.lo.a, src.hi.a, may_pass, may_fail);
-            if (may_fail) include(next, dst);
-            if (may_pass)
-                include(next, layer->ops.blend ? blend_range(layer->ops, src, dst) : src);
+namespace {
+// One state a pixel may be in: the bytes its colour may hold, and its depth.
+struct Alternative {
+    ColorRange bytes;
+    double depth;
+};
+void add_alternative(std::vector<Alternative> &v, const ColorRange &bytes, double depth) {
+    for (Alternative &a : v)
+        if (a.depth == depth) {
+            include(a.bytes, bytes);
+            return;
         }
-        if (!layer->ops.write_alpha) next.lo.a = dst.lo.a, next.hi.a = dst.hi.a;
-        // The bytes written: blend_range's values already include the final rounding.
-        for (int c = 0; c < 4; ++c) {
-            next.lo[c] = std::clamp(std::ceil(next.lo[c]), 0.0, 255.0);
-            next.hi[c] = std::clamp(std::floor(next.hi[c]), 0.0, 255.0);
-        }
-        dst = next;
+    v.push_back({bytes, depth});
+}
+ColorRange to_bytes(ColorRange r) {
+    for (int c = 0; c < 4; ++c) {
+        r.lo[c] = std::clamp(std::ceil(r.lo[c]), 0.0, 255.0);
+        r.hi[c] = std::clamp(std::floor(r.hi[c]), 0.0, 255.0);
     }
-    return dst;
+    return r;
+}
+} // namespace
+
+ColorRange Canvas::bounds(int x, int y) const {
+    std::vector<Alternative> state{{fixed_point_bytes({clear_, clear_}), 1.0}}, next;
+    std::vector<CanvasFragment> frags;
+    for (const auto &layer : layers_) {
+        frags.clear();
+        bool absent = false;
+        layer->candidates(x, y, frags, absent);
+        if (frags.empty()) continue;
+        const FragmentOps &o = layer->ops;
+        next.clear();
+        for (const Alternative &alt : state) {
+            if (absent) add_alternative(next, alt.bytes, alt.depth);
+            for (const CanvasFragment &f : frags) {
+                const ColorRange src = fixed_point_bytes(f.color);
+                bool may_pass = false, may_fail = false;
+                alpha_test_outcomes(o, src.lo.a, src.hi.a, may_pass, may_fail);
+                if (o.depth_test && may_pass) {
+                    const bool pass = depth_passes(o.depth_func, f.depth, alt.depth);
+                    // Near the stored depth the comparison may come out either way.
+                    const bool either = std::abs(f.depth - alt.depth) <= kDepthLatitude &&
+                                        o.depth_func != GL_ALWAYS && o.depth_func != GL_NEVER;
+                    if (!pass && !either) may_pass = false;
+                    if (!pass || either) may_fail = true;
+                }
+                if (may_fail) add_alternative(next, alt.bytes, alt.depth);
+                if (!may_pass) continue;
+                ColorRange out = to_bytes(o.blend ? blend_range(o, src, alt.bytes) : src);
+                if (!o.write_alpha) out.lo.a = alt.bytes.lo.a, out.hi.a = alt.bytes.hi.a;
+                add_alternative(next, out, o.depth_test && o.depth_mask ? f.depth : alt.depth);
+            }
+        }
+        state.swap(next);
+    }
+    ColorRange r = state.front().bytes;
+    for (const Alternative &a : state)
+        include(r, a.bytes);
+    return r;
 }
 
 std::string Canvas::describe(int x, int y) const {
     std::string d = "clear colour " + describe_color(clear_);
     for (const auto &layer : layers_) {
-        std::vector<ColorRange> colors;
+        std::vector<CanvasFragment> frags;
         bool absent = false;
-        layer->candidates(x, y, colors, absent);
-        if (colors.empty()) continue;
+        layer->candidates(x, y, frags, absent);
+        if (frags.empty()) continue;
         const FragmentOps &o = layer->ops;
         d += ", then " + layer->describe(x, y);
         if (o.alpha_test) {
@@ -277,6 +332,8 @@ std::string Canvas::describe(int x, int y) const {
                           o.alpha_ref);
             d += a;
         }
+        if (o.depth_test)
+            d += " depth test " + token_name(o.depth_func) + (o.depth_mask ? "" : ", mask off");
         if (o.blend)
             d += " blended " + token_name(o.src_factor) + ", " + token_name(o.dst_factor);
     }

@@ -45,7 +45,16 @@ struct FragmentOps {
     int alpha_func = 0x0207; // GL_ALWAYS
     double alpha_ref = 0.0;  // [0, 1], as glAlphaFunc takes it
     bool write_alpha = true; // glColorMask's alpha (false: the destination keeps its alpha)
+    bool depth_test = false;  // glEnable(GL_DEPTH_TEST); off, the depth buffer is not written
+    int depth_func = 0x0201;  // glDepthFunc: GL_LESS
+    bool depth_mask = true;   // glDepthMask
 };
+
+// Depth values, window z in [0, 1], that may compare either way: each is interpolated in
+// float32 (16 roundings of 2^-24 of up to three plane terms of magnitude <= 1, as raster.hpp
+// counts them: 3 * 2^-20) and stored in 24 bits (2^-24): two such values within 2^-18 of each
+// other may land either side. The demos keep their billboards far further apart.
+constexpr double kDepthLatitude = 1.0 / (1 << 18);
 
 // The factor's value for one channel (0 = R ... 3 = A), colours in 8-bit units, result in
 // [0, 1]. Supported: GL_ZERO, GL_ONE, GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_DST_COLOR,
@@ -67,15 +76,22 @@ void alpha_test_outcomes(const FragmentOps &ops, double alpha_lo_byte, double al
                          bool &may_pass, bool &may_fail);
 bool alpha_test_ideal(const FragmentOps &ops, double alpha); // alpha in 8-bit units, exact
 
+// A fragment a conforming implementation may produce: its colour (unrounded, 8-bit units)
+// and window z.
+struct CanvasFragment {
+    ColorRange color;
+    double depth = 0.0;
+};
+
 // One source of fragments in a Canvas.
 class CanvasLayer {
   public:
     virtual ~CanvasLayer() = default;
-    // Whether the layer's exact rule writes a fragment at (x, y), and its exact colour there.
-    virtual bool ideal(int x, int y, Color &color) const = 0;
-    // The candidates a conforming implementation may use at (x, y): colour ranges (unrounded,
-    // 8-bit units), and whether it may write no fragment there at all.
-    virtual void candidates(int x, int y, std::vector<ColorRange> &colors,
+    // Whether the layer's exact rule writes a fragment at (x, y), its exact colour and depth.
+    virtual bool ideal(int x, int y, Color &color, double &depth) const = 0;
+    // The fragments a conforming implementation may produce at (x, y), and whether it may
+    // produce none there at all.
+    virtual void candidates(int x, int y, std::vector<CanvasFragment> &out,
                             bool &may_be_absent) const = 0;
     virtual std::string describe(int x, int y) const = 0;
     FragmentOps ops;
@@ -88,8 +104,8 @@ class DrawPixelsLayer : public CanvasLayer {
   public:
     DrawPixelsLayer(double xrp, double yrp, double zoom_x, double zoom_y, int width, int height,
                     int type, const void *pixels, int row_length, int skip_pixels, int skip_rows);
-    bool ideal(int x, int y, Color &color) const override;
-    void candidates(int x, int y, std::vector<ColorRange> &colors,
+    bool ideal(int x, int y, Color &color, double &depth) const override;
+    void candidates(int x, int y, std::vector<CanvasFragment> &out,
                     bool &may_be_absent) const override;
     std::string describe(int x, int y) const override;
 
@@ -100,6 +116,11 @@ class DrawPixelsLayer : public CanvasLayer {
     std::vector<Color> ideal_;
 };
 
+// Depth test comparison (GL 2.1 4.1.6) of a fragment's z with the stored one.
+bool depth_passes(int func, double z, double stored);
+
+// The clear colour (and clear depth 1), then layers in order: alpha test, depth test, blending
+// or replacement, depth write, as GL 2.1 chapter 4 orders them.
 class Canvas : public PixelModel {
   public:
     explicit Canvas(const Color &clear_color) : clear_(clear_color) {}
