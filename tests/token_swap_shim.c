@@ -62,8 +62,8 @@ void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
 }
 
 /* ==== Fragment operations and pixel rectangles (sprites, billboards, particles) ==== */
-/* More classes, same GT_SWAP="CLASS FROM TO": BSRC, BDST (glBlendFunc), AFUNC
- * (glAlphaFunc's func), DFUNC (glDepthFunc), DMASK (glDepthMask, FROM 0 or 1),
+/* More classes, same GT_SWAP="CLASS FROM TO": PRIM (glBegin's mode, at the end), BSRC, BDST
+ * (glBlendFunc), AFUNC (glAlphaFunc's func), DFUNC (glDepthFunc), DMASK (glDepthMask, FROM 0 or 1),
  * PXTYPE (glDrawPixels' type), ZOOM (a glPixelZoom argument equal to FROM, decimal values),
  * CAP (glEnable(FROM) becomes glDisable and glDisable(FROM) glEnable; TO is ignored),
  * PSPRITE (glTexEnvi(GL_POINT_SPRITE, GL_COORD_REPLACE, FROM)). With GT_SWAP_SEEN set, every
@@ -183,4 +183,10 @@ void glTexEnvi(GLenum target, GLenum pname, GLint param) {
     if (target == GL_POINT_SPRITE && pname == GL_COORD_REPLACE)
         param = (GLint)swapped("PSPRITE", (unsigned)param);
     real(target, pname, param);
+}
+
+/* PRIM: glBegin's primitive mode. */
+void glBegin(GLenum mode) {
+    REAL("glBegin", (GLenum));
+    real(swapped("PRIM", mode));
 }

@@ -39,13 +39,15 @@ for from in $filters; do for to in $filters; do [ "$from" = "$to" ] || try MAG "
 for from in $filters; do for to in $mipmapped; do try MIN "$from" "$to"; done; done
 
 
-# ==== Fragment operations and pixel rectangles (sprites, billboards, particles) ====
+# ==== Fragment operations, pixel rectangles, primitives (sprites, billboards, particles, boids) ====
 # Blend factors, alpha and depth functions, the depth mask, glDrawPixels' type, pixel zoom
-# values, the caps these demos enable and point-sprite state. One unswapped run records which
-# values the demo passes (GT_SWAP_SEEN) and its renders; each value is then swapped to every
-# other of its class (class names as the shim reads them: 7 characters at most). A swap
-# whose renders are byte-identical to the unswapped ones changes nothing any image check could see (GL_DST_ALPHA where destination alpha is always 1): it is
-# counted as equivalent, neither caught nor missed. Any other must fail the reference.
+# values, the caps these demos enable, point-sprite state and glBegin's primitive mode. One
+# unswapped run records which values the demo passes (GT_SWAP_SEEN) and its renders; each
+# value is then swapped to every other of its class (class names as the shim reads them:
+# 7 characters at most). A swap whose renders are byte-identical to the unswapped ones
+# changes nothing any image check could see (GL_DST_ALPHA where destination alpha is always
+# 1): it is counted as equivalent, neither caught nor missed. Any other must fail the
+# reference.
 equivalent=0
 # A demo may declare a swap the spec's latitude cannot tell apart, with its reason, in its
 # source: "swap-equivalent: CLASS FROM TO (reason)". Only a swap no verification catches and
@@ -93,6 +95,7 @@ others() { # others CLASS FROM: the values FROM is swapped to
     PXTYPE) echo "0x1400 0x1401" ;;  # BYTE, UNSIGNED_BYTE: the same size, never a longer read
     ZOOM) echo "1 2 3 4 8 16" ;;
     CAP) echo 0 ;;                              # glEnable <-> glDisable
+    PRIM) echo "0x0000 0x0001 0x0002 0x0003 0x0004 0x0005 0x0006 0x0007 0x0008 0x0009" ;; # POINTS .. POLYGON
     PSPRITE) [ "$2" = 0x0000 ] && echo 0x0001 || echo 0x0000 ;;
   esac
 }
