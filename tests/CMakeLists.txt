@@ -190,3 +190,11 @@ foreach(blend additive over)
   set_tests_properties(snapshot.particles.quads_${blend}.softpipe PROPERTIES
     ENVIRONMENT GALLIUM_DRIVER=softpipe LABELS snapshot)
 endforeach()
+# The flock: grid against all pairs, invariants, the recorded state (unit); 10^5 steps (stress).
+add_executable(sim_boids_tests sim_boids_test.cpp)
+target_link_libraries(sim_boids_tests PRIVATE gltexlab_sim GTest::gtest_main)
+target_compile_options(sim_boids_tests PRIVATE ${GLTEXLAB_WARNINGS})
+add_test(NAME unit.sim_boids COMMAND sim_boids_tests --gtest_filter=Boids.*)
+set_tests_properties(unit.sim_boids PROPERTIES LABELS unit)
+add_test(NAME stress.sim_boids COMMAND sim_boids_tests --gtest_filter=BoidsStress.*)
+set_tests_properties(stress.sim_boids PROPERTIES LABELS stress)

@@ -1,0 +1,136 @@
+/* Slide "Particle systems: boids": a flock steering by the three rules, separation,
+ * alignment and cohesion, around three obstacles (common/sim/boids.h has the formulas).
+ *
+ *   v_i += dt (w_s sum d / |d|^2  +  w_a (mean v_j - v_i)  +  w_c (mean p_j - p_i)  + obstacles)
+ *
+ * The neighbours j of boid i are found with a uniform grid of cells as wide as the
+ * neighbourhood (common/sim/spatial_grid.h): only the 3 x 3 cells around it are searched.
+ * Seed 1986, dt = 1/60 s: frame N is exactly 120 + N - 1 steps. Each boid is a triangle
+ * along its velocity. View "grid" shades each cell by how many boids it holds.
+ * Keys: G view, Space pauses. --set view=flock|grid   Try: build/demos/boids --set view=grid */
+#include "boids.h"
+#include "gt_demo.h"
+
+#include <GL/gl.h>
+#include <math.h>
+#include <string.h>
+
+enum { VIEW };
+enum { FLOCK, GRID };
+static const gt_choice views[] = {{"flock", FLOCK}, {"grid", GRID}};
+static const gt_option options[] = {{"view", 'g', "what is drawn", GT_TOKENS(views)}};
+
+#define BOIDS 160
+#define WARMUP 120
+#define SIDES 16 /* an obstacle: a 16-gon of triangles */
+#define PI 3.14159265358979323846
+static const float water[4] = {0.08f, 0.16f, 0.24f, 1.0f};
+static const double boid_colour[4] = {1.0, 0.85, 0.3, 1.0}, rock[4] = {0.45, 0.45, 0.5, 1.0};
+static gt_flock flock;
+static int started;
+
+#define STEP (1.0 / 60.0)
+static double pending;
+static void start(void) {
+    if (started) return;
+    gt_flock_init(&flock, BOIDS, 1986);
+    for (int i = 0; i < WARMUP; ++i)
+        gt_flock_step(&flock, STEP);
+    started = 1;
+}
+static void update(double dt) {
+    start();
+    for (pending += dt; pending >= STEP - 1e-9; pending -= STEP)
+        gt_flock_step(&flock, STEP);
+}
+
+/* The geometry, in the box's units, shared by draw() and reference(): a callback per
+ * triangle (three corners and a colour). */
+typedef void (*emit_fn)(const double v[3][2], const double colour[4], void *data);
+static void scene(int view, emit_fn emit, void *data) {
+    if (view == GRID) { /* each cell: two triangles, brighter the more boids it holds */
+        static gt_grid grid;
+        const gt_grid *g = &grid;
+        gt_grid_build(&grid, flock.width, flock.height, flock.radius, (const double(*)[2])flock.position, flock.count);
+        for (int c = 0; c < g->cols * g->rows; ++c) {
+            const double n = g->start[c + 1] - g->start[c], x = c % g->cols * g->cell,
+                         y = c / g->cols * g->cell, k = n > 6 ? 1 : n / 6;
+            const double shade[4] = {water[0] + 0.5 * k, water[1] + 0.3 * k, water[2] + 0.1 * k, 1};
+            const double a[3][2] = {{x, y}, {x + g->cell, y}, {x + g->cell, y + g->cell}},
+                         b[3][2] = {{x, y}, {x + g->cell, y + g->cell}, {x, y + g->cell}};
+            emit(a, shade, data), emit(b, shade, data);
+        }
+    }
+    for (int k = 0; k < GT_BOIDS_OBSTACLES; ++k)
+        for (int s = 0; s < SIDES; ++s) {
+            const double *o = flock.obstacle[k], a0 = 2 * PI * s / SIDES, a1 = 2 * PI * (s + 1) / SIDES;
+            const double t[3][2] = {{o[0], o[1]}, {o[0] + o[2] * cos(a0), o[1] + o[2] * sin(a0)},
+                                    {o[0] + o[2] * cos(a1), o[1] + o[2] * sin(a1)}};
+            emit(t, rock, data);
+        }
+    for (int i = 0; i < flock.count; ++i) {
+        const double *p = flock.position[i], *v = flock.velocity[i], s = hypot(v[0], v[1]);
+        const double f[2] = {v[0] / s, v[1] / s}, n[2] = {-f[1], f[0]};
+        const double t[3][2] = {{p[0] + 0.28 * f[0], p[1] + 0.28 * f[1]},
+                                {p[0] - 0.14 * f[0] - 0.1 * n[0], p[1] - 0.14 * f[1] - 0.1 * n[1]},
+                                {p[0] - 0.14 * f[0] + 0.1 * n[0], p[1] - 0.14 * f[1] + 0.1 * n[1]}};
+        emit(t, boid_colour, data);
+    }
+}
+static void matrices(double projection[16], double modelview[16]) {
+    gt_ref_matrix_identity(projection);
+    gt_ref_matrix_ortho(projection, 0, flock.width, 0, flock.height, -1, 1);
+    gt_ref_matrix_identity(modelview);
+}
+
+static void init(void) {
+    start();
+}
+
+static void gl_triangle(const double v[3][2], const double colour[4], void *data) {
+    (void)data;
+    glColor4dv(colour);
+    for (int k = 0; k < 3; ++k)
+        glVertex2dv(v[k]);
+}
+
+static void draw(const gt_value *opt, int width, int height) {
+    (void)width, (void)height;
+    double projection[16], modelview[16];
+    matrices(projection, modelview);
+    glMatrixMode(GL_PROJECTION);
+    glLoadMatrixd(projection);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadMatrixd(modelview);
+    glClearColor(water[0], water[1], water[2], water[3]);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glBegin(GL_TRIANGLES);
+    scene(opt[VIEW].gl, gl_triangle, NULL);
+    glEnd();
+    glColor4d(1, 1, 1, 1);
+}
+
+static void ref_triangle(const double v[3][2], const double colour[4], void *data) {
+    gt_ref_vertex t[3];
+    memset(t, 0, sizeof t);
+    for (int k = 0; k < 3; ++k) {
+        t[k].position[0] = v[k][0], t[k].position[1] = v[k][1], t[k].position[3] = 1;
+        memcpy(t[k].color, colour, sizeof t[k].color);
+    }
+    gt_ref_scene_triangle(data, t);
+}
+
+/* The same triangles in the same order, untextured (common/ref/scene.hpp). */
+static void reference(const gt_value *opt, gt_expect *expect) {
+    double projection[16], modelview[16];
+    matrices(projection, modelview);
+    gt_ref_scene *s = gt_ref_scene_begin(expect, water, projection, modelview);
+    for (int u = 0; u < 3; ++u)
+        gt_ref_scene_disable_unit(s, u);
+    scene(opt[VIEW].gl, ref_triangle, s);
+    gt_ref_scene_end(s);
+}
+
+GT_DEMO(.name = "boids", .title = "Boids: separation, alignment, cohesion, with a spatial grid",
+        GT_OPTIONS(options), .width = 320, .height = 200, .gl_version = "1.4", .init = init,
+        .draw = draw, .update = update, .reference = reference)
