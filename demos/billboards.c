@@ -12,6 +12,9 @@
  * The slide's ref 0.1 is a rounding tie (25.5 of 255): GL_GEQUAL differs from GL_GREATER
  * only at alpha 25.5, where either outcome conforms (common/ref/blend.hpp), so
  * swap-equivalent: AFUNC 0x0204 0x0206 (ref 0.1 rounds to 25 or 26: GEQUAL and GREATER agree)
+ * Each billboard is its own glBegin(GL_QUADS): as GL_POLYGON the same planar quad covers the
+ * same pixels with the same perspective-correct texcoords, so
+ * swap-equivalent: PRIM 0x0007 0x0009 (one planar quad drawn as a 4-vertex polygon)
  */
 #include "billboard.h"
 #include "gt_demo.h"
