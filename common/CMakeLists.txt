@@ -1,11 +1,12 @@
 # The software reference: C++17 + GLM, no GL library (it only shares the token values).
 find_package(Threads REQUIRED)
 add_library(gltexlab_ref STATIC
-  ref/gl_tokens.cpp ref/texture.cpp ref/mipmap.cpp ref/wrap.cpp ref/sampling.cpp ref/lod.cpp ref/filter.cpp
+  ref/gl_tokens.cpp ref/texture.cpp ref/mipmap_glu.cpp ref/mipmap_generate.cpp
+  ref/mipmap_memory.cpp ref/wrap.cpp ref/sampling.cpp ref/lod.cpp ref/lod_simd.cpp ref/filter.cpp
   ref/cube_map.cpp ref/texgen.cpp ref/texenv.cpp ref/raster.cpp ref/expectation.cpp
-  ref/anisotropic.cpp ref/llvmpipe_profile.cpp ref/screen_quad.cpp ref/fast_sampler.cpp ref/scene.cpp
-  ref/projective.cpp ref/c_api.cpp ref/c_api_scene.cpp
-  ref/blend.cpp ref/quad_layer.cpp ref/c_api_blend.cpp)
+  ref/anisotropic.cpp ref/llvmpipe_arithmetic.cpp ref/llvmpipe_profile.cpp ref/screen_quad.cpp
+  ref/fast_sampler.cpp ref/scene.cpp ref/projective.cpp ref/c_api.cpp ref/c_api_scene.cpp
+  ref/lighting.cpp ref/blend.cpp ref/quad_layer.cpp ref/c_api_blend.cpp)
 target_include_directories(gltexlab_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gltexlab_ref PUBLIC glm::glm Threads::Threads)
 target_compile_options(gltexlab_ref PRIVATE ${GLTEXLAB_WARNINGS})
@@ -31,10 +32,11 @@ target_link_libraries(gltexlab_backends PUBLIC
 
 # The harness: main(), command line, headless runs, the window. Linked into every demo.
 add_library(gltexlab_harness STATIC main.cpp cli.cpp variants.cpp headless.cpp window.cpp
-  gl_checks.cpp overlay.cpp report_csv.cpp view.cpp)
+  gl_checks.cpp overlay.cpp report_csv.cpp view.cpp shader.cpp)
 target_include_directories(gltexlab_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gltexlab_harness PRIVATE
-  GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images")
+  GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images"
+  GT_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_compile_options(gltexlab_harness PRIVATE ${GLTEXLAB_WARNINGS})
 target_link_libraries(gltexlab_harness PUBLIC gltexlab_backends glfw)
 

@@ -150,6 +150,110 @@ if(SHELLCHECK)
   set_tests_properties(unit.shellcheck.driver PROPERTIES LABELS unit)
 endif()
 
+# --- Benchmarks (bench/) ------------------------------------------------------------------------
+# unit: `bench/run.sh --quick` runs every benchmark on tiny frames (one round, a crop of the
+# scenes, one demo) and bench/check_outputs.py checks what it wrote: every CSV's columns, the
+# machine, driver and Mesa version on every filters.csv row, every plot a valid PNG and SVG.
+# No timing is asserted; the benchmarks proper are run by hand (bench/run.sh), never by ctest.
+# Needs Python 3 with matplotlib and scikit-image (Debian: python3-matplotlib python3-skimage).
+add_test(NAME unit.bench_quick COMMAND bash ${PROJECT_SOURCE_DIR}/bench/run.sh --quick
+  --out ${out}/bench-quick --build ${CMAKE_BINARY_DIR})
+set_tests_properties(unit.bench_quick PROPERTIES LABELS unit TIMEOUT 600)
+
+# --- Reliability (issue "no silent loss, no crash, every failure explained") ---------------
+# unit: image.cpp's write and read failure paths, without GL.
+add_executable(image_tests image_test.cpp)
+target_link_libraries(image_tests PRIVATE gltexlab_verify GTest::gtest_main)
+target_compile_options(image_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(image_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+# unit: what a demo does on a full disk, forged or foreign golden images, leftover temporaries,
+# a directory in the way, outputs aimed at golden images and sizes that do not fit in memory.
+add_test(NAME unit.reliability.wrap_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/reliability_test.sh
+  $<TARGET_FILE:wrap_modes> ${out}/reliability)
+set_tests_properties(unit.reliability.wrap_modes PROPERTIES LABELS unit)
+# unit: every stored fuzz input (tests/fuzz/corpus) replayed through the PNG reader and the
+# command-line parser; the libFuzzer targets themselves build only with GLTEXLAB_FUZZ=ON.
+add_subdirectory(fuzz)
+# The asan test preset's helpers: a dlclose that keeps Mesa's driver mapped, and lsan.supp.
+add_subdirectory(sanitizers)
+
+# --- Texture environment, lighting, texgen, environment maps, bump mapping -------------------
+# The token-change test's recorder (token_record_shim.c): token_swap_test.sh finds it beside
+# the swap shim and tries only the tokens a demo passes.
+add_library(token_record_shim MODULE token_record_shim.c)
+target_compile_options(token_record_shim PRIVATE ${GLTEXLAB_WARNINGS})
+target_link_libraries(token_record_shim PRIVATE ${CMAKE_DL_LIBS})
+
+# unit: the lighting equation and the float latitude of lighting and texgen (running_error.hpp).
+add_executable(ref_lighting_tests ref_lighting_test.cpp)
+target_link_libraries(ref_lighting_tests PRIVATE gltexlab_ref GTest::gtest_main)
+target_compile_options(ref_lighting_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_lighting_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+
+# snapshot: light_map's multipass (left) and multitexture (right) halves agree within the
+# bound their roundings allow (halves_agree.cpp derives 6), on each driver's renders.
+add_executable(halves_agree halves_agree.cpp)
+target_link_libraries(halves_agree PRIVATE gltexlab_verify)
+target_compile_options(halves_agree PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME snapshot.light_map.methods_agree.${driver} COMMAND halves_agree 6
+    ${out}/light_map/egl-${driver}/shift-0.png ${out}/light_map/egl-${driver}/shift-0.25.png)
+  set_tests_properties(snapshot.light_map.methods_agree.${driver} PROPERTIES LABELS snapshot
+    FIXTURES_REQUIRED renders.light_map.${driver})
+endforeach()
+
+# cube_map on softpipe is an expected failure: softpipe's cube-map LOD ignores the face
+# projection (gl_scene_tests GlScene.SoftpipeCubeMapLodIgnoresTheFaceProjection reproduces it),
+# so its mipmapped reflections leave the bounds. The run must still end in a verification
+# failure, never a GL error or a crash; once softpipe is fixed it passes and this test fails,
+# asking for the expectation to go.
+foreach(backend IN LISTS backends)
+  set_tests_properties(snapshot.cube_map.${backend}.softpipe PROPERTIES
+    PASS_REGULAR_EXPRESSION "FAIL faces=uploaded: [0-9]+ pixels outside the bound.*FAIL faces=rendered: [0-9]+ pixels outside the bound"
+    FAIL_REGULAR_EXPRESSION "GL error")
+endforeach()
+
+# unit: the environment demos' generated images against GL's formulas.
+add_executable(env_patterns_tests env_patterns_test.cpp)
+target_link_libraries(env_patterns_tests PRIVATE gltexlab_textures gltexlab_ref GTest::gtest_main)
+target_compile_options(env_patterns_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(env_patterns_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+
+# unit: a broken GLSL program (compile error on a known line, link error, missing file) stops
+# bump_mapping with the driver's log naming the file and line.
+add_test(NAME unit.shader_errors.bump_mapping COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shader_error_test.sh
+  $<TARGET_FILE:bump_mapping> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors)
+set_tests_properties(unit.shader_errors.bump_mapping PROPERTIES LABELS unit)
+# --- How tight the bounds are (docs/reference.md) ---------------------------------------------
+# unit: the coordinate latitude against llvmpipe's modelled setup and interpolation.
+add_executable(ref_latitude_tests ref_latitude_test.cpp)
+target_link_libraries(ref_latitude_tests PRIVATE gltexlab_random_tiles GTest::gtest_main)
+target_compile_options(ref_latitude_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_latitude_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+# snapshot: each latitude constant needed by a Mesa render and a GL state perturbed just beyond
+# it rejected, on both drivers; tests/latitude_sweep.sh patches each constant x4 and x0.5.
+add_executable(gl_latitude_tests gl_latitude_test.cpp)
+target_link_libraries(gl_latitude_tests PRIVATE gltexlab_backends GTest::gtest_main)
+target_compile_options(gl_latitude_tests PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME snapshot.gl_latitude.${driver} COMMAND gl_latitude_tests)
+  set_tests_properties(snapshot.gl_latitude.${driver} PROPERTIES
+    ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
+endforeach()
+
+# stress: numerical stress against Mesa on both drivers (far coordinates, extreme LOD, grazing
+# angles, bias, 1x1 and 8192-wide textures, NPOT through GLU, cube edges and r = 0); each run
+# writes its sweep tables, which tests/stress_report.sh gathers into docs/stress_report.md.
+add_executable(gl_stress_tests gl_stress_test.cpp)
+target_link_libraries(gl_stress_tests PRIVATE gltexlab_backends gltexlab_random_tiles
+  GTest::gtest_main)
+target_compile_options(gl_stress_tests PRIVATE ${GLTEXLAB_WARNINGS})
+foreach(driver IN LISTS drivers)
+  add_test(NAME stress.gl_stress.${driver} COMMAND gl_stress_tests)
+  set_tests_properties(stress.gl_stress.${driver} PROPERTIES LABELS stress
+    ENVIRONMENT "GALLIUM_DRIVER=${driver};GT_STRESS_REPORT=${out}/stress-${driver}.md")
+endforeach()
+
 # ==== Blending, alpha test, zoomed glDrawPixels (sprites, billboards, particles) ====
 add_executable(ref_blend_tests ref_blend_test.cpp)
 target_link_libraries(ref_blend_tests PRIVATE gltexlab_ref GTest::gtest_main)

@@ -1,23 +1,44 @@
-/* LD_PRELOAD shim for the token-change test: replaces one GL token by another in the
- * glTexParameter calls a demo makes, so the demo's GL state changes by exactly one token while
- * its reference() does not. GT_SWAP="CLASS FROM TO" (hex tokens), CLASS one of WRAP (WRAP_S,
- * _T, _R), MAG (MAG_FILTER), MIN (MIN_FILTER). At exit the number of calls changed is written
- * to the file GT_SWAP_LOG, so a test can tell "not caught" from "token never used". */
+/* LD_PRELOAD shim for the token-change test: replaces one GL token by another in the calls a
+ * demo makes, so the demo's GL state changes by exactly one token while its reference() does
+ * not. GT_SWAP="CLASS FROM TO" (hex tokens) with CLASS one of
+ *   WRAP (glTexParameter WRAP_S, _T, _R), MAG (MAG_FILTER), MIN (MIN_FILTER),
+ *   ENV (glTexEnv GL_TEXTURE_ENV_MODE), HINT (glHint's mode),
+ *   GLU_IFMT, GLU_FORMAT, GLU_TYPE (gluBuild2DMipmaps' internal format, format, type),
+ *   TEX_IFMT, TEX_FORMAT, TEX_TYPE (glTexImage2D's; GLU's own uploads go through it too),
+ *   ENABLE (glEnable/glDisable of a texture target), PRIM (glBegin), MATRIX (glMatrixMode);
+ * or GT_SWAP="LOG": change nothing, record which tokens of each class the demo passes in
+ * which frame (the number of glReadPixels calls before the call: the harness reads every
+ * variant back once, so frame k is variant k; init() counts as frame 0).
+ * At exit the file GT_SWAP_LOG receives the number of calls changed (or, for LOG, one
+ * "CLASS TOKEN FRAME" line per token and frame), so a test can tell "not caught" from "never
+ * used", and try a token only in the variants that pass it. */
 #define _GNU_SOURCE
 #include <GL/gl.h>
+#include <GL/glu.h>
 #include <dlfcn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-static char swap_class[8];
+static char swap_class[16];
 static unsigned from_token, to_token;
-static long swaps;
+static int logging;
+static long swaps, frame;
+static struct {
+    const char *cls;
+    unsigned token;
+    long frame;
+} seen[4096];
+static int seen_count;
 
 __attribute__((constructor)) static void read_swap(void) {
     const char *spec = getenv("GT_SWAP");
-    if (!spec || sscanf(spec, "%7s %x %x", swap_class, &from_token, &to_token) != 3) {
-        fprintf(stderr, "token_swap_shim: GT_SWAP must be \"CLASS FROM TO\", got '%s'\n",
+    if (spec && !strcmp(spec, "LOG")) {
+        logging = 1;
+        return;
+    }
+    if (!spec || sscanf(spec, "%15s %x %x", swap_class, &from_token, &to_token) != 3) {
+        fprintf(stderr, "token_swap_shim: GT_SWAP must be \"CLASS FROM TO\" or LOG, got '%s'\n",
                 spec ? spec : "(unset)");
         exit(3);
     }
@@ -26,167 +47,184 @@ __attribute__((constructor)) static void read_swap(void) {
 __attribute__((destructor)) static void write_log(void) {
     const char *path = getenv("GT_SWAP_LOG");
     FILE *f = path ? fopen(path, "w") : NULL;
-    if (f) {
-        fprintf(f, "%ld\n", swaps);
-        fclose(f);
-    }
-}
-
-static int applies(GLenum pname) {
-    if (!strcmp(swap_class, "WRAP"))
-        return pname == GL_TEXTURE_WRAP_S || pname == GL_TEXTURE_WRAP_T ||
-               pname == GL_TEXTURE_WRAP_R;
-    if (!strcmp(swap_class, "MAG")) return pname == GL_TEXTURE_MAG_FILTER;
-    if (!strcmp(swap_class, "MIN")) return pname == GL_TEXTURE_MIN_FILTER;
-    return 0;
-}
-
-void glTexParameteri(GLenum target, GLenum pname, GLint param) {
-    static void (*real)(GLenum, GLenum, GLint);
-    if (!real) *(void **)&real = dlsym(RTLD_NEXT, "glTexParameteri"); /* POSIX idiom */
-    if (applies(pname) && (unsigned)param == from_token) {
-        param = (GLint)to_token;
-        ++swaps;
-    }
-    real(target, pname, param);
-}
-
-void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
-    static void (*real)(GLenum, GLenum, GLfloat);
-    if (!real) *(void **)&real = dlsym(RTLD_NEXT, "glTexParameterf");
-    if (applies(pname) && (unsigned)param == from_token) {
-        param = (GLfloat)to_token;
-        ++swaps;
-    }
-    real(target, pname, param);
-}
-
-/* ==== Fragment operations and pixel rectangles (sprites, billboards, particles) ==== */
-/* More classes, same GT_SWAP="CLASS FROM TO": PRIM (glBegin's mode, at the end), BSRC, BDST
- * (glBlendFunc), AFUNC (glAlphaFunc's func), DFUNC (glDepthFunc), DMASK (glDepthMask, FROM 0 or 1),
- * PXTYPE (glDrawPixels' type), ZOOM (a glPixelZoom argument equal to FROM, decimal values),
- * CAP (glEnable(FROM) becomes glDisable and glDisable(FROM) glEnable; TO is ignored),
- * PSPRITE (glTexEnvi(GL_POINT_SPRITE, GL_COORD_REPLACE, FROM)). With GT_SWAP_SEEN set, every
- * (class, value) these calls pass is written there at exit, one "CLASS VALUE" a line, so the
- * test swaps only what a demo uses. */
-#include <GL/glext.h>
-
-static double from_value, to_value;
-static struct {
-    char cls[16];
-    double value;
-} seen[256];
-static int seen_count;
-
-__attribute__((constructor)) static void read_value_swap(void) {
-    const char *spec = getenv("GT_SWAP");
-    char cls[16];
-    char from[32], to[32];
-    if (spec && sscanf(spec, "%15s %31s %31s", cls, from, to) == 3)
-        from_value = strtod(from, NULL), to_value = strtod(to, NULL); /* "0x0302" or "8" */
-}
-
-static void note(const char *cls, double value) {
-    if (!getenv("GT_SWAP_SEEN")) return;
-    for (int k = 0; k < seen_count; ++k)
-        if (!strcmp(seen[k].cls, cls) && seen[k].value == value) return;
-    if (seen_count == (int)(sizeof seen / sizeof seen[0])) return;
-    snprintf(seen[seen_count].cls, sizeof seen[0].cls, "%s", cls);
-    seen[seen_count++].value = value;
-}
-
-__attribute__((destructor)) static void write_seen(void) {
-    const char *path = getenv("GT_SWAP_SEEN");
-    FILE *f = path ? fopen(path, "w") : NULL;
     if (!f) return;
-    for (int k = 0; k < seen_count; ++k) /* tokens in hex, as the test passes them back */
-        if (!strcmp(seen[k].cls, "ZOOM"))
-            fprintf(f, "%s %g\n", seen[k].cls, seen[k].value);
-        else
-            fprintf(f, "%s 0x%04X\n", seen[k].cls, (unsigned)seen[k].value);
+    if (logging)
+        for (int k = 0; k < seen_count; ++k)
+            fprintf(f, "%s 0x%04X %ld\n", seen[k].cls, seen[k].token, seen[k].frame);
+    else
+        fprintf(f, "%ld\n", swaps);
     fclose(f);
 }
 
-static unsigned swapped(const char *cls, unsigned token) {
-    note(cls, token);
-    if (strcmp(swap_class, cls) || token != from_token) return token;
+/* The token a call of class cls passes to GL: recorded, or swapped if it is FROM. */
+static unsigned token(const char *cls, unsigned value) {
+    if (logging) {
+        for (int k = 0; k < seen_count; ++k)
+            if (seen[k].token == value && seen[k].frame == frame && !strcmp(seen[k].cls, cls))
+                return value;
+        if (seen_count == (int)(sizeof seen / sizeof seen[0])) {
+            fprintf(stderr, "token_swap_shim: more than %d tokens and frames\n", seen_count);
+            exit(3);
+        }
+        seen[seen_count].cls = cls, seen[seen_count].token = value;
+        seen[seen_count++].frame = frame;
+        return value;
+    }
+    if (strcmp(swap_class, cls) || value != from_token) return value;
     ++swaps;
     return to_token;
 }
 
-#define REAL(name, args) \
-    static void(*real) args; \
+/* The real function behind name (the POSIX idiom for a function pointer from dlsym). */
+#define REAL(type, name, args)                                                                     \
+    static type(*real) args;                                                                       \
     if (!real) *(void **)&real = dlsym(RTLD_NEXT, name)
 
-void glBlendFunc(GLenum sfactor, GLenum dfactor) {
-    REAL("glBlendFunc", (GLenum, GLenum));
-    real(swapped("BSRC", sfactor), swapped("BDST", dfactor));
+static const char *parameter_class(GLenum pname) {
+    if (pname == GL_TEXTURE_WRAP_S || pname == GL_TEXTURE_WRAP_T || pname == GL_TEXTURE_WRAP_R)
+        return "WRAP";
+    if (pname == GL_TEXTURE_MAG_FILTER) return "MAG";
+    if (pname == GL_TEXTURE_MIN_FILTER) return "MIN";
+    return NULL;
 }
 
-void glAlphaFunc(GLenum func, GLclampf ref) {
-    REAL("glAlphaFunc", (GLenum, GLclampf));
-    real(swapped("AFUNC", func), ref);
+void glTexParameteri(GLenum target, GLenum pname, GLint param) {
+    REAL(void, "glTexParameteri", (GLenum, GLenum, GLint));
+    const char *cls = parameter_class(pname);
+    real(target, pname, cls ? (GLint)token(cls, (unsigned)param) : param);
 }
 
-void glDepthFunc(GLenum func) {
-    REAL("glDepthFunc", (GLenum));
-    real(swapped("DFUNC", func));
+void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
+    REAL(void, "glTexParameterf", (GLenum, GLenum, GLfloat));
+    const char *cls = parameter_class(pname);
+    real(target, pname, cls ? (GLfloat)token(cls, (unsigned)param) : param);
 }
 
-void glDepthMask(GLboolean flag) {
-    REAL("glDepthMask", (GLboolean));
-    real((GLboolean)swapped("DMASK", flag));
-}
+static unsigned swapped(const char *cls, unsigned value); /* the recorded classes, below */
+static const char *texenv_class(GLenum pname);
+static const char *enable_class(GLenum cap);
 
-void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels) {
-    REAL("glDrawPixels", (GLsizei, GLsizei, GLenum, GLenum, const void *));
-    real(width, height, format, swapped("PXTYPE", type), pixels);
-}
-
-static GLfloat zoom_swapped(GLfloat z) {
-    note("ZOOM", z);
-    if (strcmp(swap_class, "ZOOM") || z != (GLfloat)from_value) return z;
-    ++swaps;
-    return (GLfloat)to_value;
-}
-
-void glPixelZoom(GLfloat xfactor, GLfloat yfactor) {
-    REAL("glPixelZoom", (GLfloat, GLfloat));
-    real(zoom_swapped(xfactor), zoom_swapped(yfactor));
-}
-
-static int cap_swapped(GLenum cap) { /* only the caps of these demos */
-    if (cap != GL_BLEND && cap != GL_ALPHA_TEST && cap != GL_DEPTH_TEST && cap != GL_POINT_SPRITE)
-        return 0;
-    note("CAP", cap);
-    if (strcmp(swap_class, "CAP") || cap != from_token) return 0;
-    ++swaps;
-    return 1;
-}
-
-void glEnable(GLenum cap) {
-    REAL("glEnable", (GLenum));
-    static void (*off)(GLenum);
-    if (!off) *(void **)&off = dlsym(RTLD_NEXT, "glDisable");
-    (cap_swapped(cap) ? off : real)(cap);
-}
-
-void glDisable(GLenum cap) {
-    REAL("glDisable", (GLenum));
-    static void (*on)(GLenum);
-    if (!on) *(void **)&on = dlsym(RTLD_NEXT, "glEnable");
-    (cap_swapped(cap) ? on : real)(cap);
-}
-
+/* glTexEnv's mode is class ENV (logged per variant) and ENVMODE (recorded); its combine state
+ * the recorded classes CRGB ... OALPHA. */
 void glTexEnvi(GLenum target, GLenum pname, GLint param) {
-    REAL("glTexEnvi", (GLenum, GLenum, GLint));
-    if (target == GL_POINT_SPRITE && pname == GL_COORD_REPLACE)
-        param = (GLint)swapped("PSPRITE", (unsigned)param);
+    REAL(void, "glTexEnvi", (GLenum, GLenum, GLint));
+    const int mode = target == GL_TEXTURE_ENV && pname == GL_TEXTURE_ENV_MODE;
+    if (mode) param = (GLint)token("ENV", (unsigned)param);
+    if (target == GL_TEXTURE_ENV) param = (GLint)swapped(texenv_class(pname), (unsigned)param);
     real(target, pname, param);
 }
 
-/* PRIM: glBegin's primitive mode. */
+void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
+    REAL(void, "glTexEnvf", (GLenum, GLenum, GLfloat));
+    const int mode = target == GL_TEXTURE_ENV && pname == GL_TEXTURE_ENV_MODE;
+    if (mode) param = (GLfloat)token("ENV", (unsigned)param);
+    if (target == GL_TEXTURE_ENV)
+        param = (GLfloat)swapped(texenv_class(pname), (unsigned)param);
+    real(target, pname, param);
+}
+
+GLint gluBuild2DMipmaps(GLenum target, GLint internal_format, GLsizei width, GLsizei height,
+                        GLenum format, GLenum type, const void *data) {
+    REAL(GLint, "gluBuild2DMipmaps",
+         (GLenum, GLint, GLsizei, GLsizei, GLenum, GLenum, const void *));
+    return real(target, (GLint)token("GLU_IFMT", (unsigned)internal_format), width, height,
+                token("GLU_FORMAT", format), token("GLU_TYPE", type), data);
+}
+
+void glTexImage2D(GLenum target, GLint level, GLint internal_format, GLsizei width, GLsizei height,
+                  GLint border, GLenum format, GLenum type, const void *data) {
+    REAL(void, "glTexImage2D",
+         (GLenum, GLint, GLint, GLsizei, GLsizei, GLint, GLenum, GLenum, const void *));
+    real(target, level, (GLint)token("TEX_IFMT", (unsigned)internal_format), width, height, border,
+         token("TEX_FORMAT", format), token("TEX_TYPE", type), data);
+}
+
+static int texture_target(GLenum cap) {
+    return cap == GL_TEXTURE_1D || cap == GL_TEXTURE_2D || cap == GL_TEXTURE_3D ||
+           cap == GL_TEXTURE_CUBE_MAP;
+}
+
+void glEnable(GLenum cap) {
+    REAL(void, "glEnable", (GLenum));
+    if (texture_target(cap)) cap = token("ENABLE", cap);
+    real(swapped(enable_class(cap), cap));
+}
+
+void glDisable(GLenum cap) {
+    REAL(void, "glDisable", (GLenum));
+    real(texture_target(cap) ? token("ENABLE", cap) : cap);
+}
+
+void glHint(GLenum target, GLenum mode) {
+    REAL(void, "glHint", (GLenum, GLenum));
+    real(target, token("HINT", mode));
+}
+
 void glBegin(GLenum mode) {
-    REAL("glBegin", (GLenum));
-    real(swapped("PRIM", mode));
+    REAL(void, "glBegin", (GLenum));
+    real(token("PRIM", mode));
+}
+
+void glMatrixMode(GLenum mode) {
+    REAL(void, "glMatrixMode", (GLenum));
+    real(token("MATRIX", mode));
+}
+
+void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+                  void *pixels) {
+    REAL(void, "glReadPixels", (GLint, GLint, GLsizei, GLsizei, GLenum, GLenum, void *));
+    real(x, y, width, height, format, type, pixels);
+    ++frame; /* the variant is drawn: the next calls are the next variant's */
+}
+
+/* ---- Texture environment, texgen, blending, depth, units and enables (token_classes.h) ----
+ * Classes ENVMODE, CRGB, CALPHA, SOURCE, ORGB, OALPHA (glTexEnv), GENMODE (glTexGen), BLENDS,
+ * BLENDD (glBlendFunc's source and destination factor), DEPTH (glDepthFunc), UNIT
+ * (glActiveTexture's unit), MTCOORD (glMultiTexCoord2f's unit: a class of its own, since
+ * renaming a unit in every call at once changes nothing), TARGET and COORD (glEnable of a texture target,
+ * of a texgen coordinate). */
+#include "token_classes.h"
+
+/* The token to pass instead of value in class cls: changed (and counted) only for the class
+ * GT_SWAP names and its FROM token. */
+static unsigned swapped(const char *cls, unsigned value) {
+    if (!cls || strcmp(swap_class, cls) || value != from_token) return value;
+    ++swaps;
+    return to_token;
+}
+
+#define REAL_CALL(name, result, params) \
+    static result(*real) params; \
+    if (!real) *(void **)&real = dlsym(RTLD_NEXT, name) /* POSIX idiom */
+
+void glTexGeni(GLenum coord, GLenum pname, GLint param) {
+    REAL_CALL("glTexGeni", void, (GLenum, GLenum, GLint));
+    if (pname == GL_TEXTURE_GEN_MODE && !strcmp(swap_class, "GENMODE") &&
+        (unsigned)param == from_token && texgen_mode_allowed(coord, to_token))
+        param = (GLint)swapped("GENMODE", (unsigned)param);
+    real(coord, pname, param);
+}
+void glBlendFunc(GLenum sfactor, GLenum dfactor) {
+    REAL_CALL("glBlendFunc", void, (GLenum, GLenum));
+    real(swapped("BLENDS", sfactor), swapped("BLENDD", dfactor));
+}
+void glDepthFunc(GLenum func) {
+    REAL_CALL("glDepthFunc", void, (GLenum));
+    real(swapped("DEPTH", func));
+}
+void glActiveTexture(GLenum unit) {
+    REAL_CALL("glActiveTexture", void, (GLenum));
+    real(swapped("UNIT", unit));
+}
+void glActiveTextureARB(GLenum unit) {
+    REAL_CALL("glActiveTextureARB", void, (GLenum));
+    real(swapped("UNIT", unit));
+}
+void glMultiTexCoord2f(GLenum unit, GLfloat s, GLfloat t) {
+    REAL_CALL("glMultiTexCoord2f", void, (GLenum, GLfloat, GLfloat));
+    real(swapped("MTCOORD", unit), s, t);
+}
+void glMultiTexCoord2fARB(GLenum unit, GLfloat s, GLfloat t) {
+    REAL_CALL("glMultiTexCoord2fARB", void, (GLenum, GLfloat, GLfloat));
+    real(swapped("MTCOORD", unit), s, t);
 }
