@@ -45,7 +45,7 @@ target_link_libraries(gltexlab_harness PUBLIC gltexlab_backends glfw)
 add_subdirectory(report)
 
 # Simulations and geometry the demos share with their tests (billboards, particles, boids).
-add_library(gltexlab_sim STATIC sim/billboard.c sim/particles.c sim/spatial_grid.c
+add_library(gltexlab_sim STATIC sim/fixed_step.c sim/billboard.c sim/particles.c sim/spatial_grid.c
   sim/boids.c)
 target_include_directories(gltexlab_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 target_compile_options(gltexlab_sim PRIVATE ${GLTEXLAB_WARNINGS} -ffp-contract=off) # bit-exact steps

@@ -22,6 +22,7 @@ std::string usage(const gt_demo &demo) {
         "  --size WxH              framebuffer size\n"
         "  --set NAME=VALUE        choose an option value (repeatable)\n"
         "  --frames N              window: quit after N frames; headless: render frame N\n"
+        "  --paused                window: the animation starts paused at frame 1 (Space)\n"
         "  --out FILE.png          write the rendered image\n"
         "  --verify                headless: check against the reference and golden image\n"
         "  --all-variants          headless: render and verify every combination\n"
@@ -110,6 +111,8 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
             s.mutations.push_back(value());
         else if (a == "--frames")
             s.frames = parse_int(a, value(), 1, 1000000);
+        else if (a == "--paused")
+            s.paused = true;
         else if (a == "--out") {
             s.out = value();
             if (s.out.size() < 5 || s.out.compare(s.out.size() - 4, 4, ".png") != 0)
@@ -135,7 +138,7 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
         else
             throw UsageError(
                 a + ": unknown option; valid: --headless --backend --size --set "
-                    "--frames --out --verify --all-variants --out-dir --references "
+                    "--frames --paused --out --verify --all-variants --out-dir --references "
                     "--update-references --no-golden --mutate-gl --mutation-test --describe "
                     "--help");
     }
@@ -146,6 +149,8 @@ Settings parse_command_line(const gt_demo &demo, int argc, char **argv) {
     for (const auto &a : s.mutations)
         apply_assignment(demo, scratch, a, "--mutate-gl");
     const bool batch = s.all_variants || s.mutation_test;
+    if (s.paused && s.headless)
+        throw UsageError("--paused is for the window; headless, --frames N picks the frame");
     if (batch && !s.headless)
         throw UsageError("--all-variants and --mutation-test need --headless");
     if (s.all_variants && s.out_dir.empty()) throw UsageError("--all-variants needs --out-dir DIR");

@@ -15,6 +15,7 @@ struct Settings {
     std::vector<std::string> sets;      // --set NAME=VALUE
     std::vector<std::string> mutations; // --mutate-gl NAME=VALUE
     int frames = 0;                     // window: quit after N frames; headless: render frame N
+    bool paused = false;                // window: the animation starts paused at frame 1
     std::string out;                    // one PNG
     bool verify = false;
     bool all_variants = false;

@@ -69,8 +69,12 @@ typedef struct gt_demo {
     /* Every frame: all GL state the options control, then the geometry. */
     void (*draw)(const gt_value *opt, int width, int height);
     /* Optional: advance an animation by dt seconds (the window redraws continuously; headless
-     * frame N is N - 1 steps of 1/60 s). */
+     * frame N is reset(), then N - 1 steps of 1/60 s). */
     void (*update)(double dt);
+    /* With update: put the animation back to its first frame. Called before every headless
+     * variant (so frame N of a variant never depends on the variants rendered before it),
+     * before the window's first frame, and on R in the window. */
+    void (*reset)(void);
     /* The expected image, per pixel, from common/ref (see gt_ref.h). */
     void (*reference)(const gt_value *opt, gt_expect *expect);
     /* Optional, window only: drawn over the frame with the overlay (H hides both), never part

@@ -44,9 +44,11 @@ struct Renderer {
         if (!e.empty()) throw std::runtime_error(e); // no variant can be right after that
     }
 
-    // Frame N of the demo: update(1/60 s) N-1 times, then one draw (frames in between are
-    // not drawn: nobody looks at them headless). *gl_error: the errors draw() raised.
+    // Frame N of the demo: reset(), update(1/60 s) N-1 times, then one draw (frames in
+    // between are not drawn: nobody looks at them headless). The reset makes each variant's
+    // frame independent of the variants rendered before it. *gl_error: draw()'s errors.
     Image render(const std::vector<gt_value> &values, int frames, std::string *gl_error) {
+        if (demo.reset) demo.reset();
         if (demo.update)
             for (int f = 1; f < frames; ++f)
                 demo.update(1.0 / 60.0);

@@ -166,6 +166,8 @@ void validate_demo(const gt_demo &demo) {
     if (demo.option_count < 0 || demo.option_count > GT_MAX_OPTIONS)
         bad("option_count must be 0.." + std::to_string(GT_MAX_OPTIONS));
     if (demo.width <= 0 || demo.height <= 0 || !demo.draw) bad("needs width, height and draw()");
+    if (demo.update && !demo.reset)
+        bad("an animated demo (update) needs reset(): every headless frame starts from it");
     for (int k = 0; k < demo.option_count; ++k) {
         const gt_option &o = demo.options[k];
         if (!o.name || !o.param) bad("option " + std::to_string(k) + " needs a name and param");

@@ -94,9 +94,10 @@ void on_key(GLFWwindow *window, int key, int, int action, int mods) {
     case GLFW_KEY_V:
         st->view = static_cast<View>((static_cast<int>(st->view) + back + kViewCount) % kViewCount);
         return;
-    case GLFW_KEY_R:
+    case GLFW_KEY_R: // the options, the orbit and the animation: frame 1 again
         st->choices = default_choices(demo);
         st->orbit = kInitialView;
+        if (demo.reset) demo.reset();
         return;
     case GLFW_KEY_P:
         st->screenshot = true;
@@ -277,6 +278,8 @@ int run_window(const gt_demo &demo, const Settings &s) {
     }
     GlErrorLog errors;
     if (demo.init) demo.init();
+    if (demo.reset) demo.reset(); // the first frame is headless frame 1
+    st.paused = s.paused;
     st.status = errors.take("init()");
     printf("%s: %s\nkeys:", demo.name, demo.title);
     for (int k = 0; k < demo.option_count; ++k)
@@ -288,6 +291,7 @@ int run_window(const gt_demo &demo, const Settings &s) {
     std::string comparison, shown_overlay, shown_state;
     int frames = 0;
     double t_prev = glfwGetTime();
+    bool was_animating = false;
     while (!glfwWindowShouldClose(window)) {
         const bool animate = demo.update && !st.paused;
         // --frames N counts drawn frames: a static demo is redrawn until it has N.
@@ -300,9 +304,12 @@ int run_window(const gt_demo &demo, const Settings &s) {
                 shown_state = state;
             }
             st.changed = false;
+            // Time passes for the animation only while it runs: resuming after a pause
+            // steps from where it stopped.
             const double t = glfwGetTime();
-            if (animate) demo.update(t - t_prev);
+            if (animate && was_animating) demo.update(t - t_prev);
             t_prev = t;
+            was_animating = animate;
             set_current_view(demo.orbit ? st.orbit : kInitialView);
             int fw = 0, fh = 0;
             glfwGetFramebufferSize(window, &fw, &fh);

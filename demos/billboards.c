@@ -9,14 +9,10 @@
  *                corners hide the cloud behind it.
  * Keys: T transparency, Space pauses the camera. --set transparency=alpha_test|sorted|unsorted
  * Try: build/demos/billboards --set transparency=unsorted
- * The slide's ref 0.1 is a rounding tie (25.5 of 255): GL_GEQUAL differs from GL_GREATER
- * only at alpha 25.5, where either outcome conforms (common/ref/blend.hpp), so
- * swap-equivalent: AFUNC 0x0204 0x0206 (ref 0.1 rounds to 25 or 26: GEQUAL and GREATER agree)
- * Each billboard is its own glBegin(GL_QUADS): as GL_POLYGON the same planar quad covers the
- * same pixels with the same perspective-correct texcoords, so
- * swap-equivalent: PRIM 0x0007 0x0009 (one planar quad drawn as a 4-vertex polygon)
- */
+ * The slide's ref 0.1 is a rounding tie (25.5 of 255): either outcome conforms at alpha 25 or
+ * 26 (common/ref/blend.hpp), so GL_GEQUAL cannot be told from GL_GREATER here. */
 #include "billboard.h"
+#include "fixed_step.h"
 #include "gt_demo.h"
 #include "sprite_patterns.h"
 
@@ -46,17 +42,14 @@ static const billboard boards[COUNT] = { /* per orientation a tree, a cloud behi
     {GT_BILLBOARD_VIEWPOINT, 0, {0.0, 1.1, 0.6}, 1.8, 2.2},   {GT_BILLBOARD_VIEWPOINT, 1, {0.5, 1.8, -1.6}, 2.6, 1.7},
     {GT_BILLBOARD_AXIAL, 0, {3.2, 1.1, 0.6}, 1.8, 2.2},       {GT_BILLBOARD_AXIAL, 1, {3.7, 1.8, -1.6}, 2.6, 1.7}};
 
-#define STEP (1.0 / 60.0)
-static double pending;
-static long ticks;
-static void update(double dt) {
-    for (pending += dt; pending >= STEP - 1e-9; pending -= STEP)
-        ++ticks;
-}
+/* Frame N is N - 1 steps of 1/60 s after reset() (fixed_step.h): any frame is reproducible. */
+static gt_clock anim;
+static void reset(void) { anim = (gt_clock){0, 0}; }
+static void update(double dt) { gt_clock_advance(&anim, dt); }
 
 /* The camera sways sideways: each orientation reacts differently. */
 static gt_camera camera(int width, int height, double projection[16], double modelview[16]) {
-    const double eye[3] = {2.5 * sin(0.4 * (double)ticks * STEP), 3.2, 7.5}, target[3] = {0, 1.0, 0};
+    const double eye[3] = {2.5 * sin(0.4 * (double)anim.ticks * GT_STEP), 3.2, 7.5}, target[3] = {0, 1.0, 0};
     const double top = 0.42, right = top * width / height;
     gt_ref_matrix_identity(projection);
     gt_ref_matrix_frustum(projection, -right, right, -top, top, 1, 40);
@@ -196,4 +189,4 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 
 GT_DEMO(.name = "billboards", .title = "Billboards: view-plane, viewpoint, axial; alpha test vs sorted blending",
         GT_OPTIONS(options), .width = 320, .height = 192, .needs_depth = 1, .gl_version = "1.4",
-        .init = init, .draw = draw, .update = update, .reference = reference)
+        .init = init, .draw = draw, .update = update, .reset = reset, .reference = reference)

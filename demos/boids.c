@@ -7,8 +7,9 @@
  * neighbourhood (common/sim/spatial_grid.h): only the 3 x 3 cells around it are searched.
  * Seed 1986, dt = 1/60 s: frame N is exactly 120 + N - 1 steps. Each boid is a triangle
  * along its velocity. View "grid" shades each cell by how many boids it holds.
- * Keys: G view, Space pauses. --set view=flock|grid   Try: build/demos/boids --set view=grid */
+ * Keys: G view, Space pauses, R restarts. --set view=flock|grid   Try: build/demos/boids --set view=grid */
 #include "boids.h"
+#include "fixed_step.h"
 #include "gt_demo.h"
 
 #include <GL/gl.h>
@@ -27,21 +28,18 @@ static const gt_option options[] = {{"view", 'g', "what is drawn", GT_TOKENS(vie
 static const float water[4] = {0.08f, 0.16f, 0.24f, 1.0f};
 static const double boid_colour[4] = {1.0, 0.85, 0.3, 1.0}, rock[4] = {0.45, 0.45, 0.5, 1.0};
 static gt_flock flock;
-static int started;
 
-#define STEP (1.0 / 60.0)
-static double pending;
-static void start(void) {
-    if (started) return;
+/* Frame N: the seed, WARMUP steps, then N - 1 steps of 1/60 s (fixed_step.h). */
+static gt_clock anim;
+static void reset(void) {
+    anim = (gt_clock){0, 0};
     gt_flock_init(&flock, BOIDS, 1986);
     for (int i = 0; i < WARMUP; ++i)
-        gt_flock_step(&flock, STEP);
-    started = 1;
+        gt_flock_step(&flock, GT_STEP);
 }
 static void update(double dt) {
-    start();
-    for (pending += dt; pending >= STEP - 1e-9; pending -= STEP)
-        gt_flock_step(&flock, STEP);
+    for (int n = gt_clock_advance(&anim, dt); n > 0; --n)
+        gt_flock_step(&flock, GT_STEP);
 }
 
 /* The geometry, in the box's units, shared by draw() and reference(): a callback per
@@ -81,10 +79,6 @@ static void matrices(double projection[16], double modelview[16]) {
     gt_ref_matrix_identity(projection);
     gt_ref_matrix_ortho(projection, 0, flock.width, 0, flock.height, -1, 1);
     gt_ref_matrix_identity(modelview);
-}
-
-static void init(void) {
-    start();
 }
 
 static void gl_triangle(const double v[3][2], const double colour[4], void *data) {
@@ -132,5 +126,5 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 }
 
 GT_DEMO(.name = "boids", .title = "Boids: separation, alignment, cohesion, with a spatial grid",
-        GT_OPTIONS(options), .width = 320, .height = 200, .gl_version = "1.4", .init = init,
-        .draw = draw, .update = update, .reference = reference)
+        GT_OPTIONS(options), .width = 320, .height = 200, .gl_version = "1.4", 
+        .draw = draw, .update = update, .reset = reset, .reference = reference)

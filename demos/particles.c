@@ -5,9 +5,10 @@
  * than its life respawns at the nozzle with a random velocity from the seed, so frame N is
  * one exact state: 90 warm-up steps, then N - 1 more. Colour (1 - a/2, 1 - a/4, 1, 1 - a) with
  * a = age / life, modulating the glow texture; blended C = Cs As + Cd (additive) or over.
- * Keys: P primitive, B blend, Space pauses. --set primitive=quads|point_sprites
+ * Keys: I primitive, B blend, Space pauses, R restarts. --set primitive=quads|point_sprites
  * blend=additive|over. Try: build/demos/particles --set primitive=point_sprites */
 #include "billboard.h"
+#include "fixed_step.h"
 #include "gt_demo.h"
 #include "particles.h"
 #include "sprite_patterns.h"
@@ -33,21 +34,18 @@ static const double up_w[3] = {0, 1, 0};
 static unsigned char glow[TEX * TEX * 4];
 static GLuint tex_id;
 static gt_fountain fountain;
-static int started;
 
-#define STEP (1.0 / 60.0)
-static double pending;
-static void start(void) {
-    if (started) return;
+/* Frame N: the seed, WARMUP steps, then N - 1 steps of 1/60 s (fixed_step.h). */
+static gt_clock anim;
+static void reset(void) {
+    anim = (gt_clock){0, 0};
     gt_fountain_init(&fountain, SEED);
     for (int i = 0; i < WARMUP; ++i)
-        gt_fountain_step(&fountain, STEP);
-    started = 1;
+        gt_fountain_step(&fountain, GT_STEP);
 }
 static void update(double dt) {
-    start();
-    for (pending += dt; pending >= STEP - 1e-9; pending -= STEP)
-        gt_fountain_step(&fountain, STEP);
+    for (int n = gt_clock_advance(&anim, dt); n > 0; --n)
+        gt_fountain_step(&fountain, GT_STEP);
 }
 
 static gt_camera camera(int width, int height, double projection[16], double modelview[16]) {
@@ -83,7 +81,6 @@ static void colour(const gt_particle *p, double c[4]) {
 }
 
 static void init(void) {
-    start();
     gt_sprite_glow(glow, TEX);
     glGenTextures(1, &tex_id);
     glBindTexture(GL_TEXTURE_2D, tex_id);
@@ -199,5 +196,5 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 
 GT_DEMO(.name = "particles", .title = "Particle systems: a fountain of blended billboards or point sprites",
         GT_OPTIONS(options), .width = 256, .height = 256, .gl_version = "1.4",
-        .gl_extensions = "GL_ARB_point_sprite", .init = init, .draw = draw, .update = update,
+        .gl_extensions = "GL_ARB_point_sprite", .init = init, .draw = draw, .update = update, .reset = reset,
         .reference = reference)

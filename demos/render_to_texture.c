@@ -11,6 +11,7 @@
  * its min filter is the F key.
  * Keys: F filter, Space pauses. --set filter=linear_mipmap_linear|linear_mipmap_nearest|linear
  * Try: build/demos/render_to_texture --set filter=linear */
+#include "fixed_step.h"
 #include "gt_demo.h"
 
 #include <GL/gl.h>
@@ -36,13 +37,10 @@ static const unsigned char bar[BARS][4] = {{255, 255, 255, 255}, {255, 255, 0, 2
                                            {255, 0, 255, 255},   {255, 0, 0, 255},   {0, 0, 255, 255},   {0, 0, 0, 255}};
 static GLuint tex_id, fbo;
 
-#define STEP (1.0 / 60.0)
-static double pending;
-static long ticks;
-static void update(double dt) {
-    for (pending += dt; pending >= STEP - 1e-9; pending -= STEP)
-        ++ticks;
-}
+/* Frame N is N - 1 steps of 1/60 s after reset() (fixed_step.h): any frame is reproducible. */
+static gt_clock anim;
+static void reset(void) { anim = (gt_clock){0, 0}; }
+static void update(double dt) { gt_clock_advance(&anim, dt); }
 
 /* The card at this tick: the background, 8 bars in the top half, the moving square. */
 static int card(rect r[BARS + 2]) {
@@ -52,7 +50,7 @@ static int card(rect r[BARS + 2]) {
         const rect bar_rect = {8 * b, 32, 8 * b + 8, 64, {bar[b][0], bar[b][1], bar[b][2], bar[b][3]}};
         r[1 + b] = bar_rect;
     }
-    const int x = 8 * (int)(ticks / 8 % 7); /* whole 8-texel cells, a step every 8 ticks */
+    const int x = 8 * (int)(anim.ticks / 8 % 7); /* whole 8-texel cells, a step every 8 ticks */
     const rect square = {x, 8, x + 8, 16, {255, 255, 255, 255}};
     r[BARS + 1] = square;
     return BARS + 2;
@@ -202,5 +200,5 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 
 GT_DEMO(.name = "render_to_texture", .title = "Rendering to texture: an FBO, glGenerateMipmap, a monitor",
         GT_OPTIONS(options), .width = 320, .height = 240, .gl_version = "1.4",
-        .gl_extensions = "GL_EXT_framebuffer_object", .init = init, .draw = draw, .update = update,
+        .gl_extensions = "GL_EXT_framebuffer_object", .init = init, .draw = draw, .update = update, .reset = reset,
         .reference = reference)

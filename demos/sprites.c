@@ -9,6 +9,7 @@
  * Keys: S source factor, D destination factor, Z zoom (Up/Down), Space pauses the walk.
  * --set src=src_alpha|one  dst=one_minus_src_alpha|one|zero  zoom=1..16 (headless 8, 4)
  * Try: build/demos/sprites --set dst=one --set zoom=4 */
+#include "fixed_step.h"
 #include "gt_demo.h"
 #include "sprite_patterns.h"
 
@@ -37,14 +38,10 @@ static const GLbyte M[64] = {  /* the slide's sprite, as written: rows bottom-up
 static const float cyan[4] = {0.0f, 1.0f, 1.0f, 1.0f};
 static unsigned char sheet[GT_SHEET_FRAMES * GT_SHEET_FRAME * GT_SHEET_FRAME * 4];
 
-/* A fixed-step clock: headless frame N is N - 1 steps, so any frame is reproducible. */
-#define STEP (1.0 / 60.0)
-static double pending;
-static long ticks;
-static void update(double dt) {
-    for (pending += dt; pending >= STEP - 1e-9; pending -= STEP)
-        ++ticks;
-}
+/* Frame N is N - 1 steps of 1/60 s after reset() (fixed_step.h): any frame is reproducible. */
+static gt_clock anim;
+static void reset(void) { anim = (gt_clock){0, 0}; }
+static void update(double dt) { gt_clock_advance(&anim, dt); }
 
 /* Where both sprites are at the current tick: whole window pixels, so no pixel centre lies
  * on a zoomed rectangle's edge. The figure walks right and steps 7.5 frames a second. */
@@ -55,8 +52,8 @@ typedef struct layout {
 static layout place(double zoom, int width, int height) {
     const double wz = zoom > 1 ? zoom / 2 : 1, span = width - 2 * 16 - GT_SHEET_FRAME * wz;
     layout l = {16, 72, 16, 8, wz, width - 8 - GT_SHEET_FRAMES * GT_SHEET_FRAME,
-                height - 8 - GT_SHEET_FRAME, (int)(ticks / 8 % GT_SHEET_FRAMES)};
-    l.walker_x += (double)(ticks / 2 % (long)(span > 1 ? span : 1));
+                height - 8 - GT_SHEET_FRAME, (int)(anim.ticks / 8 % GT_SHEET_FRAMES)};
+    l.walker_x += (double)(anim.ticks / 2 % (long)(span > 1 ? span : 1));
     return l;
 }
 
@@ -122,4 +119,4 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 
 GT_DEMO(.name = "sprites", .title = "Sprites: glDrawPixels, pixel zoom, blending, animation maps",
         GT_OPTIONS(options), .width = 256, .height = 128, .gl_version = "1.4", .init = init,
-        .draw = draw, .update = update, .reference = reference)
+        .draw = draw, .update = update, .reset = reset, .reference = reference)

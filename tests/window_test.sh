@@ -3,7 +3,9 @@
 # option's key in turn; after each press the window must show the new state in its title and
 # overlay, its frame must change, and the frame (written with P) must equal, byte for byte, the
 # headless render of that state. Also: --frames N makes even a static demo exit, and H, V, R
-# do what the overlay says.
+# do what the overlay says. The window starts with --paused: an animated demo then shows
+# headless frame 1 until Space; a second window checks that it animates after Space and that R
+# brings frame 1 back.
 # usage: window_test.sh DEMO_EXE WORKDIR
 set -euo pipefail
 exe=$1 work=$2
@@ -15,7 +17,7 @@ fail() { echo "window test ($name): $*" >&2; [ -f "$work/log" ] && sed 's/^/  | 
 # --frames N counts drawn frames: a static demo must not wait for input forever.
 timeout 20 "$exe" --size 64x48 --frames 3 >/dev/null 2>&1 || fail "--frames 3 did not exit by itself (rc $?)"
 
-"$exe" --size "$size" --out-dir "$work" >"$work/log" 2>&1 &
+"$exe" --size "$size" --paused --out-dir "$work" >"$work/log" 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 
@@ -84,7 +86,7 @@ grep '^wrote ' "$work/log" | cut -c7- | while read -r shot; do
 done
 # Resizing keeps the demo's aspect (letterboxed): a 2:1 window shows a 96x96 frame of a 1:1
 # demo, 128x96 of a 4:3 one. The frame written with P is the frame, not the window.
-"$exe" --size "$size" --out-dir "$work/resized" >"$work/log" 2>&1 &
+"$exe" --size "$size" --paused --out-dir "$work/resized" >"$work/log" 2>&1 &
 pid=$!
 trap 'kill $pid 2>/dev/null || true' EXIT
 mkdir -p "$work/resized"
@@ -101,4 +103,39 @@ dims=$(oiiotool --info "$(grep -m1 '^wrote ' "$work/log" | cut -c7-)" | sed -n '
 read -r fw fh <<<"$dims"
 [ "$fw" -eq 128 ] && [ "$fh" -eq 96 ] || fail "after resizing to 256x96 the frame is ${fw}x${fh}, not 128x96 (the aspect of $size)"
 
-echo "window test ($name): $(echo "$keys" | wc -w) option keys, each changed title, overlay and frame; every frame equals its headless render; --frames, H, V, R and resizing work"
+
+# An animated demo (its overlay offers "Space pause"): Space runs the animation, so the frame
+# after a second of it differs from frame 1; R while paused shows frame 1 again, byte for byte
+# the headless frame 1 (reset() restarts the animation).
+animated=""
+if grep -q '^overlay: .*Space pause' "$work/log"; then
+  animated="; it animates after Space and R restarts it at frame 1"
+  mkdir -p "$work/animated"
+  "$exe" --size "$size" --paused --out-dir "$work/animated" >"$work/log" 2>&1 &
+  pid=$!
+  trap 'kill $pid 2>/dev/null || true' EXIT
+  wait_count '^overlay: .*paused (Space)' 1
+  wid=$(xdotool search --sync --name "gltexlab $name" | head -1)
+  overlays=$(count '^overlay: ')
+  press space
+  wait_count '^overlay: ' $((overlays + 1))
+  sleep 1
+  press space
+  wait_count '^overlay: .*paused (Space)' 2
+  press p
+  wait_count '^wrote ' 1
+  press r
+  sleep 0.3
+  press p
+  wait_count '^wrote ' 2
+  press Escape 2>/dev/null || true
+  wait $pid || fail "the demo exited with status $? after Space and R"
+  trap - EXIT
+  "$exe" --headless --size "$size" --out "$work/animated/frame-1.png"
+  ran=$(grep '^wrote ' "$work/log" | sed -n 1p | cut -c7-)
+  restarted=$(grep '^wrote ' "$work/log" | sed -n 2p | cut -c7-)
+  ! cmp -s "$ran" "$work/animated/frame-1.png" || fail "a second after Space the frame is still frame 1 ($ran)"
+  cmp -s "$restarted" "$work/animated/frame-1.png" || fail "after R the frame is not frame 1 ($restarted, $work/animated/frame-1.png)"
+fi
+
+echo "window test ($name): $(echo "$keys" | wc -w) option keys, each changed title, overlay and frame; every frame equals its headless render; --frames, H, V, R and resizing work$animated"
