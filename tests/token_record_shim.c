@@ -35,7 +35,7 @@ __attribute__((destructor)) static void write_log(void) {
     if (!f) return;
     fprintf(f, "CLASSES WRAP CUBEWRAP MAG MIN ENVMODE CRGB CALPHA SOURCE ORGB OALPHA GENMODE "
                "BLENDS BLENDD "
-               "DEPTH UNIT MTCOORD TARGET COORD\n");
+               "DEPTH UNIT MTCOORD TARGET COORD AFUNC DMASK PXTYPE ZOOM ZOOMFRAC CAP PSPRITE\n");
     for (int k = 0; k < seen_count; ++k)
         fprintf(f, "%s 0x%X\n", seen[k].cls, seen[k].token);
     fclose(f);
@@ -66,12 +66,12 @@ void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
 }
 void glTexEnvi(GLenum target, GLenum pname, GLint param) {
     REAL("glTexEnvi", void, (GLenum, GLenum, GLint));
-    if (target == GL_TEXTURE_ENV) record(texenv_class(pname), (unsigned)param);
+    record(texenv_target_class(target, pname), (unsigned)param);
     real(target, pname, param);
 }
 void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
     REAL("glTexEnvf", void, (GLenum, GLenum, GLfloat));
-    if (target == GL_TEXTURE_ENV) record(texenv_class(pname), (unsigned)param);
+    record(texenv_target_class(target, pname), (unsigned)param);
     real(target, pname, param);
 }
 void glTexGeni(GLenum coord, GLenum pname, GLint param) {
@@ -113,5 +113,32 @@ void glMultiTexCoord2fARB(GLenum unit, GLfloat s, GLfloat t) {
 void glEnable(GLenum cap) {
     REAL("glEnable", void, (GLenum));
     record(enable_class(cap), cap);
+    if (toggled_cap(cap)) record("CAP", cap);
     real(cap);
+}
+void glDisable(GLenum cap) {
+    REAL("glDisable", void, (GLenum));
+    if (toggled_cap(cap)) record("CAP", cap);
+    real(cap);
+}
+void glAlphaFunc(GLenum func, GLclampf ref) {
+    REAL("glAlphaFunc", void, (GLenum, GLclampf));
+    record("AFUNC", func);
+    real(func, ref);
+}
+void glDepthMask(GLboolean flag) {
+    REAL("glDepthMask", void, (GLboolean));
+    record("DMASK", flag);
+    real(flag);
+}
+void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels) {
+    REAL("glDrawPixels", void, (GLsizei, GLsizei, GLenum, GLenum, const void *));
+    record("PXTYPE", type);
+    real(width, height, format, type, pixels);
+}
+void glPixelZoom(GLfloat xfactor, GLfloat yfactor) {
+    REAL("glPixelZoom", void, (GLfloat, GLfloat));
+    record(zoom_class(xfactor), (unsigned)xfactor);
+    record(zoom_class(yfactor), (unsigned)yfactor);
+    real(xfactor, yfactor);
 }

@@ -101,8 +101,9 @@ void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
 }
 
 static unsigned swapped(const char *cls, unsigned value); /* the recorded classes, below */
-static const char *texenv_class(GLenum pname);
+static const char *texenv_target_class(GLenum target, GLenum pname);
 static const char *enable_class(GLenum cap);
+static int toggled(GLenum cap);
 
 /* glTexEnv's mode is class ENV (logged per variant) and ENVMODE (recorded); its combine state
  * the recorded classes CRGB ... OALPHA. */
@@ -110,7 +111,7 @@ void glTexEnvi(GLenum target, GLenum pname, GLint param) {
     REAL(void, "glTexEnvi", (GLenum, GLenum, GLint));
     const int mode = target == GL_TEXTURE_ENV && pname == GL_TEXTURE_ENV_MODE;
     if (mode) param = (GLint)token("ENV", (unsigned)param);
-    if (target == GL_TEXTURE_ENV) param = (GLint)swapped(texenv_class(pname), (unsigned)param);
+    param = (GLint)swapped(texenv_target_class(target, pname), (unsigned)param);
     real(target, pname, param);
 }
 
@@ -118,8 +119,7 @@ void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
     REAL(void, "glTexEnvf", (GLenum, GLenum, GLfloat));
     const int mode = target == GL_TEXTURE_ENV && pname == GL_TEXTURE_ENV_MODE;
     if (mode) param = (GLfloat)token("ENV", (unsigned)param);
-    if (target == GL_TEXTURE_ENV)
-        param = (GLfloat)swapped(texenv_class(pname), (unsigned)param);
+    param = (GLfloat)swapped(texenv_target_class(target, pname), (unsigned)param);
     real(target, pname, param);
 }
 
@@ -146,12 +146,24 @@ static int texture_target(GLenum cap) {
 
 void glEnable(GLenum cap) {
     REAL(void, "glEnable", (GLenum));
+    static void (*disable)(GLenum);
+    if (!disable) *(void **)&disable = dlsym(RTLD_NEXT, "glDisable");
     if (texture_target(cap)) cap = token("ENABLE", cap);
+    if (toggled(cap)) {
+        disable(cap);
+        return;
+    }
     real(swapped(enable_class(cap), cap));
 }
 
 void glDisable(GLenum cap) {
     REAL(void, "glDisable", (GLenum));
+    static void (*enable)(GLenum);
+    if (!enable) *(void **)&enable = dlsym(RTLD_NEXT, "glEnable");
+    if (toggled(cap)) {
+        enable(cap);
+        return;
+    }
     real(texture_target(cap) ? token("ENABLE", cap) : cap);
 }
 
@@ -177,18 +189,25 @@ void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format
     ++frame; /* the variant is drawn: the next calls are the next variant's */
 }
 
-/* ---- Texture environment, texgen, blending, depth, units and enables (token_classes.h) ----
+/* ---- Texture environment, texgen, fragment operations, units, enables, pixel rectangles and
+ * point sprites (token_classes.h) ----
  * Classes ENVMODE, CRGB, CALPHA, SOURCE, ORGB, OALPHA (glTexEnv), GENMODE (glTexGen), BLENDS,
  * BLENDD (glBlendFunc's source and destination factor), DEPTH (glDepthFunc), UNIT
  * (glActiveTexture's unit), MTCOORD (glMultiTexCoord2f's unit: a class of its own, since
  * renaming a unit in every call at once changes nothing), TARGET and COORD (glEnable of a texture target,
- * of a texgen coordinate). */
+ * of a texgen coordinate), AFUNC (glAlphaFunc's function), DMASK (glDepthMask, 0 or 1), PXTYPE
+ * (glDrawPixels' type), ZOOM (a glPixelZoom factor equal to FROM, whole numbers in hex), CAP
+ * (glEnable(FROM) becomes glDisable(FROM) and the reverse; TO is ignored) and PSPRITE
+ * (glTexEnv(GL_POINT_SPRITE, GL_COORD_REPLACE)). */
 #include "token_classes.h"
 
 /* The token to pass instead of value in class cls: changed (and counted) only for the class
- * GT_SWAP names and its FROM token. */
+ * GT_SWAP names and its FROM token. In LOG mode recorded per frame like the classes above, so
+ * the test can try a swap in one variant that passes the token before trying all. */
 static unsigned swapped(const char *cls, unsigned value) {
-    if (!cls || strcmp(swap_class, cls) || value != from_token) return value;
+    if (!cls) return value;
+    if (logging) return token(cls, value);
+    if (strcmp(swap_class, cls) || value != from_token) return value;
     ++swaps;
     return to_token;
 }
@@ -227,4 +246,32 @@ void glMultiTexCoord2f(GLenum unit, GLfloat s, GLfloat t) {
 void glMultiTexCoord2fARB(GLenum unit, GLfloat s, GLfloat t) {
     REAL_CALL("glMultiTexCoord2fARB", void, (GLenum, GLfloat, GLfloat));
     real(swapped("MTCOORD", unit), s, t);
+}
+/* CAP: the cap GT_SWAP names is toggled, wherever it is enabled or disabled. */
+static int toggled(GLenum cap) {
+    if (!toggled_cap(cap)) return 0;
+    if (logging) return (int)token("CAP", cap) * 0;
+    if (strcmp(swap_class, "CAP") || cap != from_token) return 0;
+    ++swaps;
+    return 1;
+}
+void glAlphaFunc(GLenum func, GLclampf ref) {
+    REAL_CALL("glAlphaFunc", void, (GLenum, GLclampf));
+    real(swapped("AFUNC", func), ref);
+}
+void glDepthMask(GLboolean flag) {
+    REAL_CALL("glDepthMask", void, (GLboolean));
+    real((GLboolean)swapped("DMASK", flag));
+}
+void glDrawPixels(GLsizei width, GLsizei height, GLenum format, GLenum type, const void *pixels) {
+    REAL_CALL("glDrawPixels", void, (GLsizei, GLsizei, GLenum, GLenum, const void *));
+    real(width, height, format, swapped("PXTYPE", type), pixels); /* BYTE <-> UNSIGNED_BYTE */
+}
+static GLfloat zoom_swapped(GLfloat factor) {
+    if (strcmp(zoom_class(factor), "ZOOM")) return factor;
+    return (GLfloat)swapped("ZOOM", (unsigned)factor);
+}
+void glPixelZoom(GLfloat xfactor, GLfloat yfactor) {
+    REAL_CALL("glPixelZoom", void, (GLfloat, GLfloat));
+    real(zoom_swapped(xfactor), zoom_swapped(yfactor));
 }

@@ -148,6 +148,9 @@ try() { # try CLASS FROM TO FRAME
   fi
 }
 
+# The recorded classes (below) are logged per frame too, for try_recorded's first try; the
+# loop here leaves them to it.
+recorded_classes="ENVMODE CRGB CALPHA SOURCE ORGB OALPHA GENMODE BLENDS BLENDD DEPTH UNIT MTCOORD TARGET COORD AFUNC DMASK PXTYPE ZOOM CAP PSPRITE"
 while read -r cls from; do
   # The first variant that passes FROM and passes unchanged; frame 0 may be init(), whose
   # state every variant inherits, so without one any variant that passes unchanged will do.
@@ -160,10 +163,12 @@ while read -r cls from; do
     uncovered=$((uncovered + 1)); echo "UNCOVERED  $cls $from: no token to change it to"; continue
   fi
   for to in $tos; do try "$cls" "$from" "$to" "$frame"; done
-done < <(awk '!seen[$1 " " $2]++ { print $1, $2 }' "$work/used")
+done < <(awk -v r="$recorded_classes" 'BEGIN { n = split(r, a, " "); for (i = 1; i <= n; ++i) skip[a[i]] = 1 }
+  !skip[$1] && !seen[$1 " " $2]++ { print $1, $2 }' "$work/used")
 
-# Texture environment, texgen, blending, depth, units, enables (token_classes.h): every token
-# the demo passes in these calls, to every other valid token of its class.
+# Texture environment, texgen, blending, alpha and depth tests, depth mask, units, enables,
+# glDrawPixels' type, pixel zoom and point sprites (token_classes.h): every token the demo
+# passes in these calls, to every other valid token of its class.
 try_recorded_classes() {
   local envmodes="0x2100 0x1E01 0x2101 0x0BE2 0x0104" # MODULATE REPLACE DECAL BLEND ADD
   # GL_COMBINE with its initial state is MODULATE of texture and previous (GL 2.1 section
@@ -181,12 +186,24 @@ try_recorded_classes() {
     [DEPTH]="0x200 0x201 0x202 0x203 0x204 0x205 0x206 0x207"
     [UNIT]="0x84C0 0x84C1 0x84C2" [MTCOORD]="0x84C0 0x84C1 0x84C2"
     [TARGET]="0xDE0 0xDE1 0x806F 0x8513" # 1D 2D 3D CUBE_MAP
-    [COORD]="0xC60 0xC61 0xC62 0xC63")   # GEN_S .. GEN_Q
+    [COORD]="0xC60 0xC61 0xC62 0xC63"    # GEN_S .. GEN_Q
+    [AFUNC]="0x200 0x201 0x202 0x203 0x204 0x205 0x206 0x207" # NEVER .. ALWAYS
+    [DMASK]="0x0 0x1" [PSPRITE]="0x0 0x1" # GL_FALSE, GL_TRUE
+    [PXTYPE]="0x1400 0x1401"             # BYTE, UNSIGNED_BYTE: the same size, never a longer read
+    [ZOOM]="0x1 0x2 0x3 0x4 0x8 0x10"    # whole factors 1 .. 16
+    [CAP]="0x0")                         # glEnable <-> glDisable of the cap (TO is not read)
   [ -f "$recorded" ] || return 0
   local cls from to
-  for cls in ENVMODE CRGB CALPHA SOURCE ORGB OALPHA GENMODE BLENDS BLENDD DEPTH UNIT MTCOORD TARGET COORD; do
+  for from in $(awk '$1 == "ZOOMFRAC" { print $2 }' "$recorded"); do
+    uncovered=$((uncovered + 1)); echo "UNCOVERED  ZOOM: a glPixelZoom factor that is no whole number >= 1 (the shim swaps only those)"
+  done
+  for cls in $recorded_classes; do
     for from in $(awk -v c="$cls" '$1 == c { print $2 }' "$recorded"); do
-      for to in ${lists[$cls]}; do
+      local tos=${lists[$cls]}
+      # A zoom factor Z becomes Z - 1 and Z + 1: the smallest change a whole factor can make,
+      # one pixel per pixel group (any larger one moves the same edges further).
+      [ "$cls" = ZOOM ] && tos="$(printf '0x%X 0x%X' $((from - 1)) $((from + 1)))" && [ $((from)) -eq 1 ] && tos=0x2
+      for to in $tos; do
         [ $((from)) -eq $((to)) ] && continue
         if listed_equivalent "$cls" "$from" "$to"; then try_equivalent "$cls" "$from" "$to"; else try_recorded "$cls" "$from" "$to"; fi
       done
@@ -210,6 +227,23 @@ strict() { awk -v d="$name" '$1 == "strict" { for (i = 2; i <= NF; ++i) if ($i =
 no_effect=0
 try_recorded() { # try_recorded CLASS FROM TO
   k=$((k + 1))
+  # First in the first variant (passing unchanged) whose frame passes FROM, alone, as try does:
+  # a swap caught there needs no run of every variant.
+  local f frame=""
+  while read -r f; do
+    [ "${variant_ok[$f]:-0}" = 1 ] && { frame=$f; break; }
+  done < <(awk -v c="$1" -v t="$(printf '0x%04X' "$2")" '$1 == c && toupper($2) == toupper(t) { print $3 }' "$work/used")
+  if [ -n "$frame" ]; then
+    # shellcheck disable=SC2086 # the --set words split on purpose
+    GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" "$exe" --headless --verify \
+      ${variant_sets[$frame]} --out "$work/$k.png" --references "$work/none" </dev/null >"$work/log" 2>&1
+    rm -f "$work/$k.png"
+    if grep -q 'pixels outside the bound' "$work/log"; then
+      caught=$((caught + 1))
+      echo "caught  $1 $2 -> $3: $(grep -o '[0-9]* pixels outside the bound' "$work/log" | head -1) (${variant_sets[$frame]:-default})"
+      return
+    fi
+  fi
   GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
     "$exe" --headless --all-variants --out-dir "$work/$k" --references "$work/none" >"$work/log" 2>&1
   local rc=$? swaps
@@ -230,13 +264,22 @@ try_recorded() { # try_recorded CLASS FROM TO
 }
 # Swaps token_swap_equivalences.txt lists for this demo as giving the same image by
 # construction (each with its reason): run, and every render must equal the recorder's run
-# byte for byte; a difference fails as a wrong claim.
+# byte for byte; a difference fails as a wrong claim. A line whose reason starts with
+# "conforming:" claims less: the two states differ only where the spec lets a conforming GL
+# draw either (a comparison against a reference value that is a rounding tie), so the renders
+# may differ, but every variant must still pass the reference, and some render must differ
+# (else the line should claim the same image).
 listed_equivalent() {
   awk -v d="$name" -v c="$1" -v f="$(printf '0x%X' "$2")" -v t="$(printf '0x%X' "$3")" \
     '$1 == d && $2 == c && toupper($3) == toupper(f) && toupper($4) == toupper(t) { found = 1 }
      END { exit !found }' "$(dirname "$0")/token_swap_equivalences.txt"
 }
-equivalent=0
+listed_conforming() {
+  awk -v d="$name" -v c="$1" -v f="$(printf '0x%X' "$2")" -v t="$(printf '0x%X' "$3")" \
+    '$1 == d && $2 == c && toupper($3) == toupper(f) && toupper($4) == toupper(t) && $5 == "conforming:" { found = 1 }
+     END { exit !found }' "$(dirname "$0")/token_swap_equivalences.txt"
+}
+equivalent=0 conforming=0
 try_equivalent() {
   k=$((k + 1))
   GT_SWAP="$1 $2 $3" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
@@ -246,7 +289,16 @@ try_equivalent() {
     case $f in *.expected.png | *.diff.png | *.mask.png) continue ;; esac
     cmp -s "$f" "$work/$k/$(basename "$f")" || differ=1
   done
-  if [ $differ -eq 0 ]; then
+  if listed_conforming "$1" "$2" "$3"; then
+    if [ $differ -eq 1 ] && ! grep -q 'pixels outside the bound\|GL error' "$work/log" &&
+      [ "$(awk -F, 'FNR > 1 && $9 > 0' "$work/$k/report.csv" | wc -l)" -eq 0 ]; then
+      conforming=$((conforming + 1))
+      echo "conforming  $1 $2 -> $3: renders differ only where either is conforming, as token_swap_equivalences.txt says"
+    else
+      missed=$((missed + 1))
+      echo "MISSED  $1 $2 -> $3: listed as conforming, but $([ $differ -eq 0 ] && echo 'every render is equal (list it as the same image)' || echo 'a variant fails')"
+    fi
+  elif [ $differ -eq 0 ]; then
     equivalent=$((equivalent + 1))
     echo "same    $1 $2 -> $3: every render equal, as token_swap_equivalences.txt says"
   else
@@ -305,6 +357,7 @@ try_cube_wraps
 
 [ "${no_effect:-0}" -gt 0 ] && echo "$name: $no_effect token changes had no effect on its image (not a strict demo: not counted)"
 [ "${equivalent:-0}" -gt 0 ] && echo "$name: $equivalent token changes give the same image by construction (token_swap_equivalences.txt), checked"
+[ "${conforming:-0}" -gt 0 ] && echo "$name: $conforming token changes differ only within what the spec allows (token_swap_equivalences.txt), checked"
 echo "$name: $caught token changes caught, $no_effect without effect, $missed missed, $uncovered tokens uncovered"
 echo "$caught passed, $missed failed"
 [ $missed -eq 0 ] && [ $uncovered -eq 0 ] && [ $caught -gt 0 ]
