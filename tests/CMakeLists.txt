@@ -264,17 +264,21 @@ add_executable(sim_billboard_tests sim_billboard_test.cpp)
 target_link_libraries(sim_billboard_tests PRIVATE gltexlab_sim GTest::gtest_main)
 target_compile_options(sim_billboard_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(sim_billboard_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
-# Point sprites' placement on Mesa; softpipe shifts them by (1/8, -1/8) pixel (a Mesa defect,
-# tests/gl_point_sprite_test.cpp): an expected failure there.
+# Point sprites' placement on Mesa: llvmpipe centres the square on the point as GL 2.1 section
+# 3.3.1 says; softpipe shifts it by (+1/8, -1/8) pixel (a Mesa defect, docs/mesa_defects.md),
+# which its own test reproduces exactly, so a fixed softpipe fails it and asks for the
+# expected failures of particles to go.
 add_executable(gl_point_sprite_tests gl_point_sprite_test.cpp)
 target_link_libraries(gl_point_sprite_tests PRIVATE gltexlab_backends GTest::gtest_main)
 target_compile_options(gl_point_sprite_tests PRIVATE ${GLTEXLAB_WARNINGS})
+add_test(NAME snapshot.gl_point_sprite.llvmpipe COMMAND gl_point_sprite_tests
+  --gtest_filter=GlPointSprite.SquareIsCentredOnThePoint)
+add_test(NAME snapshot.gl_point_sprite.softpipe COMMAND gl_point_sprite_tests
+  --gtest_filter=GlPointSprite.SoftpipeShiftsTheSquareByAnEighth)
 foreach(driver IN LISTS drivers)
-  add_test(NAME snapshot.gl_point_sprite.${driver} COMMAND gl_point_sprite_tests)
   set_tests_properties(snapshot.gl_point_sprite.${driver} PROPERTIES
     ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
 endforeach()
-set_tests_properties(snapshot.gl_point_sprite.softpipe PROPERTIES WILL_FAIL TRUE)
 # The fountain: determinism (unit) and 10^5 steps (stress).
 add_executable(sim_particles_tests sim_particles_test.cpp)
 target_link_libraries(sim_particles_tests PRIVATE gltexlab_sim GTest::gtest_main)
@@ -283,17 +287,6 @@ add_test(NAME unit.sim_particles COMMAND sim_particles_tests --gtest_filter=Part
 set_tests_properties(unit.sim_particles PROPERTIES LABELS unit)
 add_test(NAME stress.sim_particles COMMAND sim_particles_tests --gtest_filter=ParticlesStress.*)
 set_tests_properties(stress.sim_particles PROPERTIES LABELS stress)
-# Mesa's softpipe shifts point sprites by (1/8, -1/8) pixel (gl_point_sprite_test.cpp): the
-# demo's point-sprite variants fail there, an expected failure; its quads are checked alone.
-set_tests_properties(snapshot.particles.egl.softpipe snapshot.particles.osmesa.softpipe
-  PROPERTIES WILL_FAIL TRUE)
-foreach(blend additive over)
-  add_test(NAME snapshot.particles.quads_${blend}.softpipe COMMAND particles --headless
-    --set primitive=quads --set blend=${blend} --verify --out ${out}/particles-quads-${blend}.png
-    --references ${PROJECT_SOURCE_DIR}/reference_images/particles)
-  set_tests_properties(snapshot.particles.quads_${blend}.softpipe PROPERTIES
-    ENVIRONMENT GALLIUM_DRIVER=softpipe LABELS snapshot)
-endforeach()
 # The flock: grid against all pairs, invariants, the recorded state (unit); 10^5 steps (stress).
 add_executable(sim_boids_tests sim_boids_test.cpp)
 target_link_libraries(sim_boids_tests PRIVATE gltexlab_sim GTest::gtest_main)

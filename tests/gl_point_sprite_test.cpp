@@ -52,3 +52,10 @@ TEST(GlPointSprite, SquareIsCentredOnThePoint) {
     const std::set<std::pair<int, int>> expected{{9, 10}, {10, 10}, {9, 11}, {10, 11}};
     EXPECT_EQ(covered(10.4, 10.6), expected);
 }
+
+// Softpipe's square is [9.525, 11.525] x [9.475, 11.475]: centres 10.5 and 11.5 across, 9.5 and
+// 10.5 up (each edge 0.025 pixel from a centre, on the side the shift puts it).
+TEST(GlPointSprite, SoftpipeShiftsTheSquareByAnEighth) {
+    const std::set<std::pair<int, int>> shifted{{10, 9}, {11, 9}, {10, 10}, {11, 10}};
+    EXPECT_EQ(covered(10.4, 10.6), shifted);
+}
