@@ -2,6 +2,11 @@
 // (common/ref/blend.hpp derives each latitude checked here).
 #include "ref/blend.hpp"
 #include "ref/gl_tokens.hpp"
+#include "ref/precision.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -90,4 +95,73 @@ TEST(DrawPixels, ByteZeroIsZeroOrGl21sOneOver255) {
     EXPECT_EQ(accepted(r, 0), std::make_pair(0, 1)); // c / 127 = 0, (2c + 1) / 255 = 1/255
     EXPECT_EQ(accepted(r, 1), std::make_pair(255, 255));
     EXPECT_EQ(canvas.ideal(0, 0), Color(0, 255, 0, 255));
+}
+
+namespace {
+// blend_range as the plain search over every pair of sample bytes (what it computed before its
+// shortcut for factors that depend on alpha only): the shortcut must give the same numbers.
+ColorRange blend_range_every_pair(const FragmentOps &ops, const ColorRange &s, const ColorRange &d) {
+    auto points = [](double lo, double hi) {
+        std::vector<double> v;
+        if (hi - lo <= 8) {
+            for (double b = lo; b <= hi; ++b)
+                v.push_back(b);
+        } else {
+            v = {lo, hi};
+            for (double b : {127.0, 128.0})
+                if (b > lo && b < hi) v.push_back(b);
+        }
+        return v;
+    };
+    auto integral = [](double v) { return v == std::floor(v); };
+    const double float_slack = 4 * kFloatColorLatitudeMax;
+    ColorRange out{Color(HUGE_VAL), Color(-HUGE_VAL)};
+    for (int c = 0; c < 4; ++c)
+        for (double sv : points(s.lo[c], s.hi[c]))
+            for (double sa : c == 3 ? std::vector<double>{sv} : points(s.lo.a, s.hi.a))
+                for (double dv : points(d.lo[c], d.hi[c]))
+                    for (double da : c == 3 ? std::vector<double>{dv} : points(d.lo.a, d.hi.a)) {
+                        Color src(0.0), dst(0.0);
+                        src[c] = sv, src.a = sa, dst[c] = dv, dst.a = da;
+                        const double p1 = sv * blend_factor(ops.src_factor, c, src, dst);
+                        const double p2 = dv * blend_factor(ops.dst_factor, c, src, dst);
+                        const double v = std::clamp(p1 + p2, 0.0, 255.0);
+                        const double slack = kFramebufferRounding + float_slack +
+                                             (!integral(p1) && !integral(p2) ? kBlendArithmetic : 0.0);
+                        out.lo[c] = std::min(out.lo[c], v - slack);
+                        out.hi[c] = std::max(out.hi[c], v + slack);
+                    }
+    return out;
+}
+} // namespace
+
+TEST(Blend, ShortcutEqualsTheSearchOverEveryPair) {
+    const int factors[] = {GL_ZERO,      GL_ONE,           GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR,
+                           GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA,
+                           GL_ONE_MINUS_DST_ALPHA, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR};
+    unsigned seed = 12345;
+    auto next = [&seed](int n) { // a small LCG: the same cases every run
+        seed = seed * 1103515245u + 12345u;
+        return static_cast<int>((seed >> 16) % static_cast<unsigned>(n));
+    };
+    int cases = 0;
+    for (int sf : factors)
+        for (int df : factors)
+            for (int k = 0; k < 40; ++k) {
+                FragmentOps o = over();
+                o.src_factor = sf, o.dst_factor = df;
+                ColorRange s, d;
+                for (int c = 0; c < 4; ++c) { // narrow ranges (up to 9 bytes) and wide ones
+                    const int w1 = k % 5 == 4 ? 60 + next(100) : next(9), w2 = k % 7 == 6 ? 90 : next(9);
+                    s.lo[c] = next(256 - w1), s.hi[c] = s.lo[c] + w1;
+                    d.lo[c] = next(256 - w2), d.hi[c] = d.lo[c] + w2;
+                }
+                const ColorRange fast = blend_range(o, s, d), every = blend_range_every_pair(o, s, d);
+                for (int c = 0; c < 4; ++c) {
+                    ASSERT_EQ(fast.lo[c], every.lo[c]) << token_name(sf) << " " << token_name(df) << " " << c;
+                    ASSERT_EQ(fast.hi[c], every.hi[c]) << token_name(sf) << " " << token_name(df) << " " << c;
+                }
+                ++cases;
+            }
+    EXPECT_EQ(cases, 4000);
 }

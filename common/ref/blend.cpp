@@ -42,18 +42,39 @@ Color blend(const FragmentOps &ops, const Color &src, const Color &dst) {
 namespace {
 // The bytes a variable in [lo, hi] (integers) may take, or, for a wide range, the points
 // where a function at most quadratic in it (Cs * SRC_COLOR) has its extremes: the ends and
-// the integers beside the vertex 127.5.
-std::vector<double> sample_points(double lo, double hi) {
-    std::vector<double> v;
+// the integers beside the vertex 127.5. At most 9 points, in a fixed array: blend_range runs
+// per fragment and pixel, where a heap allocation would cost more than the arithmetic.
+struct SamplePoints {
+    double v[9];
+    int n = 0;
+    const double *begin() const { return v; }
+    const double *end() const { return v + n; }
+};
+SamplePoints sample_points(double lo, double hi) {
+    SamplePoints p;
     if (hi - lo <= 8) {
         for (double b = lo; b <= hi; ++b)
-            v.push_back(b);
+            p.v[p.n++] = b;
     } else {
-        v = {lo, hi};
+        p.v[p.n++] = lo, p.v[p.n++] = hi;
         for (double b : {127.0, 128.0})
-            if (b > lo && b < hi) v.push_back(b);
+            if (b > lo && b < hi) p.v[p.n++] = b;
     }
-    return v;
+    return p;
+}
+SamplePoints one_point(double v) {
+    SamplePoints p;
+    p.v[p.n++] = v;
+    return p;
+}
+bool uses(int factor, int a, int b) {
+    return factor == a || factor == b;
+}
+// A factor that, for colour channels, depends on the alphas only (not on src[c] or dst[c]).
+bool fixed_by_alphas(int factor) {
+    return factor == GL_ZERO || factor == GL_ONE || factor == GL_SRC_ALPHA ||
+           factor == GL_ONE_MINUS_SRC_ALPHA || factor == GL_DST_ALPHA ||
+           factor == GL_ONE_MINUS_DST_ALPHA;
 }
 bool integral(double v) {
     return v == std::floor(v);
@@ -63,18 +84,67 @@ bool integral(double v) {
 ColorRange blend_range(const FragmentOps &ops, const ColorRange &s, const ColorRange &d) {
     // softpipe blends in float32: a few roundings of half an ulp of 255 each; we allow 4.
     const double float_slack = 4 * kFloatColorLatitudeMax;
+    // Channel c depends on src[c], dst[c], and on src.a and dst.a only where a factor reads
+    // them (for alpha, src.a and dst.a are src[c] and dst[c]): the other alpha is held at its
+    // low end, which no factor then reads.
+    const int sf = ops.src_factor, df = ops.dst_factor;
+    const bool src_alpha = uses(sf, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA) ||
+                           uses(df, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    const bool dst_alpha = uses(sf, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA) ||
+                           uses(df, GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA);
+    const SamplePoints sas = src_alpha ? sample_points(s.lo.a, s.hi.a) : one_point(s.lo.a);
+    const SamplePoints das = dst_alpha ? sample_points(d.lo.a, d.hi.a) : one_point(d.lo.a);
     ColorRange out{Color(HUGE_VAL), Color(-HUGE_VAL)};
+    const double base = kFramebufferRounding + float_slack;
     for (int c = 0; c < 4; ++c) {
-        // Channel c depends on src[c], src.a, dst[c] and dst.a (for alpha, two variables).
-        for (double sv : sample_points(s.lo[c], s.hi[c]))
-            for (double sa : c == 3 ? std::vector<double>{sv} : sample_points(s.lo.a, s.hi.a))
-                for (double dv : sample_points(d.lo[c], d.hi[c]))
-                    for (double da :
-                         c == 3 ? std::vector<double>{dv} : sample_points(d.lo.a, d.hi.a)) {
+        const SamplePoints svs = sample_points(s.lo[c], s.hi[c]);
+        const SamplePoints dvs = sample_points(d.lo[c], d.hi[c]);
+        if (c < 3 && fixed_by_alphas(sf) && fixed_by_alphas(df)) {
+            // For given alphas each product is a constant factor times one byte, p1 = sv S and
+            // p2 = dv D with S, D >= 0: v = clamp(p1 + p2) grows with sv and dv, and whether
+            // p1 (p2) is fractional depends on sv (dv) alone. So over all pairs, the lowest
+            // v - slack is the lower of v at the lowest pair minus the slack there and v at
+            // the lowest fractional sv and dv minus the larger slack (the highest alike):
+            // exactly what trying every pair gives, in |svs| + |dvs| steps instead of their
+            // product.
+            for (double sa : sas)
+                for (double da : das) {
+                    Color src(0.0), dst(0.0);
+                    src.a = sa, dst.a = da;
+                    const double S = blend_factor(sf, c, src, dst), D = blend_factor(df, c, src, dst);
+                    double s_lo = HUGE_VAL, s_hi = -HUGE_VAL, d_lo = HUGE_VAL, d_hi = -HUGE_VAL;
+                    double sf_lo = HUGE_VAL, sf_hi = -HUGE_VAL, df_lo = HUGE_VAL, df_hi = -HUGE_VAL;
+                    for (double sv : svs) {
+                        s_lo = std::min(s_lo, sv), s_hi = std::max(s_hi, sv);
+                        if (!integral(sv * S)) sf_lo = std::min(sf_lo, sv), sf_hi = std::max(sf_hi, sv);
+                    }
+                    for (double dv : dvs) {
+                        d_lo = std::min(d_lo, dv), d_hi = std::max(d_hi, dv);
+                        if (!integral(dv * D)) df_lo = std::min(df_lo, dv), df_hi = std::max(df_hi, dv);
+                    }
+                    auto value = [&](double sv, double dv) {
+                        return std::clamp(sv * S + dv * D, 0.0, 255.0);
+                    };
+                    auto slack = [&](double sv, double dv) {
+                        return base + (!integral(sv * S) && !integral(dv * D) ? kBlendArithmetic : 0.0);
+                    };
+                    out.lo[c] = std::min(out.lo[c], value(s_lo, d_lo) - slack(s_lo, d_lo));
+                    out.hi[c] = std::max(out.hi[c], value(s_hi, d_hi) + slack(s_hi, d_hi));
+                    if (sf_lo <= sf_hi && df_lo <= df_hi) { // some pair with both fractional
+                        out.lo[c] = std::min(out.lo[c], value(sf_lo, df_lo) - base - kBlendArithmetic);
+                        out.hi[c] = std::max(out.hi[c], value(sf_hi, df_hi) + base + kBlendArithmetic);
+                    }
+                }
+            continue;
+        }
+        for (double sv : svs)
+            for (double sa : c == 3 ? one_point(sv) : sas)
+                for (double dv : dvs)
+                    for (double da : c == 3 ? one_point(dv) : das) {
                         Color src(0.0), dst(0.0);
                         src[c] = sv, src.a = sa, dst[c] = dv, dst.a = da;
-                        const double p1 = sv * blend_factor(ops.src_factor, c, src, dst);
-                        const double p2 = dv * blend_factor(ops.dst_factor, c, src, dst);
+                        const double p1 = sv * blend_factor(sf, c, src, dst);
+                        const double p2 = dv * blend_factor(df, c, src, dst);
                         const double v = std::clamp(p1 + p2, 0.0, 255.0);
                         // Two rounded products: one rounding more than the final one.
                         const double slack = kFramebufferRounding + float_slack +
