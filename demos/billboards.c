@@ -18,7 +18,6 @@
 
 #include <GL/gl.h>
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 enum { TRANSPARENCY };
@@ -58,19 +57,8 @@ static gt_camera camera(int width, int height, double projection[16], double mod
 
 /* Drawing order: back to front for sorted blending, front to back otherwise (the worst
  * case for blending with depth writes; the alpha test does not care). */
-static const gt_camera *sort_camera;
-static int farther_first(const void *a, const void *b) {
-    const billboard *p = &boards[*(const int *)a], *q = &boards[*(const int *)b];
-    double dp = 0, dq = 0;
-    for (int k = 0; k < 3; ++k)
-        dp += pow(p->centre[k] - sort_camera->eye[k], 2), dq += pow(q->centre[k] - sort_camera->eye[k], 2);
-    return dp != dq ? (dp < dq) - (dp > dq) : *(const int *)a - *(const int *)b;
-}
 static void order(int mode, const gt_camera *cam, int out[COUNT]) {
-    for (int i = 0; i < COUNT; ++i)
-        out[i] = i;
-    sort_camera = cam;
-    qsort(out, COUNT, sizeof out[0], farther_first);
+    gt_back_to_front(cam->eye, boards[0].centre, sizeof boards[0], COUNT, out);
     if (mode != SORTED)
         for (int i = 0; i < COUNT / 2; ++i) {
             const int t = out[i];

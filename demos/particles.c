@@ -15,7 +15,6 @@
 
 #include <GL/gl.h>
 #include <GL/glext.h>
-#include <stdlib.h>
 #include <string.h>
 
 enum { PRIMITIVE, BLEND };
@@ -56,23 +55,8 @@ static gt_camera camera(int width, int height, double projection[16], double mod
 }
 
 /* Back to front (over needs it; additive does not care), ties by index: one order. */
-static const gt_camera *sort_camera;
-static double distance2(int i) {
-    double d = 0;
-    for (int k = 0; k < 3; ++k)
-        d += (fountain.p[i].position[k] - sort_camera->eye[k]) * (fountain.p[i].position[k] - sort_camera->eye[k]);
-    return d;
-}
-static int farther_first(const void *a, const void *b) {
-    const int i = *(const int *)a, j = *(const int *)b;
-    const double di = distance2(i), dj = distance2(j);
-    return di != dj ? (di < dj) - (di > dj) : i - j;
-}
 static int order(const gt_camera *cam, int *out) {
-    for (int i = 0; i < fountain.count; ++i)
-        out[i] = i;
-    sort_camera = cam;
-    qsort(out, (size_t)fountain.count, sizeof out[0], farther_first);
+    gt_back_to_front(cam->eye, fountain.p[0].position, sizeof fountain.p[0], fountain.count, out);
     return fountain.count;
 }
 static void colour(const gt_particle *p, double c[4]) {
@@ -164,20 +148,11 @@ static void reference(const gt_value *opt, gt_expect *expect) {
         colour(p, c);
         gt_ref_vertex v[4];
         memset(v, 0, sizeof v);
-        if (sprites) { /* the point in NDC, then the square around it */
-            double clip[4] = {0, 0, 0, 0}, x[4] = {p->position[0], p->position[1], p->position[2], 1};
-            for (int r = 0; r < 4; ++r)
-                for (int k = 0; k < 4; ++k) {
-                    double e = 0;
-                    for (int j = 0; j < 4; ++j)
-                        e += modelview[4 * j + k] * x[j];
-                    clip[r] += projection[4 * k + r] * e;
-                }
-            for (int k = 0; k < 4; ++k) {
-                v[k].position[0] = clip[0] / clip[3] + (2 * st[k][0] - 1) * POINT_SIZE / w;
-                v[k].position[1] = clip[1] / clip[3] + (2 * st[k][1] - 1) * POINT_SIZE / h;
-                v[k].position[2] = clip[2] / clip[3], v[k].position[3] = 1;
-            }
+        if (sprites) { /* the point's square, in normalized device coordinates */
+            double ndc[4][4];
+            gt_point_sprite_square(projection, modelview, p->position, POINT_SIZE, w, h, ndc);
+            for (int k = 0; k < 4; ++k)
+                memcpy(v[k].position, ndc[k], sizeof ndc[k]);
         } else {
             gt_billboard_corners(GT_BILLBOARD_VIEW_PLANE, &cam, p->position, up_w, SIZE, SIZE, corners);
             for (int k = 0; k < 4; ++k)

@@ -1,6 +1,7 @@
 #include "billboard.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 static void cross(const double a[3], const double b[3], double out[3]) {
     const double r[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
@@ -73,4 +74,42 @@ void gt_billboard_corners(int orientation, const gt_camera *cam, const double c[
     for (int i = 0; i < 4; ++i)
         for (int k = 0; k < 3; ++k)
             corners[i][k] = c[k] + sx[i] * w * r[k] + sy[i] * h * u[k];
+}
+
+void gt_back_to_front(const double eye[3], const void *first, size_t stride, int count,
+                      int *order) {
+    double *d = malloc(sizeof(double) * (size_t)(count > 0 ? count : 1));
+    for (int i = 0; i < count; ++i) {
+        const double *p = (const double *)((const char *)first + (size_t)i * stride);
+        d[i] = 0;
+        for (int k = 0; k < 3; ++k)
+            d[i] += (p[k] - eye[k]) * (p[k] - eye[k]);
+    }
+    for (int i = 0; i < count; ++i) { /* insertion sort: stable, so ties stay in index order */
+        int j = i;
+        for (; j > 0 && d[order[j - 1]] < d[i]; --j)
+            order[j] = order[j - 1];
+        order[j] = i;
+    }
+    free(d);
+}
+
+void gt_point_sprite_square(const double projection[16], const double modelview[16],
+                            const double p[3], double size, int width, int height,
+                            double ndc[4][4]) {
+    static const double corner[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    double clip[4] = {0, 0, 0, 0};
+    const double x[4] = {p[0], p[1], p[2], 1};
+    for (int r = 0; r < 4; ++r)
+        for (int k = 0; k < 4; ++k) {
+            double e = 0;
+            for (int j = 0; j < 4; ++j)
+                e += modelview[4 * j + k] * x[j];
+            clip[r] += projection[4 * k + r] * e;
+        }
+    for (int k = 0; k < 4; ++k) {
+        ndc[k][0] = clip[0] / clip[3] + corner[k][0] * size / width;
+        ndc[k][1] = clip[1] / clip[3] + corner[k][1] * size / height;
+        ndc[k][2] = clip[2] / clip[3], ndc[k][3] = 1;
+    }
 }

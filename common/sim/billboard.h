@@ -11,6 +11,8 @@
 #ifndef GT_SIM_BILLBOARD_H
 #define GT_SIM_BILLBOARD_H
 
+#include <stddef.h>
+
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -29,6 +31,20 @@ void gt_billboard_axes(int orientation, const gt_camera *camera, const double c[
                        const double up_w[3], double right[3], double up[3]);
 void gt_billboard_corners(int orientation, const gt_camera *camera, const double c[3],
                           const double up_w[3], double w, double h, double corners[4][3]);
+
+/* The order to draw count points back to front, as blending with depth writes off needs:
+ * farthest from eye first (squared distances, summed x, y, z), equal distances in index order,
+ * so one order on every machine. Point i is three doubles at (char *)first + i * stride (a
+ * field of an array of structs). */
+void gt_back_to_front(const double eye[3], const void *first, size_t stride, int count,
+                      int *order);
+
+/* A point sprite as GL 2.1 section 3.3.1 makes it: the square of side `size` pixels around
+ * the window position of p (object coordinates) in a width x height viewport, as normalized
+ * device coordinates: corners counter-clockwise from bottom-left, z the point's, w = 1. */
+void gt_point_sprite_square(const double projection[16], const double modelview[16],
+                            const double p[3], double size, int width, int height,
+                            double ndc[4][4]);
 
 #ifdef __cplusplus
 }
