@@ -14,6 +14,7 @@
 #include "sprite_patterns.h"
 
 #include <GL/gl.h>
+#include <math.h>
 
 enum { SRC, DST, ZOOM };
 static const gt_choice srcs[] = {{"src_alpha", GL_SRC_ALPHA}, {"one", GL_ONE}};
@@ -44,16 +45,20 @@ static void reset(void) { anim = (gt_clock){0, 0}; }
 static void update(double dt) { gt_clock_advance(&anim, dt); }
 
 /* Where both sprites are at the current tick: whole window pixels, so no pixel centre lies
- * on a zoomed rectangle's edge. The figure walks right and steps 7.5 frames a second. */
+ * on a zoomed rectangle's edge, and inside the window (GL draws nothing from a raster position
+ * outside it): a small window lowers M below its top edge and clips the map on the right. The
+ * figure walks right and steps 7.5 frames a second. */
+static double inside(double v, int size) { return fmax(0, fmin(v, size - 1)); }
 typedef struct layout {
     double m_x, m_y, walker_x, walker_y, walker_zoom, sheet_x, sheet_y;
     int frame;
 } layout;
 static layout place(double zoom, int width, int height) {
     const double wz = zoom > 1 ? zoom / 2 : 1, span = width - 2 * 16 - GT_SHEET_FRAME * wz;
-    layout l = {16, 72, 16, 8, wz, width - 8 - GT_SHEET_FRAMES * GT_SHEET_FRAME,
-                height - 8 - GT_SHEET_FRAME, (int)(anim.ticks / 8 % GT_SHEET_FRAMES)};
-    l.walker_x += (double)(anim.ticks / 2 % (long)(span > 1 ? span : 1));
+    layout l = {inside(16, width), inside(fmin(72, height - 4 * zoom - 8), height), 16, inside(8, height), wz,
+                inside(width - 8 - GT_SHEET_FRAMES * GT_SHEET_FRAME, width),
+                inside(height - 8 - GT_SHEET_FRAME, height), (int)(anim.ticks / 8 % GT_SHEET_FRAMES)};
+    l.walker_x = inside(l.walker_x + (double)(anim.ticks / 2 % (long)(span > 1 ? span : 1)), width);
     return l;
 }
 

@@ -39,6 +39,14 @@ set(GLTEXLAB_EXTRA_SIZES_magnification 12x12 97x61)
 # a texel centre of a mirrored copy reads the next texel (docs/mesa_defects.md); 3 pixels per
 # texel puts a pixel centre on every texel centre.
 set(GLTEXLAB_EXPECTED_FAILURES_wrap_modes_96x96_softpipe wrap-mirrored_repeat_filter-linear)
+# softpipe moves point sprites by (+1/8, -1/8) pixel (docs/mesa_defects.md): at 61x97 an edge
+# of some square then passes a pixel centre in the additive variant (3 pixels); at 97x61 none
+# does, and every variant passes.
+set(GLTEXLAB_EXPECTED_FAILURES_particles_61x97_softpipe primitive-point_sprites_blend-additive)
+# The window test's size, GLTEXLAB_WINDOW_SIZE_DEMO where 128x96 cannot show every option:
+# render_to_texture's monitor is minified beyond its last level (3) everywhere at 128x96, so
+# its three min filters draw the same bytes there; at its own 320x240 they differ.
+set(GLTEXLAB_WINDOW_SIZE_render_to_texture 320x240)
 function(gltexlab_add_demo_tests demo golden fixture)
   add_test(NAME unit.link_order.${demo}
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${demo}> -P ${CMAKE_CURRENT_SOURCE_DIR}/link_order.cmake)
@@ -97,6 +105,7 @@ function(gltexlab_add_demo_tests demo golden fixture)
     $<TARGET_FILE:${demo}> ${out}/cli-${demo})
   set_tests_properties(unit.cli.${demo} PROPERTIES LABELS unit)
   add_test(NAME window.${demo} COMMAND ${XVFB_RUN} -a -s "-screen 0 640x480x24"
-    bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:${demo}> ${out}/window-${demo})
+    bash ${CMAKE_CURRENT_SOURCE_DIR}/window_test.sh $<TARGET_FILE:${demo}> ${out}/window-${demo}
+    ${GLTEXLAB_WINDOW_SIZE_${demo}})
   set_tests_properties(window.${demo} PROPERTIES LABELS window RESOURCE_LOCK xvfb)
 endfunction()

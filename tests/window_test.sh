@@ -6,12 +6,12 @@
 # do what the overlay says. The window starts with --paused: an animated demo then shows
 # headless frame 1 until Space; a second window checks that it animates after Space and that R
 # brings frame 1 back.
-# usage: window_test.sh DEMO_EXE WORKDIR
+# usage: window_test.sh DEMO_EXE WORKDIR [WxH]   (default 128x96, a 4:3 window)
 set -euo pipefail
 exe=$1 work=$2
 name=$(basename "$exe")
 rm -rf "$work" && mkdir -p "$work"
-size=128x96
+size=${3:-128x96}
 fail() { echo "window test ($name): $*" >&2; [ -f "$work/log" ] && sed 's/^/  | /' "$work/log" >&2; exit 1; }
 
 # --frames N counts drawn frames: a static demo must not wait for input forever.
@@ -101,7 +101,8 @@ wait $pid || fail "the demo exited with status $? after a resize"
 trap - EXIT
 dims=$(oiiotool --info "$(grep -m1 '^wrote ' "$work/log" | cut -c7-)" | sed -n 's/.* : *\([0-9]*\) x *\([0-9]*\),.*/\1 \2/p')
 read -r fw fh <<<"$dims"
-[ "$fw" -eq 128 ] && [ "$fh" -eq 96 ] || fail "after resizing to 256x96 the frame is ${fw}x${fh}, not 128x96 (the aspect of $size)"
+want_w=$((96 * ${size%x*} / ${size#*x})) # 96 high: every size here is at most 256:96 wide
+[ "$fw" -eq "$want_w" ] && [ "$fh" -eq 96 ] || fail "after resizing to 256x96 the frame is ${fw}x${fh}, not ${want_w}x96 (the aspect of $size)"
 
 
 # An animated demo (its overlay offers "Space pause"): Space runs the animation, so the frame
@@ -124,6 +125,7 @@ if grep -q '^overlay: .*Space pause' "$work/log"; then
   wait_count '^overlay: .*paused (Space)' 2
   press p
   wait_count '^wrote ' 1
+  cp "$(grep '^wrote ' "$work/log" | sed -n 1p | cut -c7-)" "$work/animated/ran.png" # P writes one name per state
   press r
   sleep 0.3
   press p
@@ -132,7 +134,7 @@ if grep -q '^overlay: .*Space pause' "$work/log"; then
   wait $pid || fail "the demo exited with status $? after Space and R"
   trap - EXIT
   "$exe" --headless --size "$size" --out "$work/animated/frame-1.png"
-  ran=$(grep '^wrote ' "$work/log" | sed -n 1p | cut -c7-)
+  ran=$work/animated/ran.png
   restarted=$(grep '^wrote ' "$work/log" | sed -n 2p | cut -c7-)
   ! cmp -s "$ran" "$work/animated/frame-1.png" || fail "a second after Space the frame is still frame 1 ($ran)"
   cmp -s "$restarted" "$work/animated/frame-1.png" || fail "after R the frame is not frame 1 ($restarted, $work/animated/frame-1.png)"
