@@ -10,7 +10,10 @@ add_executable(bench_profile profile_exactness.cpp)
 target_link_libraries(bench_profile PRIVATE gltexlab_random_tiles)
 # Run time against error for every way of filtering a texture.
 add_executable(bench_filters filters.cpp)
-foreach(bench bench_throughput bench_profile bench_filters)
+# The largest boids flock the demo animates at 60 frames per second.
+add_executable(bench_boids boids.cpp)
+target_link_libraries(bench_boids PRIVATE gltexlab_sim)
+foreach(bench bench_throughput bench_profile bench_filters bench_boids)
   target_link_libraries(${bench} PRIVATE gltexlab_backends)
   target_compile_options(${bench} PRIVATE ${GLTEXLAB_WARNINGS})
   target_compile_definitions(${bench} PRIVATE GT_BENCH_RESULTS="${CMAKE_CURRENT_SOURCE_DIR}/results")

@@ -23,7 +23,8 @@ NUMERIC = {"cores", "size", "anisotropy", "supersample", "texel_fetches_per_pixe
            "rounds", "ms_median", "ms_min", "ms_max", "rmse", "max_error", "mean_abs_error",
            "rmse_gauss", "max_error_gauss", "ssim", "flip", "mpixel_per_s", "ms_per_frame",
            "exact_fraction", "ms", "processes", "variants", "mismatches", "rms_difference",
-           "max_difference", "seconds", "check_seconds", "footprint_texels_per_pixel"}
+           "max_difference", "seconds", "check_seconds", "footprint_texels_per_pixel", "cpus",
+           "boids", "step_ms", "draw_ms", "frame_ms", "fps", "ms_per_frame", "cpu_ms"}
 CSVS = {
     "filters/filters.csv": FILTERS,
     "filters/truth.csv": ["scene", "size", "truth", "seconds", "footprint_texels_per_pixel",
@@ -36,7 +37,11 @@ CSVS = {
     "suite.csv": ["demo", "backend", "renderer", "variants", "process_ms_median",
                   "render_ms_median", "reference_ms_median", "verify_ms_median", "max_error"],
     "naive.csv": ["way", "rep", "ms", "processes", "variants", "mismatches"],
+    "boids.csv": ["renderer", "lp_num_threads", "cpus", "boids", "frames", "step_ms", "draw_ms",
+                  "frame_ms", "fps", "at_60_fps", "cpu_ms", "at_60_fps_cpu"],
 }
+# Written only by a full run where xvfb-run exists (bench/run.sh step 5), checked if present.
+OPTIONAL_CSVS = {"boids_window.csv": ["boids", "frames", "seconds", "ms_per_frame"]}
 PLOTS = ["filters/filters", "filters/filters_gauss", "throughput", "profile", "suite", "naive"]
 # The methods every engine must have in filters.csv (texel_average: the reference only).
 GL_METHODS = ["nearest", "linear", "nearest_mipmap_nearest", "linear_mipmap_nearest",
@@ -106,6 +111,9 @@ def main(argv):
     d = argv[1]
     problems = []
     tables = {name: check_csv(os.path.join(d, name), cols, problems) for name, cols in CSVS.items()}
+    for name, cols in OPTIONAL_CSVS.items():
+        if os.path.exists(os.path.join(d, name)):
+            tables[name] = check_csv(os.path.join(d, name), cols, problems)
     rows = tables["filters/filters.csv"]
     for n, r in enumerate(rows, 2):
         for k in ("cpu", "cores", "mesa", "engine", "renderer"):

@@ -81,7 +81,7 @@ TEST(Boids, CoincidentBoidsStayFinite) {
 }
 
 TEST(BoidsStress, HundredThousandSteps) {
-    auto f = flock(GT_BOIDS_MAX, 0);
+    auto f = flock(256, 0); // 256 boids in the 16 x 10 box: a dense flock, 10^5 steps
     for (long s = 0; s < 100000; ++s) {
         gt_flock_step(f.get(), kDt);
         if (s % 1000 == 999) expect_invariants(*f);

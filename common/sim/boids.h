@@ -23,7 +23,7 @@
 extern "C" {
 #endif
 
-#define GT_BOIDS_MAX 256
+#define GT_BOIDS_MAX 8192 /* bench_boids goes this far; the demo flies 160 */
 #define GT_BOIDS_OBSTACLES 3
 
 typedef struct gt_flock {

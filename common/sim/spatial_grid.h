@@ -10,7 +10,7 @@
 extern "C" {
 #endif
 
-#define GT_GRID_MAX_POINTS 1024
+#define GT_GRID_MAX_POINTS 8192
 #define GT_GRID_MAX_CELLS 4096
 
 typedef struct gt_grid {
