@@ -106,37 +106,45 @@ want_w=$((96 * ${size%x*} / ${size#*x})) # 96 high: every size here is at most 2
 
 
 # An animated demo (its overlay offers "Space pause"): Space runs the animation, so the frame
-# after a second of it differs from frame 1; R while paused shows frame 1 again, byte for byte
-# the headless frame 1 (reset() restarts the animation).
+# after half a second of it differs from frame 1; R while paused shows frame 1 again, byte for
+# byte the headless frame 1 (reset() restarts the animation).
 animated=""
 if grep -q '^overlay: .*Space pause' "$work/log"; then
   animated="; it animates after Space and R restarts it at frame 1"
   mkdir -p "$work/animated"
+  "$exe" --headless --size "$size" --out "$work/animated/frame-1.png"
   "$exe" --size "$size" --paused --out-dir "$work/animated" >"$work/log" 2>&1 &
   pid=$!
   trap 'kill $pid 2>/dev/null || true' EXIT
   wait_count '^overlay: .*paused (Space)' 1
   wid=$(xdotool search --sync --name "gltexlab $name" | head -1)
-  overlays=$(count '^overlay: ')
-  press space
-  wait_count '^overlay: ' $((overlays + 1))
-  sleep 1
-  press space
-  wait_count '^overlay: .*paused (Space)' 2
-  press p
-  wait_count '^wrote ' 1
-  cp "$(grep '^wrote ' "$work/log" | sed -n 1p | cut -c7-)" "$work/animated/ran.png" # P writes one name per state
+  # Half a second of animation, paused again; a cyclic animation may come back to frame 1
+  # (render_to_texture's square every 56 steps), so up to three tries, each further on.
+  shots=0 moved=0
+  for try in 1 2 3; do
+    pauses=$(count '^overlay: .*paused (Space)') overlays=$(count '^overlay: ')
+    press space
+    wait_count '^overlay: ' $((overlays + 1))
+    sleep 0.$((3 + 2 * try))
+    press space
+    wait_count '^overlay: .*paused (Space)' $((pauses + 1))
+    shots=$((shots + 1))
+    press p
+    wait_count '^wrote ' $shots
+    sleep 0.3 # the frame that wrote it prints its overlay too (it matches 'paused')
+    cp "$(grep '^wrote ' "$work/log" | sed -n "${shots}p" | cut -c7-)" "$work/animated/ran-$try.png" # one name per state
+    cmp -s "$work/animated/ran-$try.png" "$work/animated/frame-1.png" || { moved=1; break; }
+  done
   press r
   sleep 0.3
+  shots=$((shots + 1))
   press p
-  wait_count '^wrote ' 2
+  wait_count '^wrote ' $shots
   press Escape 2>/dev/null || true
   wait $pid || fail "the demo exited with status $? after Space and R"
   trap - EXIT
-  "$exe" --headless --size "$size" --out "$work/animated/frame-1.png"
-  ran=$work/animated/ran.png
-  restarted=$(grep '^wrote ' "$work/log" | sed -n 2p | cut -c7-)
-  ! cmp -s "$ran" "$work/animated/frame-1.png" || fail "a second after Space the frame is still frame 1 ($ran)"
+  restarted=$(grep '^wrote ' "$work/log" | sed -n "${shots}p" | cut -c7-)
+  [ $moved -eq 1 ] || fail "after Space the frame stayed frame 1 in three tries ($work/animated/ran-*.png)"
   cmp -s "$restarted" "$work/animated/frame-1.png" || fail "after R the frame is not frame 1 ($restarted, $work/animated/frame-1.png)"
 fi
 
