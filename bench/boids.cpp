@@ -11,19 +11,19 @@
 // time hardly does, and on an idle one a frame takes at most that long (nothing waits for
 // anything but the frame's own threads), so cpu_ms <= 1/60 s is the load-independent test.
 //   bench_boids [--quick] [--out-dir DIR] [--frames N]
+#include "boids.h"
 #include "backend.hpp"
 #include "bench_args.hpp"
-#include "boids.h"
 
 #include <GL/gl.h>
 
 #include <cerrno>
 #include <chrono>
-#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -97,7 +97,8 @@ int main(int argc, char **argv) {
             return 2;
         }
     }
-    std::vector<int> counts = {160, 320, 640, 960, 1280, 1920, 2560, 3200, 3840, 4480, 5120, 7680, GT_BOIDS_MAX};
+    std::vector<int> counts = {160,  320,  640,  960,  1280, 1920,        2560,
+                               3200, 3840, 4480, 5120, 7680, GT_BOIDS_MAX};
     if (quick) counts = {160, 320};
     std::error_code ec;
     std::filesystem::create_directories(out, ec);
@@ -139,12 +140,13 @@ int main(int argc, char **argv) {
         if (ok && n > best) best = n;
         if (ok_cpu && n > best_cpu) best_cpu = n;
         std::fprintf(csv, "\"%s\",%s,%u,%d,%d,%.4f,%.4f,%.4f,%.1f,%s,%.4f,%s\n", renderer.c_str(),
-                     threads ? threads : "default", std::thread::hardware_concurrency(), n,
-                     frames, step_ms, draw_ms, frame_ms, 1000.0 / frame_ms, ok ? "yes" : "no", cpu,
+                     threads ? threads : "default", std::thread::hardware_concurrency(), n, frames,
+                     step_ms, draw_ms, frame_ms, 1000.0 / frame_ms, ok ? "yes" : "no", cpu,
                      ok_cpu ? "yes" : "no");
-        std::printf("bench_boids: %5d boids: step %.3f ms + draw %.3f ms = %.3f ms wall (%.0f fps), "
-                    "%.3f ms CPU\n",
-                    n, step_ms, draw_ms, frame_ms, 1000.0 / frame_ms, cpu);
+        std::printf(
+            "bench_boids: %5d boids: step %.3f ms + draw %.3f ms = %.3f ms wall (%.0f fps), "
+            "%.3f ms CPU\n",
+            n, step_ms, draw_ms, frame_ms, 1000.0 / frame_ms, cpu);
     }
     std::fclose(csv);
     std::printf("bench_boids: %s; the largest flock at 60 fps: %d boids by wall time, %d by CPU "

@@ -22,8 +22,10 @@
 
 enum { TRANSPARENCY };
 enum { ALPHA_TEST, SORTED, UNSORTED };
-static const gt_choice modes[] = {{"alpha_test", ALPHA_TEST}, {"sorted", SORTED}, {"unsorted", UNSORTED}};
-static const gt_option options[] = {{"transparency", 't', "GL_ALPHA_TEST / GL_BLEND + glDepthMask", GT_TOKENS(modes)}};
+static const gt_choice modes[] = {
+    {"alpha_test", ALPHA_TEST}, {"sorted", SORTED}, {"unsorted", UNSORTED}};
+static const gt_option options[] = {
+    {"transparency", 't', "GL_ALPHA_TEST / GL_BLEND + glDepthMask", GT_TOKENS(modes)}};
 
 #define TEX 32
 #define M 0.0625f /* texcoords 2 texels beyond [0, 1]: the wrap mode shows at the trunk's foot */
@@ -36,19 +38,27 @@ typedef struct billboard {
     int orientation, image;
     double centre[3], w, h;
 } billboard;
-static const billboard boards[COUNT] = { /* per orientation a tree, a cloud behind it */
-    {GT_BILLBOARD_VIEW_PLANE, 0, {-3.2, 1.1, 0.6}, 1.8, 2.2}, {GT_BILLBOARD_VIEW_PLANE, 1, {-2.7, 1.8, -1.6}, 2.6, 1.7},
-    {GT_BILLBOARD_VIEWPOINT, 0, {0.0, 1.1, 0.6}, 1.8, 2.2},   {GT_BILLBOARD_VIEWPOINT, 1, {0.5, 1.8, -1.6}, 2.6, 1.7},
-    {GT_BILLBOARD_AXIAL, 0, {3.2, 1.1, 0.6}, 1.8, 2.2},       {GT_BILLBOARD_AXIAL, 1, {3.7, 1.8, -1.6}, 2.6, 1.7}};
+static const billboard boards[COUNT] = {/* per orientation a tree, a cloud behind it */
+                                        {GT_BILLBOARD_VIEW_PLANE, 0, {-3.2, 1.1, 0.6}, 1.8, 2.2},
+                                        {GT_BILLBOARD_VIEW_PLANE, 1, {-2.7, 1.8, -1.6}, 2.6, 1.7},
+                                        {GT_BILLBOARD_VIEWPOINT, 0, {0.0, 1.1, 0.6}, 1.8, 2.2},
+                                        {GT_BILLBOARD_VIEWPOINT, 1, {0.5, 1.8, -1.6}, 2.6, 1.7},
+                                        {GT_BILLBOARD_AXIAL, 0, {3.2, 1.1, 0.6}, 1.8, 2.2},
+                                        {GT_BILLBOARD_AXIAL, 1, {3.7, 1.8, -1.6}, 2.6, 1.7}};
 
 /* Frame N is N - 1 steps of 1/60 s after reset() (fixed_step.h): any frame is reproducible. */
 static gt_clock anim;
-static void reset(void) { anim = (gt_clock){0, 0}; }
-static void update(double dt) { gt_clock_advance(&anim, dt); }
+static void reset(void) {
+    anim = (gt_clock){0, 0};
+}
+static void update(double dt) {
+    gt_clock_advance(&anim, dt);
+}
 
 /* The camera sways sideways: each orientation reacts differently. */
 static gt_camera camera(int width, int height, double projection[16], double modelview[16]) {
-    const double eye[3] = {2.5 * sin(0.4 * (double)anim.ticks * GT_STEP), 3.2, 7.5}, target[3] = {0, 1.0, 0};
+    const double eye[3] = {2.5 * sin(0.4 * (double)anim.ticks * GT_STEP), 3.2, 7.5},
+                 target[3] = {0, 1.0, 0};
     const double top = 0.42, right = top * width / height;
     gt_ref_matrix_identity(projection);
     gt_ref_matrix_frustum(projection, -right, right, -top, top, 1, 40);
@@ -137,7 +147,8 @@ static void reference(const gt_value *opt, gt_expect *expect) {
             tex[i] = gt_ref_texture_2d(TEX, TEX, 4, images[i]);
     }
     double projection[16], modelview[16];
-    const gt_camera cam = camera(gt_expect_width(expect), gt_expect_height(expect), projection, modelview);
+    const gt_camera cam =
+        camera(gt_expect_width(expect), gt_expect_height(expect), projection, modelview);
     int list[COUNT];
     order(opt[TRANSPARENCY].gl, &cam, list);
     gt_ref_sampler sampler = gt_ref_sampler_defaults();
@@ -175,6 +186,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     gt_ref_canvas_end(canvas);
 }
 
-GT_DEMO(.name = "billboards", .title = "Billboards: view-plane, viewpoint, axial; alpha test vs sorted blending",
+GT_DEMO(.name = "billboards",
+        .title = "Billboards: view-plane, viewpoint, axial; alpha test vs sorted blending",
         GT_OPTIONS(options), .width = 320, .height = 192, .needs_depth = 1, .gl_version = "1.4",
         .init = init, .draw = draw, .update = update, .reset = reset, .reference = reference)

@@ -7,7 +7,8 @@
  * neighbourhood (common/sim/spatial_grid.h): only the 3 x 3 cells around it are searched.
  * Seed 1986, dt = 1/60 s: frame N is exactly 120 + N - 1 steps. Each boid is a triangle
  * along its velocity. View "grid" shades each cell by how many boids it holds.
- * Keys: G view, Space pauses, R restarts. --set view=flock|grid   Try: build/demos/boids --set view=grid */
+ * Keys: G view, Space pauses, R restarts. --set view=flock|grid   Try: build/demos/boids --set
+ * view=grid */
 #include "boids.h"
 #include "fixed_step.h"
 #include "gt_demo.h"
@@ -49,7 +50,8 @@ static void scene(int view, emit_fn emit, void *data) {
     if (view == GRID) { /* each cell: two triangles, brighter the more boids it holds */
         static gt_grid grid;
         const gt_grid *g = &grid;
-        gt_grid_build(&grid, flock.width, flock.height, flock.radius, (const double(*)[2])flock.position, flock.count);
+        gt_grid_build(&grid, flock.width, flock.height, flock.radius,
+                      (const double(*)[2])flock.position, flock.count);
         for (int c = 0; c < g->cols * g->rows; ++c) {
             const double n = g->start[c + 1] - g->start[c], x = c % g->cols * g->cell,
                          y = c / g->cols * g->cell, k = n > 6 ? 1 : n / 6;
@@ -61,8 +63,10 @@ static void scene(int view, emit_fn emit, void *data) {
     }
     for (int k = 0; k < GT_BOIDS_OBSTACLES; ++k)
         for (int s = 0; s < SIDES; ++s) {
-            const double *o = flock.obstacle[k], a0 = 2 * PI * s / SIDES, a1 = 2 * PI * (s + 1) / SIDES;
-            const double t[3][2] = {{o[0], o[1]}, {o[0] + o[2] * cos(a0), o[1] + o[2] * sin(a0)},
+            const double *o = flock.obstacle[k], a0 = 2 * PI * s / SIDES,
+                         a1 = 2 * PI * (s + 1) / SIDES;
+            const double t[3][2] = {{o[0], o[1]},
+                                    {o[0] + o[2] * cos(a0), o[1] + o[2] * sin(a0)},
                                     {o[0] + o[2] * cos(a1), o[1] + o[2] * sin(a1)}};
             emit(t, rock, data);
         }
@@ -126,5 +130,5 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 }
 
 GT_DEMO(.name = "boids", .title = "Boids: separation, alignment, cohesion, with a spatial grid",
-        GT_OPTIONS(options), .width = 320, .height = 200, .gl_version = "1.4", 
-        .draw = draw, .update = update, .reset = reset, .reference = reference)
+        GT_OPTIONS(options), .width = 320, .height = 200, .gl_version = "1.4", .draw = draw,
+        .update = update, .reset = reset, .reference = reference)

@@ -7,10 +7,10 @@
  * a = age / life, modulating the glow texture; blended C = Cs As + Cd (additive) or over.
  * Keys: I primitive, B blend, Space pauses, R restarts. --set primitive=quads|point_sprites
  * blend=additive|over. Try: build/demos/particles --set primitive=point_sprites */
+#include "particles.h"
 #include "billboard.h"
 #include "fixed_step.h"
 #include "gt_demo.h"
-#include "particles.h"
 #include "sprite_patterns.h"
 
 #include <GL/gl.h>
@@ -20,8 +20,9 @@
 enum { PRIMITIVE, BLEND };
 static const gt_choice primitives[] = {{"quads", GL_QUADS}, {"point_sprites", GL_POINT_SPRITE}};
 static const gt_choice blends[] = {{"additive", GL_ONE}, {"over", GL_ONE_MINUS_SRC_ALPHA}};
-static const gt_option options[] = {{"primitive", 'i', "GL_QUADS / GL_POINT_SPRITE", GT_TOKENS(primitives)},
-                                    {"blend", 'b', "glBlendFunc dfactor", GT_TOKENS(blends)}};
+static const gt_option options[] = {
+    {"primitive", 'i', "GL_QUADS / GL_POINT_SPRITE", GT_TOKENS(primitives)},
+    {"blend", 'b', "glBlendFunc dfactor", GT_TOKENS(blends)}};
 
 #define TEX 16
 #define SEED 20061124u
@@ -50,7 +51,8 @@ static void update(double dt) {
 static gt_camera camera(int width, int height, double projection[16], double modelview[16]) {
     const double eye[3] = {0, 1.2, 3.6}, target[3] = {0, 0.75, 0}, top = 0.45;
     gt_ref_matrix_identity(projection);
-    gt_ref_matrix_frustum(projection, -top * width / height, top * width / height, -top, top, 1, 40);
+    gt_ref_matrix_frustum(projection, -top * width / height, top * width / height, -top, top, 1,
+                          40);
     return gt_camera_look_at(eye, target, up_w, modelview);
 }
 
@@ -106,7 +108,8 @@ static void draw(const gt_value *opt, int width, int height) {
         glBegin(GL_QUADS); /* view-plane aligned billboards */
         for (int i = 0; i < n; ++i) {
             colour(&fountain.p[list[i]], c);
-            gt_billboard_corners(GT_BILLBOARD_VIEW_PLANE, &cam, fountain.p[list[i]].position, up_w, SIZE, SIZE, corners);
+            gt_billboard_corners(GT_BILLBOARD_VIEW_PLANE, &cam, fountain.p[list[i]].position, up_w,
+                                 SIZE, SIZE, corners);
             glColor4dv(c);
             /* clang-format off */
             glTexCoord2f(0, 0); glVertex3dv(corners[0]);
@@ -139,8 +142,10 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     sampler.min_filter = sampler.mag_filter = GL_LINEAR;
     gt_ref_texenv env = gt_ref_texenv_defaults(); /* GL_MODULATE */
     gt_ref_fragment_ops ops = gt_ref_fragment_ops_defaults();
-    ops.blend = 1, ops.src_factor = GL_SRC_ALPHA, ops.dst_factor = opt[BLEND].gl, ops.write_alpha = 0;
-    static const double st[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}}, sprite_st[4][2] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
+    ops.blend = 1, ops.src_factor = GL_SRC_ALPHA, ops.dst_factor = opt[BLEND].gl,
+    ops.write_alpha = 0;
+    static const double st[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}},
+                        sprite_st[4][2] = {{0, 1}, {1, 1}, {1, 0}, {0, 0}};
     const int sprites = opt[PRIMITIVE].gl == GL_POINT_SPRITE;
     gt_ref_canvas *canvas = gt_ref_canvas_begin(expect, night);
     for (int i = 0; i < n; ++i) {
@@ -154,7 +159,8 @@ static void reference(const gt_value *opt, gt_expect *expect) {
             for (int k = 0; k < 4; ++k)
                 memcpy(v[k].position, ndc[k], sizeof ndc[k]);
         } else {
-            gt_billboard_corners(GT_BILLBOARD_VIEW_PLANE, &cam, p->position, up_w, SIZE, SIZE, corners);
+            gt_billboard_corners(GT_BILLBOARD_VIEW_PLANE, &cam, p->position, up_w, SIZE, SIZE,
+                                 corners);
             for (int k = 0; k < 4; ++k)
                 memcpy(v[k].position, corners[k], sizeof corners[k]), v[k].position[3] = 1;
         }
@@ -164,12 +170,14 @@ static void reference(const gt_value *opt, gt_expect *expect) {
             v[k].texcoord[0][1] = sprites ? sprite_st[k][1] : st[k][1];
             v[k].texcoord[0][3] = 1;
         }
-        gt_ref_canvas_quad(canvas, sprites ? identity : projection, sprites ? identity : modelview, v, tex, &sampler, &env, &ops);
+        gt_ref_canvas_quad(canvas, sprites ? identity : projection, sprites ? identity : modelview,
+                           v, tex, &sampler, &env, &ops);
     }
     gt_ref_canvas_end(canvas);
 }
 
-GT_DEMO(.name = "particles", .title = "Particle systems: a fountain of blended billboards or point sprites",
+GT_DEMO(.name = "particles",
+        .title = "Particle systems: a fountain of blended billboards or point sprites",
         GT_OPTIONS(options), .width = 256, .height = 256, .gl_version = "1.4",
-        .gl_extensions = "GL_ARB_point_sprite", .init = init, .draw = draw, .update = update, .reset = reset,
-        .reference = reference)
+        .gl_extensions = "GL_ARB_point_sprite", .init = init, .draw = draw, .update = update,
+        .reset = reset, .reference = reference)

@@ -33,21 +33,27 @@ typedef struct rect {
     unsigned char rgba[4];
 } rect;
 #define BARS 8
-static const unsigned char bar[BARS][4] = {{255, 255, 255, 255}, {255, 255, 0, 255}, {0, 255, 255, 255}, {0, 255, 0, 255},
-                                           {255, 0, 255, 255},   {255, 0, 0, 255},   {0, 0, 255, 255},   {0, 0, 0, 255}};
+static const unsigned char bar[BARS][4] = {
+    {255, 255, 255, 255}, {255, 255, 0, 255}, {0, 255, 255, 255}, {0, 255, 0, 255},
+    {255, 0, 255, 255},   {255, 0, 0, 255},   {0, 0, 255, 255},   {0, 0, 0, 255}};
 static GLuint tex_id, fbo;
 
 /* Frame N is N - 1 steps of 1/60 s after reset() (fixed_step.h): any frame is reproducible. */
 static gt_clock anim;
-static void reset(void) { anim = (gt_clock){0, 0}; }
-static void update(double dt) { gt_clock_advance(&anim, dt); }
+static void reset(void) {
+    anim = (gt_clock){0, 0};
+}
+static void update(double dt) {
+    gt_clock_advance(&anim, dt);
+}
 
 /* The card at this tick: the background, 8 bars in the top half, the moving square. */
 static int card(rect r[BARS + 2]) {
     const rect back = {0, 0, SIZE, SIZE, {20, 40, 120, 255}};
     r[0] = back;
     for (int b = 0; b < BARS; ++b) {
-        const rect bar_rect = {8 * b, 32, 8 * b + 8, 64, {bar[b][0], bar[b][1], bar[b][2], bar[b][3]}};
+        const rect bar_rect = {
+            8 * b, 32, 8 * b + 8, 64, {bar[b][0], bar[b][1], bar[b][2], bar[b][3]}};
         r[1 + b] = bar_rect;
     }
     const int x = 8 * (int)(anim.ticks / 8 % 7); /* whole 8-texel cells, a step every 8 ticks */
@@ -87,7 +93,8 @@ static void level_quad(int level, int w, int h, double clip[4][4]) {
     const int side = level ? SIZE >> level : 2 * SIZE, y = 8; /* level 0 twice: magnified */
     const double xs[4] = {x, x + side, x + side, x}, ys[4] = {y, y, y + side, y + side};
     for (int k = 0; k < 4; ++k)
-        clip[k][0] = 2.0 * xs[k] / w - 1, clip[k][1] = 2.0 * ys[k] / h - 1, clip[k][2] = 0, clip[k][3] = 1;
+        clip[k][0] = 2.0 * xs[k] / w - 1, clip[k][1] = 2.0 * ys[k] / h - 1, clip[k][2] = 0,
+        clip[k][3] = 1;
 }
 static const double st[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
 
@@ -98,7 +105,8 @@ static void init(void) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, LEVELS - 1);
     glGenFramebuffersEXT(1, &fbo);
     glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fbo);
-    glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex_id, 0);
+    glFramebufferTexture2DEXT(GL_FRAMEBUFFER_EXT, GL_COLOR_ATTACHMENT0_EXT, GL_TEXTURE_2D, tex_id,
+                              0);
     glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, gt_target_framebuffer());
 }
 
@@ -198,7 +206,8 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     gt_ref_texture_free(tex);
 }
 
-GT_DEMO(.name = "render_to_texture", .title = "Rendering to texture: an FBO, glGenerateMipmap, a monitor",
-        GT_OPTIONS(options), .width = 320, .height = 240, .gl_version = "1.4",
-        .gl_extensions = "GL_EXT_framebuffer_object", .init = init, .draw = draw, .update = update, .reset = reset,
-        .reference = reference)
+GT_DEMO(.name = "render_to_texture",
+        .title = "Rendering to texture: an FBO, glGenerateMipmap, a monitor", GT_OPTIONS(options),
+        .width = 320, .height = 240, .gl_version = "1.4",
+        .gl_extensions = "GL_EXT_framebuffer_object", .init = init, .draw = draw, .update = update,
+        .reset = reset, .reference = reference)

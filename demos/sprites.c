@@ -41,23 +41,34 @@ static unsigned char sheet[GT_SHEET_FRAMES * GT_SHEET_FRAME * GT_SHEET_FRAME * 4
 
 /* Frame N is N - 1 steps of 1/60 s after reset() (fixed_step.h): any frame is reproducible. */
 static gt_clock anim;
-static void reset(void) { anim = (gt_clock){0, 0}; }
-static void update(double dt) { gt_clock_advance(&anim, dt); }
+static void reset(void) {
+    anim = (gt_clock){0, 0};
+}
+static void update(double dt) {
+    gt_clock_advance(&anim, dt);
+}
 
 /* Where both sprites are at the current tick: whole window pixels, so no pixel centre lies
  * on a zoomed rectangle's edge, and inside the window (GL draws nothing from a raster position
  * outside it): a small window lowers M below its top edge and clips the map on the right. The
  * figure walks right and steps 7.5 frames a second. */
-static double inside(double v, int size) { return fmax(0, fmin(v, size - 1)); }
+static double inside(double v, int size) {
+    return fmax(0, fmin(v, size - 1));
+}
 typedef struct layout {
     double m_x, m_y, walker_x, walker_y, walker_zoom, sheet_x, sheet_y;
     int frame;
 } layout;
 static layout place(double zoom, int width, int height) {
     const double wz = zoom > 1 ? zoom / 2 : 1, span = width - 2 * 16 - GT_SHEET_FRAME * wz;
-    layout l = {inside(16, width), inside(fmin(72, height - 4 * zoom - 8), height), 16, inside(8, height), wz,
+    layout l = {inside(16, width),
+                inside(fmin(72, height - 4 * zoom - 8), height),
+                16,
+                inside(8, height),
+                wz,
                 inside(width - 8 - GT_SHEET_FRAMES * GT_SHEET_FRAME, width),
-                inside(height - 8 - GT_SHEET_FRAME, height), (int)(anim.ticks / 8 % GT_SHEET_FRAMES)};
+                inside(height - 8 - GT_SHEET_FRAME, height),
+                (int)(anim.ticks / 8 % GT_SHEET_FRAMES)};
     l.walker_x = inside(l.walker_x + (double)(anim.ticks / 2 % (long)(span > 1 ? span : 1)), width);
     return l;
 }
@@ -96,7 +107,8 @@ static void draw(const gt_value *opt, int width, int height) {
 
     glPixelZoom(1.0f, 1.0f); /* the slide's reset; the whole map at 1:1, top right */
     glRasterPos2d(l.sheet_x, l.sheet_y);
-    glDrawPixels(GT_SHEET_FRAMES * GT_SHEET_FRAME, GT_SHEET_FRAME, GL_RGBA, GL_UNSIGNED_BYTE, sheet);
+    glDrawPixels(GT_SHEET_FRAMES * GT_SHEET_FRAME, GT_SHEET_FRAME, GL_RGBA, GL_UNSIGNED_BYTE,
+                 sheet);
     glDisable(GL_BLEND);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }

@@ -100,7 +100,8 @@ TEST(DrawPixels, ByteZeroIsZeroOrGl21sOneOver255) {
 namespace {
 // blend_range as the plain search over every pair of sample bytes (what it computed before its
 // shortcut for factors that depend on alpha only): the shortcut must give the same numbers.
-ColorRange blend_range_every_pair(const FragmentOps &ops, const ColorRange &s, const ColorRange &d) {
+ColorRange blend_range_every_pair(const FragmentOps &ops, const ColorRange &s,
+                                  const ColorRange &d) {
     auto points = [](double lo, double hi) {
         std::vector<double> v;
         if (hi - lo <= 8) {
@@ -126,8 +127,9 @@ ColorRange blend_range_every_pair(const FragmentOps &ops, const ColorRange &s, c
                         const double p1 = sv * blend_factor(ops.src_factor, c, src, dst);
                         const double p2 = dv * blend_factor(ops.dst_factor, c, src, dst);
                         const double v = std::clamp(p1 + p2, 0.0, 255.0);
-                        const double slack = kFramebufferRounding + float_slack +
-                                             (!integral(p1) && !integral(p2) ? kBlendArithmetic : 0.0);
+                        const double slack =
+                            kFramebufferRounding + float_slack +
+                            (!integral(p1) && !integral(p2) ? kBlendArithmetic : 0.0);
                         out.lo[c] = std::min(out.lo[c], v - slack);
                         out.hi[c] = std::max(out.hi[c], v + slack);
                     }
@@ -136,9 +138,11 @@ ColorRange blend_range_every_pair(const FragmentOps &ops, const ColorRange &s, c
 } // namespace
 
 TEST(Blend, ShortcutEqualsTheSearchOverEveryPair) {
-    const int factors[] = {GL_ZERO,      GL_ONE,           GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR,
-                           GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_DST_ALPHA,
-                           GL_ONE_MINUS_DST_ALPHA, GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR};
+    const int factors[] = {GL_ZERO,      GL_ONE,
+                           GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR,
+                           GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA,
+                           GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA,
+                           GL_DST_COLOR, GL_ONE_MINUS_DST_COLOR};
     unsigned seed = 12345;
     auto next = [&seed](int n) { // a small LCG: the same cases every run
         seed = seed * 1103515245u + 12345u;
@@ -152,14 +156,18 @@ TEST(Blend, ShortcutEqualsTheSearchOverEveryPair) {
                 o.src_factor = sf, o.dst_factor = df;
                 ColorRange s, d;
                 for (int c = 0; c < 4; ++c) { // narrow ranges (up to 9 bytes) and wide ones
-                    const int w1 = k % 5 == 4 ? 60 + next(100) : next(9), w2 = k % 7 == 6 ? 90 : next(9);
+                    const int w1 = k % 5 == 4 ? 60 + next(100) : next(9),
+                              w2 = k % 7 == 6 ? 90 : next(9);
                     s.lo[c] = next(256 - w1), s.hi[c] = s.lo[c] + w1;
                     d.lo[c] = next(256 - w2), d.hi[c] = d.lo[c] + w2;
                 }
-                const ColorRange fast = blend_range(o, s, d), every = blend_range_every_pair(o, s, d);
+                const ColorRange fast = blend_range(o, s, d),
+                                 every = blend_range_every_pair(o, s, d);
                 for (int c = 0; c < 4; ++c) {
-                    ASSERT_EQ(fast.lo[c], every.lo[c]) << token_name(sf) << " " << token_name(df) << " " << c;
-                    ASSERT_EQ(fast.hi[c], every.hi[c]) << token_name(sf) << " " << token_name(df) << " " << c;
+                    ASSERT_EQ(fast.lo[c], every.lo[c])
+                        << token_name(sf) << " " << token_name(df) << " " << c;
+                    ASSERT_EQ(fast.hi[c], every.hi[c])
+                        << token_name(sf) << " " << token_name(df) << " " << c;
                 }
                 ++cases;
             }

@@ -1,9 +1,9 @@
 /* The token classes of the texture-environment, texgen, blending, alpha and depth test, unit,
- * enable, pixel-rectangle and point-sprite calls, shared by token_swap_shim.c (which swaps one token of a class) and token_record_shim.c (which
- * records the tokens a demo passes, so the test tries only those). A class names the calls and
- * parameters whose token it changes; swap_allowed() keeps a swap from giving a GL error instead
- * of a different state (SPHERE_MAP exists for s and t only), since an error is not what the
- * check is about. */
+ * enable, pixel-rectangle and point-sprite calls, shared by token_swap_shim.c (which swaps one
+ * token of a class) and token_record_shim.c (which records the tokens a demo passes, so the test
+ * tries only those). A class names the calls and parameters whose token it changes; swap_allowed()
+ * keeps a swap from giving a GL error instead of a different state (SPHERE_MAP exists for s and t
+ * only), since an error is not what the check is about. */
 #ifndef GT_TOKEN_CLASSES_H
 #define GT_TOKEN_CLASSES_H
 
@@ -69,14 +69,16 @@ static inline const char *texenv_target_class(GLenum target, GLenum pname) {
 /* glEnable and glDisable caps of the fragment operations and point sprites: class CAP, whose
  * swap turns glEnable(FROM) into glDisable(FROM) and glDisable(FROM) into glEnable(FROM). */
 static inline int toggled_cap(GLenum cap) {
-    return cap == GL_BLEND || cap == GL_ALPHA_TEST || cap == GL_DEPTH_TEST || cap == GL_POINT_SPRITE;
+    return cap == GL_BLEND || cap == GL_ALPHA_TEST || cap == GL_DEPTH_TEST ||
+           cap == GL_POINT_SPRITE;
 }
 
 /* glPixelZoom factors are class ZOOM, recorded as the whole numbers they are (the demos zoom by
  * whole factors: every zoomed pixel edge on a pixel edge); a fraction or a factor below 1 is
  * recorded as ZOOMFRAC, which the test reports as uncovered. */
 static inline const char *zoom_class(GLfloat factor) {
-    return factor >= 1 && factor <= 65536 && factor == (GLfloat)(unsigned)factor ? "ZOOM" : "ZOOMFRAC";
+    return factor >= 1 && factor <= 65536 && factor == (GLfloat)(unsigned)factor ? "ZOOM"
+                                                                                 : "ZOOMFRAC";
 }
 
 /* A texgen mode valid for the coordinate (GL 2.1 section 2.12.4). */

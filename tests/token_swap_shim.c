@@ -194,9 +194,9 @@ void glReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format
  * Classes ENVMODE, CRGB, CALPHA, SOURCE, ORGB, OALPHA (glTexEnv), GENMODE (glTexGen), BLENDS,
  * BLENDD (glBlendFunc's source and destination factor), DEPTH (glDepthFunc), UNIT
  * (glActiveTexture's unit), MTCOORD (glMultiTexCoord2f's unit: a class of its own, since
- * renaming a unit in every call at once changes nothing), TARGET and COORD (glEnable of a texture target,
- * of a texgen coordinate), AFUNC (glAlphaFunc's function), DMASK (glDepthMask, 0 or 1), PXTYPE
- * (glDrawPixels' type), ZOOM (a glPixelZoom factor equal to FROM, whole numbers in hex), CAP
+ * renaming a unit in every call at once changes nothing), TARGET and COORD (glEnable of a texture
+ * target, of a texgen coordinate), AFUNC (glAlphaFunc's function), DMASK (glDepthMask, 0 or 1),
+ * PXTYPE (glDrawPixels' type), ZOOM (a glPixelZoom factor equal to FROM, whole numbers in hex), CAP
  * (glEnable(FROM) becomes glDisable(FROM) and the reverse; TO is ignored) and PSPRITE
  * (glTexEnv(GL_POINT_SPRITE, GL_COORD_REPLACE)). */
 #include "token_classes.h"
@@ -212,8 +212,8 @@ static unsigned swapped(const char *cls, unsigned value) {
     return to_token;
 }
 
-#define REAL_CALL(name, result, params) \
-    static result(*real) params; \
+#define REAL_CALL(name, result, params)                                                            \
+    static result(*real) params;                                                                   \
     if (!real) *(void **)&real = dlsym(RTLD_NEXT, name) /* POSIX idiom */
 
 void glTexGeni(GLenum coord, GLenum pname, GLint param) {

@@ -14,16 +14,26 @@ namespace gt::ref {
 
 double blend_factor(int factor, int c, const Color &src, const Color &dst) {
     switch (factor) {
-    case GL_ZERO: return 0.0;
-    case GL_ONE: return 1.0;
-    case GL_SRC_COLOR: return src[c] / 255.0;
-    case GL_ONE_MINUS_SRC_COLOR: return 1.0 - src[c] / 255.0;
-    case GL_DST_COLOR: return dst[c] / 255.0;
-    case GL_ONE_MINUS_DST_COLOR: return 1.0 - dst[c] / 255.0;
-    case GL_SRC_ALPHA: return src.a / 255.0;
-    case GL_ONE_MINUS_SRC_ALPHA: return 1.0 - src.a / 255.0;
-    case GL_DST_ALPHA: return dst.a / 255.0;
-    case GL_ONE_MINUS_DST_ALPHA: return 1.0 - dst.a / 255.0;
+    case GL_ZERO:
+        return 0.0;
+    case GL_ONE:
+        return 1.0;
+    case GL_SRC_COLOR:
+        return src[c] / 255.0;
+    case GL_ONE_MINUS_SRC_COLOR:
+        return 1.0 - src[c] / 255.0;
+    case GL_DST_COLOR:
+        return dst[c] / 255.0;
+    case GL_ONE_MINUS_DST_COLOR:
+        return 1.0 - dst[c] / 255.0;
+    case GL_SRC_ALPHA:
+        return src.a / 255.0;
+    case GL_ONE_MINUS_SRC_ALPHA:
+        return 1.0 - src.a / 255.0;
+    case GL_DST_ALPHA:
+        return dst.a / 255.0;
+    case GL_ONE_MINUS_DST_ALPHA:
+        return 1.0 - dst.a / 255.0;
     default:
         throw std::invalid_argument("reference: blend factor " + token_name(factor) +
                                     " is not supported");
@@ -111,28 +121,34 @@ ColorRange blend_range(const FragmentOps &ops, const ColorRange &s, const ColorR
                 for (double da : das) {
                     Color src(0.0), dst(0.0);
                     src.a = sa, dst.a = da;
-                    const double S = blend_factor(sf, c, src, dst), D = blend_factor(df, c, src, dst);
+                    const double S = blend_factor(sf, c, src, dst),
+                                 D = blend_factor(df, c, src, dst);
                     double s_lo = HUGE_VAL, s_hi = -HUGE_VAL, d_lo = HUGE_VAL, d_hi = -HUGE_VAL;
                     double sf_lo = HUGE_VAL, sf_hi = -HUGE_VAL, df_lo = HUGE_VAL, df_hi = -HUGE_VAL;
                     for (double sv : svs) {
                         s_lo = std::min(s_lo, sv), s_hi = std::max(s_hi, sv);
-                        if (!integral(sv * S)) sf_lo = std::min(sf_lo, sv), sf_hi = std::max(sf_hi, sv);
+                        if (!integral(sv * S))
+                            sf_lo = std::min(sf_lo, sv), sf_hi = std::max(sf_hi, sv);
                     }
                     for (double dv : dvs) {
                         d_lo = std::min(d_lo, dv), d_hi = std::max(d_hi, dv);
-                        if (!integral(dv * D)) df_lo = std::min(df_lo, dv), df_hi = std::max(df_hi, dv);
+                        if (!integral(dv * D))
+                            df_lo = std::min(df_lo, dv), df_hi = std::max(df_hi, dv);
                     }
                     auto value = [&](double sv, double dv) {
                         return std::clamp(sv * S + dv * D, 0.0, 255.0);
                     };
                     auto slack = [&](double sv, double dv) {
-                        return base + (!integral(sv * S) && !integral(dv * D) ? kBlendArithmetic : 0.0);
+                        return base +
+                               (!integral(sv * S) && !integral(dv * D) ? kBlendArithmetic : 0.0);
                     };
                     out.lo[c] = std::min(out.lo[c], value(s_lo, d_lo) - slack(s_lo, d_lo));
                     out.hi[c] = std::max(out.hi[c], value(s_hi, d_hi) + slack(s_hi, d_hi));
                     if (sf_lo <= sf_hi && df_lo <= df_hi) { // some pair with both fractional
-                        out.lo[c] = std::min(out.lo[c], value(sf_lo, df_lo) - base - kBlendArithmetic);
-                        out.hi[c] = std::max(out.hi[c], value(sf_hi, df_hi) + base + kBlendArithmetic);
+                        out.lo[c] =
+                            std::min(out.lo[c], value(sf_lo, df_lo) - base - kBlendArithmetic);
+                        out.hi[c] =
+                            std::max(out.hi[c], value(sf_hi, df_hi) + base + kBlendArithmetic);
                     }
                 }
             continue;
@@ -147,9 +163,9 @@ ColorRange blend_range(const FragmentOps &ops, const ColorRange &s, const ColorR
                         const double p2 = dv * blend_factor(df, c, src, dst);
                         const double v = std::clamp(p1 + p2, 0.0, 255.0);
                         // Two rounded products: one rounding more than the final one.
-                        const double slack = kFramebufferRounding + float_slack +
-                                             (!integral(p1) && !integral(p2) ? kBlendArithmetic
-                                                                             : 0.0);
+                        const double slack =
+                            kFramebufferRounding + float_slack +
+                            (!integral(p1) && !integral(p2) ? kBlendArithmetic : 0.0);
                         out.lo[c] = std::min(out.lo[c], v - slack);
                         out.hi[c] = std::max(out.hi[c], v + slack);
                     }
@@ -173,14 +189,22 @@ ColorRange fixed_point_bytes(const ColorRange &v, double float_roundings) {
 namespace {
 bool compare(int func, double a, double ref) {
     switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return a < ref;
-    case GL_EQUAL: return a == ref;
-    case GL_LEQUAL: return a <= ref;
-    case GL_GREATER: return a > ref;
-    case GL_NOTEQUAL: return a != ref;
-    case GL_GEQUAL: return a >= ref;
-    case GL_ALWAYS: return true;
+    case GL_NEVER:
+        return false;
+    case GL_LESS:
+        return a < ref;
+    case GL_EQUAL:
+        return a == ref;
+    case GL_LEQUAL:
+        return a <= ref;
+    case GL_GREATER:
+        return a > ref;
+    case GL_NOTEQUAL:
+        return a != ref;
+    case GL_GEQUAL:
+        return a >= ref;
+    case GL_ALWAYS:
+        return true;
     default:
         throw std::invalid_argument("reference: alpha function " + token_name(func) +
                                     " is not a comparison");
@@ -217,8 +241,7 @@ bool alpha_test_ideal(const FragmentOps &ops, double alpha) {
 DrawPixelsLayer::DrawPixelsLayer(double xrp, double yrp, double zoom_x, double zoom_y, int width,
                                  int height, int type, const void *pixels, int row_length,
                                  int skip_pixels, int skip_rows)
-    : xrp_(xrp), yrp_(yrp), zx_(zoom_x), zy_(zoom_y), width_(width), height_(height),
-      type_(type) {
+    : xrp_(xrp), yrp_(yrp), zx_(zoom_x), zy_(zoom_y), width_(width), height_(height), type_(type) {
     if (!(zoom_x > 0) || !(zoom_y > 0))
         throw std::invalid_argument("reference: glPixelZoom must be positive here");
     if (type != GL_BYTE && type != GL_UNSIGNED_BYTE)
@@ -290,14 +313,22 @@ std::string DrawPixelsLayer::describe(int x, int y) const {
 
 bool depth_passes(int func, double z, double stored) {
     switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return z < stored;
-    case GL_EQUAL: return z == stored;
-    case GL_LEQUAL: return z <= stored;
-    case GL_GREATER: return z > stored;
-    case GL_NOTEQUAL: return z != stored;
-    case GL_GEQUAL: return z >= stored;
-    case GL_ALWAYS: return true;
+    case GL_NEVER:
+        return false;
+    case GL_LESS:
+        return z < stored;
+    case GL_EQUAL:
+        return z == stored;
+    case GL_LEQUAL:
+        return z <= stored;
+    case GL_GREATER:
+        return z > stored;
+    case GL_NOTEQUAL:
+        return z != stored;
+    case GL_GEQUAL:
+        return z >= stored;
+    case GL_ALWAYS:
+        return true;
     default:
         throw std::invalid_argument("reference: depth function " + token_name(func) +
                                     " is not a comparison");
@@ -404,8 +435,7 @@ std::string Canvas::describe(int x, int y) const {
         }
         if (o.depth_test)
             d += " depth test " + token_name(o.depth_func) + (o.depth_mask ? "" : ", mask off");
-        if (o.blend)
-            d += " blended " + token_name(o.src_factor) + ", " + token_name(o.dst_factor);
+        if (o.blend) d += " blended " + token_name(o.src_factor) + ", " + token_name(o.dst_factor);
     }
     return d;
 }

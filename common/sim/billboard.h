@@ -36,8 +36,7 @@ void gt_billboard_corners(int orientation, const gt_camera *camera, const double
  * farthest from eye first (squared distances, summed x, y, z), equal distances in index order,
  * so one order on every machine. Point i is three doubles at (char *)first + i * stride (a
  * field of an array of structs). */
-void gt_back_to_front(const double eye[3], const void *first, size_t stride, int count,
-                      int *order);
+void gt_back_to_front(const double eye[3], const void *first, size_t stride, int count, int *order);
 
 /* A point sprite as GL 2.1 section 3.3.1 makes it: the square of side `size` pixels around
  * the window position of p (object coordinates) in a width x height viewport, as normalized

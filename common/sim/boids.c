@@ -13,7 +13,8 @@ static double uniform(gt_flock *f) { /* xorshift64*, 53 bits in [0, 1) */
 void gt_flock_init(gt_flock *f, int count, uint64_t seed) {
     f->count = count < 0 ? 0 : count > GT_BOIDS_MAX ? GT_BOIDS_MAX : count;
     f->width = 16, f->height = 10;
-    static const double obstacles[GT_BOIDS_OBSTACLES][3] = {{5, 5, 1.0}, {11, 3.5, 0.8}, {11, 7.5, 0.6}};
+    static const double obstacles[GT_BOIDS_OBSTACLES][3] = {
+        {5, 5, 1.0}, {11, 3.5, 0.8}, {11, 7.5, 0.6}};
     for (int k = 0; k < GT_BOIDS_OBSTACLES; ++k)
         for (int c = 0; c < 3; ++c)
             f->obstacle[k][c] = obstacles[k][c];
@@ -33,7 +34,7 @@ void gt_flock_init(gt_flock *f, int count, uint64_t seed) {
 /* A fixed unit direction for a pair or a boid that has none (never (0, 0)): one of eight
  * exact unit vectors (3-4-5 triangles), picked by the indices, so no libm call decides it. */
 static void fallback(int i, int j, double out[2]) {
-    static const double dirs[8][2] = {{1, 0},   {0.6, 0.8},   {0, 1},  {-0.8, 0.6},
+    static const double dirs[8][2] = {{1, 0},  {0.6, 0.8},   {0, 1},  {-0.8, 0.6},
                                       {-1, 0}, {-0.6, -0.8}, {0, -1}, {0.8, -0.6}};
     const int k = (int)(((unsigned)i * 31u + (unsigned)j * 17u) % 8u);
     out[0] = dirs[k][0], out[1] = dirs[k][1];
@@ -68,7 +69,8 @@ static void visit(int j, void *data) {
 
 void gt_flock_step(gt_flock *f, double dt) {
     double accel[GT_BOIDS_MAX][2];
-    gt_grid_build(&f->grid, f->width, f->height, f->radius, (const double(*)[2])f->position, f->count);
+    gt_grid_build(&f->grid, f->width, f->height, f->radius, (const double(*)[2])f->position,
+                  f->count);
     for (int i = 0; i < f->count; ++i) {
         gather g = {f, i, 0, {0, 0}, {0, 0}, {0, 0}};
         gt_grid_neighbours(&f->grid, (const double(*)[2])f->position, i, f->radius, visit, &g);
@@ -80,10 +82,13 @@ void gt_flock_step(gt_flock *f, double dt) {
         }
         for (int k = 0; k < GT_BOIDS_OBSTACLES; ++k) {
             double n[2] = {p[0] - f->obstacle[k][0], p[1] - f->obstacle[k][1]};
-            const double dist = sqrt(n[0] * n[0] + n[1] * n[1]), reach = f->obstacle[k][2] + f->margin;
+            const double dist = sqrt(n[0] * n[0] + n[1] * n[1]),
+                         reach = f->obstacle[k][2] + f->margin;
             if (dist >= reach) continue;
-            if (dist > 0) n[0] /= dist, n[1] /= dist;
-            else fallback(i, GT_BOIDS_MAX + k, n); /* at the very centre */
+            if (dist > 0)
+                n[0] /= dist, n[1] /= dist;
+            else
+                fallback(i, GT_BOIDS_MAX + k, n); /* at the very centre */
             const double push = f->w_obst * (reach - dist) / f->margin;
             a[0] += push * n[0], a[1] += push * n[1];
         }
@@ -124,7 +129,8 @@ int gt_flock_neighbours_grid(const gt_flock *f, int i) {
 int gt_flock_neighbours_all_pairs(const gt_flock *f, int i) {
     int n = 0;
     for (int j = 0; j < f->count; ++j) {
-        const double dx = f->position[j][0] - f->position[i][0], dy = f->position[j][1] - f->position[i][1];
+        const double dx = f->position[j][0] - f->position[i][0],
+                     dy = f->position[j][1] - f->position[i][1];
         n += j != i && dx * dx + dy * dy < f->radius * f->radius;
     }
     return n;

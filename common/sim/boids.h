@@ -29,9 +29,9 @@ extern "C" {
 typedef struct gt_flock {
     int count;
     double position[GT_BOIDS_MAX][2], velocity[GT_BOIDS_MAX][2];
-    double width, height;                       /* the box [0, width] x [0, height] */
-    double obstacle[GT_BOIDS_OBSTACLES][3];     /* centre x, y and radius */
-    double radius, sep_radius, margin, eps;     /* neighbourhood, separation, obstacle margin */
+    double width, height;                   /* the box [0, width] x [0, height] */
+    double obstacle[GT_BOIDS_OBSTACLES][3]; /* centre x, y and radius */
+    double radius, sep_radius, margin, eps; /* neighbourhood, separation, obstacle margin */
     double w_sep, w_align, w_coh, w_obst, w_wall;
     double min_speed, max_speed;
     gt_grid grid;
