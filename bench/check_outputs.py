@@ -26,7 +26,7 @@ NUMERIC = {"cores", "size", "anisotropy", "supersample", "texel_fetches_per_pixe
            "max_difference", "seconds", "check_seconds", "footprint_texels_per_pixel",
            "cpu_ms_per_frame", "mpixel_per_cpu_s", "cpu_ms", "reps", "frames", "ms_p10", "ms_p90",
            "fps_median", "fps_rep_min", "fps_rep_max", "load_start", "load_end", "rep", "frame",
-           "width", "height"}
+           "width", "height", "cpus", "boids", "step_ms", "draw_ms", "frame_ms", "fps"}
 CSVS = {
     "filters/filters.csv": FILTERS,
     "filters/truth.csv": ["scene", "size", "truth", "seconds", "footprint_texels_per_pixel",
@@ -43,7 +43,11 @@ CSVS = {
     "window_fps.csv": ["demo", "reps", "frames", "ms_median", "ms_p10", "ms_p90", "fps_median",
                        "fps_rep_min", "fps_rep_max", "lp_threads", "load_start", "load_end"],
     "window_frames.csv": ["demo", "rep", "frame", "width", "height", "ms"],
+    "boids.csv": ["renderer", "lp_num_threads", "cpus", "boids", "frames", "step_ms", "draw_ms",
+                  "frame_ms", "fps", "at_60_fps", "cpu_ms", "at_60_fps_cpu"],
 }
+# Written only by a full run where xvfb-run exists (bench/run.sh step 5), checked if present.
+OPTIONAL_CSVS = {"boids_window.csv": ["boids", "frames", "seconds", "ms_per_frame"]}
 PLOTS = ["filters/filters", "filters/filters_gauss", "throughput", "profile", "suite", "naive"]
 # The methods every engine must have in filters.csv (texel_average: the reference only).
 GL_METHODS = ["nearest", "linear", "nearest_mipmap_nearest", "linear_mipmap_nearest",
@@ -113,6 +117,9 @@ def main(argv):
     d = argv[1]
     problems = []
     tables = {name: check_csv(os.path.join(d, name), cols, problems) for name, cols in CSVS.items()}
+    for name, cols in OPTIONAL_CSVS.items():
+        if os.path.exists(os.path.join(d, name)):
+            tables[name] = check_csv(os.path.join(d, name), cols, problems)
     rows = tables["filters/filters.csv"]
     for n, r in enumerate(rows, 2):
         for k in ("cpu", "cores", "mesa", "engine", "renderer"):

@@ -276,3 +276,44 @@ foreach(driver IN LISTS drivers)
   set_tests_properties(stress.noise_precision.${driver} PROPERTIES
     ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS stress)
 endforeach()
+# ==== Blending, alpha test, zoomed glDrawPixels (sprites, billboards, particles) ====
+add_executable(ref_blend_tests ref_blend_test.cpp)
+target_link_libraries(ref_blend_tests PRIVATE gltexlab_ref GTest::gtest_main)
+target_compile_options(ref_blend_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(ref_blend_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+# The billboard orientations by their defining properties.
+add_executable(sim_billboard_tests sim_billboard_test.cpp)
+target_link_libraries(sim_billboard_tests PRIVATE gltexlab_sim GTest::gtest_main)
+target_compile_options(sim_billboard_tests PRIVATE ${GLTEXLAB_WARNINGS})
+gtest_discover_tests(sim_billboard_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
+# Point sprites' placement on Mesa: llvmpipe centres the square on the point as GL 2.1 section
+# 3.3.1 says; softpipe shifts it by (+1/8, -1/8) pixel (a Mesa defect, docs/mesa_defects.md),
+# which its own test reproduces exactly, so a fixed softpipe fails it and asks for the
+# expected failures of particles to go.
+add_executable(gl_point_sprite_tests gl_point_sprite_test.cpp)
+target_link_libraries(gl_point_sprite_tests PRIVATE gltexlab_backends GTest::gtest_main)
+target_compile_options(gl_point_sprite_tests PRIVATE ${GLTEXLAB_WARNINGS})
+add_test(NAME snapshot.gl_point_sprite.llvmpipe COMMAND gl_point_sprite_tests
+  --gtest_filter=GlPointSprite.SquareIsCentredOnThePoint)
+add_test(NAME snapshot.gl_point_sprite.softpipe COMMAND gl_point_sprite_tests
+  --gtest_filter=GlPointSprite.SoftpipeShiftsTheSquareByAnEighth)
+foreach(driver IN LISTS drivers)
+  set_tests_properties(snapshot.gl_point_sprite.${driver} PROPERTIES
+    ENVIRONMENT GALLIUM_DRIVER=${driver} LABELS snapshot)
+endforeach()
+# The fountain: determinism (unit) and 10^5 steps (stress).
+add_executable(sim_particles_tests sim_particles_test.cpp)
+target_link_libraries(sim_particles_tests PRIVATE gltexlab_sim GTest::gtest_main)
+target_compile_options(sim_particles_tests PRIVATE ${GLTEXLAB_WARNINGS})
+add_test(NAME unit.sim_particles COMMAND sim_particles_tests --gtest_filter=Particles.*)
+set_tests_properties(unit.sim_particles PROPERTIES LABELS unit)
+add_test(NAME stress.sim_particles COMMAND sim_particles_tests --gtest_filter=ParticlesStress.*)
+set_tests_properties(stress.sim_particles PROPERTIES LABELS stress)
+# The flock: grid against all pairs, invariants, the recorded state (unit); 10^5 steps (stress).
+add_executable(sim_boids_tests sim_boids_test.cpp)
+target_link_libraries(sim_boids_tests PRIVATE gltexlab_sim GTest::gtest_main)
+target_compile_options(sim_boids_tests PRIVATE ${GLTEXLAB_WARNINGS})
+add_test(NAME unit.sim_boids COMMAND sim_boids_tests --gtest_filter=Boids.*)
+set_tests_properties(unit.sim_boids PROPERTIES LABELS unit)
+add_test(NAME stress.sim_boids COMMAND sim_boids_tests --gtest_filter=BoidsStress.*)
+set_tests_properties(stress.sim_boids PROPERTIES LABELS stress)
