@@ -61,7 +61,9 @@ void glTexParameteri(GLenum target, GLenum pname, GLint param) {
 }
 void glTexParameterf(GLenum target, GLenum pname, GLfloat param) {
     REAL("glTexParameterf", void, (GLenum, GLenum, GLfloat));
-    record(parameter_class(target, pname), (unsigned)param);
+    /* Only a token converts to unsigned (a negative LOD bias would be undefined behaviour). */
+    const char *cls = parameter_class(target, pname);
+    if (cls) record(cls, (unsigned)param);
     real(target, pname, param);
 }
 void glTexEnvi(GLenum target, GLenum pname, GLint param) {
@@ -71,7 +73,8 @@ void glTexEnvi(GLenum target, GLenum pname, GLint param) {
 }
 void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
     REAL("glTexEnvf", void, (GLenum, GLenum, GLfloat));
-    record(texenv_target_class(target, pname), (unsigned)param);
+    const char *cls = texenv_target_class(target, pname);
+    if (cls) record(cls, (unsigned)param);
     real(target, pname, param);
 }
 void glTexGeni(GLenum coord, GLenum pname, GLint param) {

@@ -120,7 +120,9 @@ void glTexEnvf(GLenum target, GLenum pname, GLfloat param) {
     REAL(void, "glTexEnvf", (GLenum, GLenum, GLfloat));
     const int mode = target == GL_TEXTURE_ENV && pname == GL_TEXTURE_ENV_MODE;
     if (mode) param = (GLfloat)token("ENV", (unsigned)param);
-    param = (GLfloat)swapped(texenv_target_class(target, pname), (unsigned)param);
+    /* Only a token goes through unsigned: GL_TEXTURE_LOD_BIAS's -1.0 would not survive it. */
+    const char *cls = texenv_target_class(target, pname);
+    if (cls) param = (GLfloat)swapped(cls, (unsigned)param);
     real(target, pname, param);
 }
 
