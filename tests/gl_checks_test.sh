@@ -11,7 +11,7 @@ check() { if eval "$2"; then echo "ok: $1"; passes=$((passes + 1)); else echo "F
 
 # GL_REPEAT replaced by an invalid token: GL keeps the old state (so the image may even pass),
 # raises GL_INVALID_ENUM, and the variant must fail because of it.
-GT_SWAP="WRAP 0x2901 0x1234" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim" \
+GT_SWAP="WRAP 0x2901 0x1234" GT_SWAP_LOG="$work/swaps" LD_PRELOAD="$shim${LD_PRELOAD:+:$LD_PRELOAD}" \
   "$exe" --headless --all-variants --out-dir "$work/error" --references "$golden" >"$work/log" 2>&1
 rc=$?
 check "a GL error fails the variant naming the call (rc $rc)" \
