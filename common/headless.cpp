@@ -195,6 +195,12 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     r.reason = gl_error.empty() ? r.verdict.reason() : gl_error;
     if (!s.out_dir.empty()) {
         write(s.out_dir + "/" + r.stem + ".expected.png", ideal_image(expect->impl));
+        if (const char *b = getenv("GLTEXLAB_WRITE_BOUNDS"); b && !strcmp(b, "1")) {
+            Image lo, hi;
+            bounds_images(expect->impl, lo, hi);
+            write(s.out_dir + "/" + r.stem + ".lo.png", lo);
+            write(s.out_dir + "/" + r.stem + ".hi.png", hi);
+        }
         if (!r.verdict.pass() && !r.verdict.stopped_at_first) {
             Image mask; // only failures pay for a second pass that paints the mask
             verify(expect->impl, image, &mask, VerifyExtent::every_pixel, s.no_skips);

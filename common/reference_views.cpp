@@ -40,4 +40,22 @@ Image ideal_image(const ref::Expectation &expect) {
     return out;
 }
 
+void bounds_images(const ref::Expectation &expect, Image &lo, Image &hi) {
+    lo = Image(expect.width(), expect.height());
+    hi = Image(expect.width(), expect.height());
+    for (int y = 0; y < lo.height; ++y) {
+        for (int x = 0; x < lo.width; ++x) {
+            std::uint8_t *l = lo.pixel(x, y), *h = hi.pixel(x, y);
+            if (!expect.is_set(x, y)) {
+                l[2] = l[3] = h[2] = h[3] = 255;
+                continue;
+            }
+            glm::u8vec4 a, b;
+            expect.byte_bounds(x, y, a, b);
+            for (int c = 0; c < 4; ++c)
+                l[c] = a[c], h[c] = b[c];
+        }
+    }
+}
+
 } // namespace gt

@@ -24,4 +24,8 @@ std::unique_ptr<gt_expect> make_expectation(const gt_demo &demo,
 // The reference's ideal color of every pixel, rounded to bytes; undescribed pixels are blue.
 Image ideal_image(const ref::Expectation &expect);
 
+// The lowest and the highest byte the reference accepts at every pixel (undescribed pixels
+// blue in both), computed at every pixel: for comparing two versions of a reference.
+void bounds_images(const ref::Expectation &expect, Image &lo, Image &hi);
+
 } // namespace gt
