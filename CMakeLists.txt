@@ -9,6 +9,9 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(GLTEXLAB_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 set(GLTEXLAB_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
+# In C a brace initializer that stops early zeroes the fields after it (C11 6.7.9p21): the
+# demos' vertex tables leave out gt_ref_vertex's latitude fields, which are zero unless set.
+list(APPEND GLTEXLAB_WARNINGS $<$<COMPILE_LANGUAGE:C>:-Wno-missing-field-initializers>)
 if(GLTEXLAB_WERROR)
   list(APPEND GLTEXLAB_WARNINGS -Werror)
 endif()

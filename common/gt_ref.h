@@ -116,7 +116,17 @@ typedef struct gt_ref_vertex {
     double position[4];    /* object coordinates, as glVertex4d */
     double color[4];       /* glColor4d, [0, 1] */
     double texcoord[3][4]; /* glMultiTexCoord4d for units 0..2 */
+    /* How far GL's float values at this vertex may be from the ones above (0: GL gets them as
+     * given). A primitive takes the largest over its vertices, and at least the scene's
+     * gt_ref_scene_*_latitude. gt_ref_vertex_light and gt_ref_vertex_texgen fill them in. */
+    double color_error[4];    /* [0, 1] units, per channel */
+    double texcoord_error[3]; /* per unit, each of s, t, r, q; infinite: unspecified */
+    double position_error;    /* object units, each of x, y, z (as the scene's, below) */
 } gt_ref_vertex;
+
+/* glVertex4d(x, y, z, w) with GL's initial current values: colour white, every unit's
+ * texcoord (0, 0, 0, 1), no latitude. */
+gt_ref_vertex gt_ref_vertex_at(double x, double y, double z, double w);
 
 gt_ref_scene *gt_ref_scene_begin(gt_expect *expect, const float clear_color[4],
                                  const double projection[16], const double modelview[16]);
@@ -174,6 +184,9 @@ void gt_ref_matrix_ortho(double m[16], double left, double right, double bottom,
 void gt_ref_matrix_translate(double m[16], double x, double y, double z);
 void gt_ref_matrix_rotate(double m[16], double degrees, double x, double y, double z);
 void gt_ref_matrix_scale(double m[16], double x, double y, double z);
+/* m = m n (glMultMatrixd), and out = m v (a point through a matrix, as GL transforms it). */
+void gt_ref_matrix_multiply(double m[16], const double n[16]);
+void gt_ref_matrix_transform(const double m[16], const double v[4], double out[4]);
 
 /* GL_SPHERE_MAP's (s, t) for an eye-space position and unit normal (the slide's formula). */
 void gt_ref_sphere_map(const double eye_position[3], const double eye_normal[3], double st[2]);
@@ -195,9 +208,10 @@ void gt_expect_procedural_quad(gt_expect *expect, const gt_ref_procedural *progr
 
 /* ---- Values GL computes per vertex in float: lighting and texture coordinate generation ----
  * Each function returns the exact value and how far GL's float arithmetic may be from it
- * (common/ref/lighting.hpp, texgen.hpp state the model); hand that latitude to the scene with
- * gt_ref_scene_color_latitude / gt_ref_scene_texcoord_latitude before the primitive, the
- * largest over its vertices. */
+ * (common/ref/lighting.hpp, texgen.hpp state the model). gt_ref_vertex_light and
+ * gt_ref_vertex_texgen store it in the vertex, and the scene takes the largest over a
+ * primitive's vertices; or hand it to the scene with gt_ref_scene_color_latitude /
+ * gt_ref_scene_texcoord_latitude before the primitive. */
 
 /* The primitives added from now on: their vertex colours may be off by error[c] ([0, 1] units,
  * per channel), their unit's texture coordinates by error (each of s, t, r, q). An infinite
@@ -236,6 +250,10 @@ void gt_ref_light_vertex(gt_expect *expect, const gt_ref_lighting *lighting,
                          const double modelview[16], const double position[4],
                          const double normal[3], const double color[4], double rgba[4],
                          double error[4]);
+/* The same for a scene vertex at v->position: its colour and colour latitude. */
+void gt_ref_vertex_light(gt_expect *expect, const gt_ref_lighting *lighting,
+                         const double modelview[16], const double normal[3],
+                         const double color[4], gt_ref_vertex *v);
 
 /* glTexGen state of a unit: coordinates 0..3 are GL_S..GL_Q. */
 typedef struct gt_ref_texgen {
@@ -260,6 +278,11 @@ double gt_ref_texgen_vertex(gt_expect *expect, const gt_ref_texgen *texgen,
                             const double modelview[16], const double texture_matrix[16],
                             const double position[4], const double normal[3], int normalize,
                             const double current[4], double out[4]);
+/* The same for a scene vertex at v->position: unit's texcoord (the current one being
+ * v->texcoord[unit]) and its latitude. */
+void gt_ref_vertex_texgen(gt_expect *expect, const gt_ref_texgen *texgen,
+                          const double modelview[16], const double texture_matrix[16],
+                          const double normal[3], int normalize, int unit, gt_ref_vertex *v);
 
 #ifdef __cplusplus
 }

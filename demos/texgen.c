@@ -122,7 +122,7 @@ static void draw(const gt_value *opt, int width, int height) {
 }
 
 /* Per vertex: the lit colour and the generated coordinates (common/ref lighting, texgen), each
- * with its float latitude; the rasterizer interpolates both. */
+ * with its float latitude, which the triangle takes; the rasterizer interpolates both. */
 static void reference(const gt_value *opt, gt_expect *expect) {
     static gt_ref_texture *textures[3];
     if (!textures[0]) {
@@ -156,23 +156,13 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     const int n = gt_env_front_triangles(&sphere, modelview, order);
     for (int t = 0; t < n; ++t) {
         gt_ref_vertex v[3];
-        double color_error[4] = {0, 0, 0, 0}, texcoord_error = 0;
-        memset(v, 0, sizeof v);
         for (int k = 0; k < 3; ++k) {
             const gt_env_vertex *m = &sphere.vertices[3 * order[t] + k];
-            const double p[4] = {m->position[0], m->position[1], m->position[2], 1};
-            const double white[4] = {1, 1, 1, 1}, current[4] = {0, 0, 0, 1};
-            double e[4];
-            memcpy(v[k].position, p, sizeof p);
-            gt_ref_light_vertex(expect, &lighting, modelview, p, m->normal, white, v[k].color, e);
-            const double te = gt_ref_texgen_vertex(expect, &gen, modelview, NULL, p, m->normal, 0,
-                                                   current, v[k].texcoord[0]);
-            texcoord_error = te > texcoord_error ? te : texcoord_error;
-            for (int c = 0; c < 4; ++c)
-                color_error[c] = e[c] > color_error[c] ? e[c] : color_error[c];
+            const double white[4] = {1, 1, 1, 1};
+            v[k] = gt_ref_vertex_at(m->position[0], m->position[1], m->position[2], 1);
+            gt_ref_vertex_light(expect, &lighting, modelview, m->normal, white, &v[k]);
+            gt_ref_vertex_texgen(expect, &gen, modelview, NULL, m->normal, 0, 0, &v[k]);
         }
-        gt_ref_scene_color_latitude(scene, color_error);
-        gt_ref_scene_texcoord_latitude(scene, 0, texcoord_error);
         gt_ref_scene_triangle(scene, v);
     }
     gt_ref_scene_end(scene);

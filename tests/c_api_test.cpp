@@ -16,6 +16,7 @@
 
 extern "C" void gt_c_api_quad_scene(gt_expect *expect, int wrap, int filter);
 extern "C" void gt_c_api_volume_scene(gt_expect *expect, int wrap_r, int filter);
+extern "C" void gt_c_api_latitude_scene(gt_expect *expect, int per_vertex);
 
 namespace {
 gt_expect make_expect(int size) {
@@ -94,6 +95,34 @@ TEST(CApi, SceneCarriesRToA3DTexture) {
         }
 }
 
+TEST(CApi, PerVertexLatitudesActAsTheirLargestSetOnTheScene) {
+    // A primitive takes the largest of its vertices' latitudes: the same bounds, pixel for
+    // pixel, as that largest set with gt_ref_scene_*_latitude; and they do widen the bounds
+    // (without them some pixel's range is narrower), so the fields are read at all.
+    gt_expect per_vertex = make_expect(48), scene_level = make_expect(48), none = make_expect(48);
+    gt_c_api_latitude_scene(&per_vertex, 1);
+    gt_c_api_latitude_scene(&scene_level, 0);
+    gt_c_api_latitude_scene(&none, -1);
+    ASSERT_EQ(per_vertex.error, "");
+    ASSERT_EQ(scene_level.error, "");
+    int narrower_without = 0;
+    for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 48; ++x) {
+            ASSERT_EQ(per_vertex.impl.is_set(x, y), scene_level.impl.is_set(x, y));
+            if (!per_vertex.impl.is_set(x, y)) continue;
+            glm::u8vec4 lo, hi, slo, shi, nlo, nhi;
+            per_vertex.impl.byte_bounds(x, y, lo, hi);
+            scene_level.impl.byte_bounds(x, y, slo, shi);
+            none.impl.byte_bounds(x, y, nlo, nhi);
+            for (int c = 0; c < 4; ++c) {
+                ASSERT_EQ(lo[c], slo[c]) << x << ", " << y << " channel " << c;
+                ASSERT_EQ(hi[c], shi[c]) << x << ", " << y << " channel " << c;
+                narrower_without += nlo[c] > lo[c] || nhi[c] < hi[c];
+            }
+        }
+    EXPECT_GT(narrower_without, 0);
+}
+
 TEST(CApi, BadInputIsReportedWithTheReason) {
     gt_expect e = make_expect(16);
     gt_c_api_quad_scene(&e, 0x1234, GL_LINEAR);
@@ -114,6 +143,19 @@ TEST(CApi, BadInputIsReportedWithTheReason) {
     gt_expect_texture_2d(&g, 0, 0, one, &smp, 0.5, 0.5, 0.1, 0, 0, 0.1);
     EXPECT_EQ(g.error, "texture incomplete: no image at base level 3");
     gt_ref_texture_free(one);
+
+    // A negative or non-finite per-vertex latitude is refused by name.
+    gt_expect h = make_expect(16);
+    double identity[16];
+    gt_ref_matrix_identity(identity);
+    const float clear[4] = {0, 0, 0, 1};
+    gt_ref_scene *scene = gt_ref_scene_begin(&h, clear, identity, identity);
+    gt_ref_vertex v[3] = {gt_ref_vertex_at(-1, -1, 0, 1), gt_ref_vertex_at(1, -1, 0, 1),
+                          gt_ref_vertex_at(0, 1, 0, 1)};
+    v[1].position_error = -1;
+    gt_ref_scene_triangle(scene, v);
+    gt_ref_scene_end(scene);
+    EXPECT_EQ(h.error, "reference: a position latitude must be finite, >= 0");
 }
 
 // texture2DLod in a vertex shader: at LOD 0 GL magnifies, so the mag filter decides; a quarter

@@ -52,18 +52,19 @@ glm::dmat4 load(const double m[16]) {
 }
 
 // The window-space distance (pixels) a vertex may lie from its given position: snapping, plus
-// the scene's position_error e (object units, each of x, y, z) carried through the projection.
+// the primitive's position_error e (object units, each of x, y, z) carried through the projection.
 // An object offset d with |d_i| <= e moves clip coordinates by C d, |C d|_j <= e sum_i |C_ji|
 // (i = x, y, z: the offset has no w). A window coordinate is (x_c / w_c + 1) W / 2, and
 //   x_c' / w_c' - x_c / w_c = (dx_c - (x_c / w_c) dw_c) / w_c'
 // exactly, with w_c' >= w_c - |dw_c|: so each axis moves at most
 //   W / 2 (|dx_c| + |x_c / w_c| |dw_c|) / (w_c - |dw_c|).
-double vertex_latitude(const gt_ref_scene &s, const gt::ref::RasterVertex *r, int count) {
-    if (s.position_error == 0.0) return gt::ref::kSnapDistance;
+double vertex_latitude(const gt_ref_scene &s, double position_error,
+                       const gt::ref::RasterVertex *r, int count) {
+    if (position_error == 0.0) return gt::ref::kSnapDistance;
     const glm::dmat4 &c = s.clip_from_object;
     double bound[4];
     for (int j = 0; j < 4; ++j) // row j of C over the columns x, y, z
-        bound[j] = s.position_error * (std::abs(c[0][j]) + std::abs(c[1][j]) + std::abs(c[2][j]));
+        bound[j] = position_error * (std::abs(c[0][j]) + std::abs(c[1][j]) + std::abs(c[2][j]));
     const double half_w = s.expect->impl.width() / 2.0, half_h = s.expect->impl.height() / 2.0;
     double worst = 0.0;
     for (int k = 0; k < count; ++k) {
@@ -161,21 +162,51 @@ void gt_ref_scene_affine(gt_ref_scene *s, int affine) {
         affine ? gt::ref::Interpolation::affine : gt::ref::Interpolation::perspective;
 }
 
+namespace {
+// The scene's latitudes raised to the largest of the primitive's vertices' own.
+struct PrimitiveLatitude {
+    gt::ref::SceneState state;
+    double position_error;
+};
+PrimitiveLatitude primitive_latitude(const gt_ref_scene &s, const gt_ref_vertex *v, int count) {
+    PrimitiveLatitude p{s.state, s.position_error};
+    for (int k = 0; k < count; ++k) {
+        if (!(v[k].position_error >= 0.0) || !std::isfinite(v[k].position_error))
+            throw std::invalid_argument("reference: a position latitude must be finite, >= 0");
+        p.position_error = std::max(p.position_error, v[k].position_error);
+        for (int c = 0; c < 4; ++c) {
+            if (!(v[k].color_error[c] >= 0.0))
+                throw std::invalid_argument("reference: a colour latitude must be >= 0");
+            p.state.color_error[c] = std::max(p.state.color_error[c], v[k].color_error[c] * 255.0);
+        }
+        for (int u = 0; u < gt::ref::kSceneUnits; ++u) {
+            if (!(v[k].texcoord_error[u] >= 0.0))
+                throw std::invalid_argument("reference: a texcoord latitude must be >= 0");
+            p.state.texcoord_error[u] =
+                glm::max(p.state.texcoord_error[u], glm::dvec4(v[k].texcoord_error[u]));
+        }
+    }
+    return p;
+}
+} // namespace
+
 void gt_ref_scene_triangle(gt_ref_scene *s, const gt_ref_vertex v[3]) {
     record_errors(s->expect, [&] {
         if (!s->scene) return; // begin failed and said why
+        const PrimitiveLatitude p = primitive_latitude(*s, v, 3);
         const gt::ref::RasterVertex r[3] = {to_raster(*s, v[0]), to_raster(*s, v[1]),
                                             to_raster(*s, v[2])};
-        s->scene->add_triangle(r, s->state, vertex_latitude(*s, r, 3));
+        s->scene->add_triangle(r, p.state, vertex_latitude(*s, p.position_error, r, 3));
     });
 }
 
 void gt_ref_scene_quad(gt_ref_scene *s, const gt_ref_vertex v[4]) {
     record_errors(s->expect, [&] {
         if (!s->scene) return;
+        const PrimitiveLatitude p = primitive_latitude(*s, v, 4);
         const gt::ref::RasterVertex r[4] = {to_raster(*s, v[0]), to_raster(*s, v[1]),
                                             to_raster(*s, v[2]), to_raster(*s, v[3])};
-        s->scene->add_quad(r, s->state, vertex_latitude(*s, r, 4));
+        s->scene->add_quad(r, p.state, vertex_latitude(*s, p.position_error, r, 4));
     });
 }
 
@@ -211,6 +242,27 @@ void gt_ref_matrix_rotate(double m[16], double degrees, double x, double y, doub
 }
 void gt_ref_matrix_scale(double m[16], double x, double y, double z) {
     store(m, glm::scale(load(m), glm::dvec3(x, y, z)));
+}
+
+void gt_ref_matrix_multiply(double m[16], const double n[16]) {
+    store(m, load(m) * load(n));
+}
+void gt_ref_matrix_transform(const double m[16], const double v[4], double out[4]) {
+    const glm::dvec4 r = load(m) * glm::make_vec4(v);
+    for (int c = 0; c < 4; ++c)
+        out[c] = r[c];
+}
+
+gt_ref_vertex gt_ref_vertex_at(double x, double y, double z, double w) {
+    gt_ref_vertex v{};
+    const double position[4] = {x, y, z, w};
+    for (int c = 0; c < 4; ++c) {
+        v.position[c] = position[c];
+        v.color[c] = 1.0;
+    }
+    for (auto &texcoord : v.texcoord)
+        texcoord[3] = 1.0;
+    return v;
 }
 
 void gt_ref_sphere_map(const double eye_position[3], const double eye_normal[3], double st[2]) {
@@ -363,6 +415,13 @@ void gt_ref_light_vertex(gt_expect *expect, const gt_ref_lighting *lighting,
     });
 }
 
+void gt_ref_vertex_light(gt_expect *expect, const gt_ref_lighting *lighting,
+                         const double modelview[16], const double normal[3],
+                         const double color[4], gt_ref_vertex *v) {
+    gt_ref_light_vertex(expect, lighting, modelview, v->position, normal, color, v->color,
+                        v->color_error);
+}
+
 gt_ref_texgen gt_ref_texgen_defaults(void) {
     const gt::ref::TexGen d;
     gt_ref_texgen g{};
@@ -416,6 +475,23 @@ double gt_ref_texgen_vertex(gt_expect *expect, const gt_ref_texgen *texgen,
         }
     });
     return worst;
+}
+
+void gt_ref_vertex_texgen(gt_expect *expect, const gt_ref_texgen *texgen,
+                          const double modelview[16], const double texture_matrix[16],
+                          const double normal[3], int normalize, int unit, gt_ref_vertex *v) {
+    if (unit < 0 || unit >= gt::ref::kSceneUnits) {
+        record_errors(expect, [&] {
+            throw std::invalid_argument("reference: texture unit " + std::to_string(unit) +
+                                        " is not 0.." + std::to_string(gt::ref::kSceneUnits - 1));
+        });
+        return;
+    }
+    const double current[4] = {v->texcoord[unit][0], v->texcoord[unit][1], v->texcoord[unit][2],
+                               v->texcoord[unit][3]};
+    v->texcoord_error[unit] = gt_ref_texgen_vertex(expect, texgen, modelview, texture_matrix,
+                                                   v->position, normal, normalize, current,
+                                                   v->texcoord[unit]);
 }
 
 } // extern "C"
