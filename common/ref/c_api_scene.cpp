@@ -31,7 +31,6 @@ struct gt_ref_scene {
     int sfactor = 0, dfactor = 0, same_as = -1;
 };
 
-
 using gt::ref::record_errors;
 
 namespace {
@@ -58,8 +57,8 @@ glm::dmat4 load(const double m[16]) {
 //   x_c' / w_c' - x_c / w_c = (dx_c - (x_c / w_c) dw_c) / w_c'
 // exactly, with w_c' >= w_c - |dw_c|: so each axis moves at most
 //   W / 2 (|dx_c| + |x_c / w_c| |dw_c|) / (w_c - |dw_c|).
-double vertex_latitude(const gt_ref_scene &s, double position_error,
-                       const gt::ref::RasterVertex *r, int count) {
+double vertex_latitude(const gt_ref_scene &s, double position_error, const gt::ref::RasterVertex *r,
+                       int count) {
     if (position_error == 0.0) return gt::ref::kSnapDistance;
     const glm::dmat4 &c = s.clip_from_object;
     double bound[4];
@@ -217,8 +216,7 @@ void gt_ref_scene_end(gt_ref_scene *s) {
         if (s->first)
             model = std::make_shared<gt::ref::BlendedScene>(s->first, s->scene, s->sfactor,
                                                             s->dfactor, s->same_as);
-        s->expect->impl.set_model(0, 0, s->expect->impl.width(), s->expect->impl.height(),
-                                  model);
+        s->expect->impl.set_model(0, 0, s->expect->impl.width(), s->expect->impl.height(), model);
     });
     delete s;
 }
@@ -416,8 +414,8 @@ void gt_ref_light_vertex(gt_expect *expect, const gt_ref_lighting *lighting,
 }
 
 void gt_ref_vertex_light(gt_expect *expect, const gt_ref_lighting *lighting,
-                         const double modelview[16], const double normal[3],
-                         const double color[4], gt_ref_vertex *v) {
+                         const double modelview[16], const double normal[3], const double color[4],
+                         gt_ref_vertex *v) {
     gt_ref_light_vertex(expect, lighting, modelview, v->position, normal, color, v->color,
                         v->color_error);
 }
@@ -489,9 +487,9 @@ void gt_ref_vertex_texgen(gt_expect *expect, const gt_ref_texgen *texgen,
     }
     const double current[4] = {v->texcoord[unit][0], v->texcoord[unit][1], v->texcoord[unit][2],
                                v->texcoord[unit][3]};
-    v->texcoord_error[unit] = gt_ref_texgen_vertex(expect, texgen, modelview, texture_matrix,
-                                                   v->position, normal, normalize, current,
-                                                   v->texcoord[unit]);
+    v->texcoord_error[unit] =
+        gt_ref_texgen_vertex(expect, texgen, modelview, texture_matrix, v->position, normal,
+                             normalize, current, v->texcoord[unit]);
 }
 
 } // extern "C"
