@@ -33,13 +33,14 @@ target_link_libraries(gltexlab_backends PUBLIC
 
 # The harness: main(), command line, headless runs, the window. Linked into every demo.
 add_library(gltexlab_harness STATIC main.cpp cli.cpp variants.cpp headless.cpp window.cpp
-  gl_checks.cpp overlay.cpp report_csv.cpp view.cpp shader.cpp shader_mutation.cpp notes.cpp)
+  gl_checks.cpp overlay.cpp report_csv.cpp view.cpp shader.cpp shader_mutation.cpp notes.cpp
+  gt_env_gl.c)
 target_include_directories(gltexlab_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gltexlab_harness PRIVATE
   GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images"
   GT_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 target_compile_options(gltexlab_harness PRIVATE ${GLTEXLAB_WARNINGS})
-target_link_libraries(gltexlab_harness PUBLIC gltexlab_backends glfw)
+target_link_libraries(gltexlab_harness PUBLIC gltexlab_backends glfw gltexlab_textures)
 
 # gt_report: out/report.md and the gallery out/index.html from each demo's report.csv, and the
 # README's demo table.

@@ -8,22 +8,20 @@
  * drawn into each face through a framebuffer object every frame). Mouse drag / wheel: turn.
  * --set faces=uploaded|rendered
  * Try:  ./gltexlab show cube_map --set faces=rendered */
-#include "env_patterns.h"
 #include "gt_demo.h"
+#include "gt_env_gl.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
-#include <string.h>
 
 enum { FACES };
 static const gt_choice sources[] = {{"uploaded", 0}, {"rendered", 1}};
 static const gt_option options[] = {{"faces", 'f', "cube map faces", GT_TOKENS(sources)}};
 
 #define FACE GT_ENV_ROOM
-static unsigned char sky[6][FACE * FACE * 3], room[6][FACE * FACE * 3];
+static unsigned char faces[2][6][FACE * FACE * 3]; /* uploaded (a sky), rendered (a room) */
 static const float clear_color[4] = {0.1f, 0.1f, 0.15f, 1.0f}, tint[4] = {0.9f, 0.95f, 1.0f, 1};
 static gt_env_mesh torus;
-static int order[4096];
 static GLuint tex[2], fbo; /* uploaded, rendered */
 
 static void matrices(double projection[16], double modelview[16]) {
@@ -36,35 +34,21 @@ static void matrices(double projection[16], double modelview[16]) {
     gt_ref_matrix_rotate(modelview, view.yaw + 20, 0, 0, 1);
 }
 
-/* Each face of the rendered cube map: its wall cleared, then its rectangles (env_patterns). */
+/* Each face of the rendered cube map: attached to the framebuffer object, then drawn. */
 static void render_room(void) {
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glViewport(0, 0, FACE, FACE);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, FACE, 0, FACE, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
     for (int f = 0; f < 6; ++f) {
-        unsigned char wall[3];
-        const gt_env_rect *r;
-        const int n = gt_env_room(f, wall, &r);
         glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0,
                                GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, tex[1], 0);
-        glClearColor(wall[0] / 255.0f, wall[1] / 255.0f, wall[2] / 255.0f, 1);
-        glClear(GL_COLOR_BUFFER_BIT);
-        for (int k = 0; k < n; ++k) {
-            glColor3ubv(r[k].rgb);
-            glRecti(r[k].x0, r[k].y0, r[k].x1, r[k].y1);
-        }
+        gt_env_draw_room_face(f); /* glViewport, glOrtho, its wall glClear'ed, glRecti */
     }
     glBindFramebuffer(GL_FRAMEBUFFER, gt_target_framebuffer());
 }
 
 static void init(void) {
     for (int f = 0; f < 6; ++f) {
-        gt_env_cube_face(f, FACE, sky[f]);
-        gt_env_room_face(f, room[f]);
+        gt_env_cube_face(f, FACE, faces[0][f]);
+        gt_env_room_face(f, faces[1][f]);
     }
     torus = gt_env_torus(1.0, 0.4, 48, 24);
     glGenTextures(2, tex);
@@ -73,7 +57,7 @@ static void init(void) {
         glBindTexture(GL_TEXTURE_CUBE_MAP, tex[k]);
         for (int f = 0; f < 6; ++f)
             glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGB8, FACE, FACE, 0, GL_RGB,
-                         GL_UNSIGNED_BYTE, k ? NULL : sky[f]);
+                         GL_UNSIGNED_BYTE, k ? NULL : faces[0][f]);
     }
     glBindTexture(GL_TEXTURE_CUBE_MAP, tex[0]);
     glGenerateMipmap(GL_TEXTURE_CUBE_MAP);
@@ -104,20 +88,11 @@ static void draw(const gt_value *opt, int width, int height) {
     glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
     glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
     glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, GL_REFLECTION_MAP);
-    glEnable(GL_TEXTURE_GEN_S);
-    glEnable(GL_TEXTURE_GEN_T);
-    glEnable(GL_TEXTURE_GEN_R);
+    glEnable(GL_TEXTURE_GEN_S), glEnable(GL_TEXTURE_GEN_T), glEnable(GL_TEXTURE_GEN_R);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glEnable(GL_TEXTURE_CUBE_MAP);
     glColor4fv(tint);
-    const int n = gt_env_front_triangles(&torus, modelview, order);
-    glBegin(GL_TRIANGLES);
-    for (int k = 0; k < 3 * n; ++k) {
-        const gt_env_vertex *v = &torus.vertices[3 * order[k / 3] + k % 3];
-        glNormal3dv(v->normal);
-        glVertex3dv(v->position);
-    }
-    glEnd();
+    gt_env_draw_front(&torus, modelview); /* glNormal3dv, glVertex3dv: no glTexCoord */
     glDisable(GL_TEXTURE_CUBE_MAP);
     glDisable(GL_TEXTURE_GEN_S), glDisable(GL_TEXTURE_GEN_T), glDisable(GL_TEXTURE_GEN_R);
 }
@@ -126,14 +101,11 @@ static void draw(const gt_value *opt, int width, int height) {
  * as this driver's glGenerateMipmap makes them, r per vertex with its float latitude. */
 static void reference(const gt_value *opt, gt_expect *expect) {
     static gt_ref_texture *cubes[2];
-    if (!cubes[0]) {
-        for (int k = 0; k < 2; ++k) {
-            const unsigned char *f[6];
-            for (int i = 0; i < 6; ++i)
-                f[i] = k ? room[i] : sky[i];
-            cubes[k] = gt_ref_texture_cube(GL_RGB, FACE, f);
-            gt_ref_texture_generate_mipmaps(expect, cubes[k]);
-        }
+    for (int k = 0; k < 2 && !cubes[1]; ++k) { /* once */
+        const unsigned char *f[6] = {faces[k][0], faces[k][1], faces[k][2],
+                                     faces[k][3], faces[k][4], faces[k][5]};
+        cubes[k] = gt_ref_texture_cube(GL_RGB, FACE, f);
+        gt_ref_texture_generate_mipmaps(expect, cubes[k]);
     }
     gt_ref_sampler sampler = gt_ref_sampler_defaults();
     sampler.min_filter = GL_LINEAR_MIPMAP_LINEAR;
@@ -146,25 +118,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     matrices(projection, modelview);
     gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, projection, modelview);
     gt_ref_scene_unit(scene, 0, cubes[opt[FACES].gl], &sampler, &env);
-    const int n = gt_env_front_triangles(&torus, modelview, order);
-    for (int t = 0; t < n; ++t) {
-        gt_ref_vertex v[3];
-        double worst = 0;
-        memset(v, 0, sizeof v);
-        for (int k = 0; k < 3; ++k) {
-            const gt_env_vertex *m = &torus.vertices[3 * order[t] + k];
-            const double p[4] = {m->position[0], m->position[1], m->position[2], 1};
-            const double current[4] = {0, 0, 0, 1};
-            memcpy(v[k].position, p, sizeof p);
-            for (int c = 0; c < 4; ++c)
-                v[k].color[c] = tint[c];
-            const double e = gt_ref_texgen_vertex(expect, &gen, modelview, NULL, p, m->normal, 0,
-                                                  current, v[k].texcoord[0]);
-            worst = e > worst ? e : worst;
-        }
-        gt_ref_scene_texcoord_latitude(scene, 0, worst);
-        gt_ref_scene_triangle(scene, v);
-    }
+    gt_env_ref_front(scene, expect, &torus, modelview, tint, NULL, &gen);
     gt_ref_scene_end(scene);
 }
 

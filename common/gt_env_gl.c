@@ -1,0 +1,66 @@
+/* gt_env_gl.h: the environment demos' meshes and room in GL and in the reference. */
+#include "gt_env_gl.h"
+
+#include <GL/gl.h>
+#include <stdlib.h>
+
+/* The front triangles' indices (malloc'd, *count of them), or NULL if out of memory. */
+static int *front_triangles(const gt_env_mesh *mesh, const double modelview[16], int *count) {
+    int *order =
+        malloc(sizeof(int) * (size_t)(mesh->triangle_count > 0 ? mesh->triangle_count : 1));
+    *count = order ? gt_env_front_triangles(mesh, modelview, order) : 0;
+    return order;
+}
+
+void gt_env_draw_front(const gt_env_mesh *mesh, const double modelview[16]) {
+    int n;
+    int *order = front_triangles(mesh, modelview, &n);
+    glBegin(GL_TRIANGLES);
+    for (int k = 0; k < 3 * n; ++k) {
+        const gt_env_vertex *v = &mesh->vertices[3 * order[k / 3] + k % 3];
+        glNormal3dv(v->normal);
+        glVertex3dv(v->position);
+    }
+    glEnd();
+    free(order);
+}
+
+void gt_env_ref_front(gt_ref_scene *scene, gt_expect *expect, const gt_env_mesh *mesh,
+                      const double modelview[16], const float color[4],
+                      const gt_ref_lighting *lighting, const gt_ref_texgen *texgen) {
+    const double material[4] = {color[0], color[1], color[2], color[3]};
+    int n;
+    int *order = front_triangles(mesh, modelview, &n);
+    for (int t = 0; t < n; ++t) {
+        gt_ref_vertex v[3];
+        for (int k = 0; k < 3; ++k) {
+            const gt_env_vertex *m = &mesh->vertices[3 * order[t] + k];
+            v[k] = gt_ref_vertex_at(m->position[0], m->position[1], m->position[2], 1);
+            for (int c = 0; c < 4; ++c)
+                v[k].color[c] = material[c];
+            if (lighting)
+                gt_ref_vertex_light(expect, lighting, modelview, m->normal, material, &v[k]);
+            gt_ref_vertex_texgen(expect, texgen, modelview, NULL, m->normal, 0, 0, &v[k]);
+        }
+        gt_ref_scene_triangle(scene, v);
+    }
+    free(order);
+}
+
+void gt_env_draw_room_face(int face) {
+    unsigned char wall[3];
+    const gt_env_rect *r;
+    const int n = gt_env_room(face, wall, &r);
+    glViewport(0, 0, GT_ENV_ROOM, GT_ENV_ROOM);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, GT_ENV_ROOM, 0, GT_ENV_ROOM, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glClearColor(wall[0] / 255.0f, wall[1] / 255.0f, wall[2] / 255.0f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    for (int k = 0; k < n; ++k) {
+        glColor3ubv(r[k].rgb);
+        glRecti(r[k].x0, r[k].y0, r[k].x1, r[k].y1);
+    }
+}
