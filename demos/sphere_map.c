@@ -9,11 +9,10 @@
  * NaN). Mouse drag / wheel: turn.
  * --set map=traced|from_cube  --set view=tilted|singular
  * Try:  ./gltexlab show sphere_map --set view=singular */
-#include "env_patterns.h"
 #include "gt_demo.h"
+#include "gt_env_gl.h"
 
 #include <GL/gl.h>
-#include <string.h>
 
 enum { MAP, VIEW };
 static const gt_choice maps[] = {{"traced", 0}, {"from_cube", 1}};
@@ -27,7 +26,6 @@ static unsigned char sphere_maps[2][MAP_SIZE * MAP_SIZE * 3], faces[6][FACE * FA
 static const float clear_color[4] = {0.1f, 0.1f, 0.15f, 1.0f}, tint[4] = {1.0f, 0.95f, 0.9f, 1};
 static const double ring = 1.0, tube = 0.5;
 static gt_env_mesh torus;
-static int order[4096];
 static GLuint tex[2];
 
 static void matrices(int view, double projection[16], double modelview[16]) {
@@ -75,19 +73,11 @@ static void draw(const gt_value *opt, int width, int height) {
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
     glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, GL_SPHERE_MAP);
-    glEnable(GL_TEXTURE_GEN_S);
-    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_GEN_S), glEnable(GL_TEXTURE_GEN_T);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glEnable(GL_TEXTURE_2D);
     glColor4fv(tint);
-    const int n = gt_env_front_triangles(&torus, modelview, order);
-    glBegin(GL_TRIANGLES);
-    for (int k = 0; k < 3 * n; ++k) {
-        const gt_env_vertex *v = &torus.vertices[3 * order[k / 3] + k % 3];
-        glNormal3dv(v->normal);
-        glVertex3dv(v->position);
-    }
-    glEnd();
+    gt_env_draw_front(&torus, modelview); /* glNormal3dv, glVertex3dv: no glTexCoord */
     glDisable(GL_TEXTURE_2D);
     glDisable(GL_TEXTURE_GEN_S), glDisable(GL_TEXTURE_GEN_T);
 }
@@ -109,25 +99,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     matrices(opt[VIEW].gl, projection, modelview);
     gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, projection, modelview);
     gt_ref_scene_unit(scene, 0, textures[opt[MAP].gl], &sampler, &env);
-    const int n = gt_env_front_triangles(&torus, modelview, order);
-    for (int t = 0; t < n; ++t) {
-        gt_ref_vertex v[3];
-        double worst = 0;
-        memset(v, 0, sizeof v);
-        for (int k = 0; k < 3; ++k) {
-            const gt_env_vertex *m = &torus.vertices[3 * order[t] + k];
-            const double p[4] = {m->position[0], m->position[1], m->position[2], 1};
-            const double current[4] = {0, 0, 0, 1};
-            memcpy(v[k].position, p, sizeof p);
-            for (int c = 0; c < 4; ++c)
-                v[k].color[c] = tint[c];
-            const double e = gt_ref_texgen_vertex(expect, &gen, modelview, NULL, p, m->normal, 0,
-                                                  current, v[k].texcoord[0]);
-            worst = e > worst ? e : worst;
-        }
-        gt_ref_scene_texcoord_latitude(scene, 0, worst);
-        gt_ref_scene_triangle(scene, v);
-    }
+    gt_env_ref_front(scene, expect, &torus, modelview, tint, NULL, &gen);
     gt_ref_scene_end(scene);
 }
 
