@@ -1,8 +1,17 @@
 /* gt_env_gl.h: the environment demos' meshes and room in GL and in the reference. */
 #include "gt_env_gl.h"
 
+#include "gt_demo.h"
+
 #include <GL/gl.h>
 #include <stdlib.h>
+
+void gt_env_camera(double projection[16], double modelview[16], double x, double distance) {
+    gt_ref_matrix_identity(projection);
+    gt_ref_matrix_frustum(projection, -0.5, 0.5, -0.5, 0.5, 1.5, 10);
+    gt_ref_matrix_identity(modelview);
+    gt_ref_matrix_translate(modelview, x, 0, -distance / gt_current_view().zoom);
+}
 
 /* The front triangles' indices (malloc'd, *count of them), or NULL if out of memory. */
 static int *front_triangles(const gt_env_mesh *mesh, const double modelview[16], int *count) {
@@ -28,7 +37,8 @@ void gt_env_draw_front(const gt_env_mesh *mesh, const double modelview[16]) {
 void gt_env_ref_front(gt_ref_scene *scene, gt_expect *expect, const gt_env_mesh *mesh,
                       const double modelview[16], const float color[4],
                       const gt_ref_lighting *lighting, const gt_ref_texgen *texgen) {
-    const double material[4] = {color[0], color[1], color[2], color[3]};
+    const float white[4] = {1, 1, 1, 1}, *rgba = color ? color : white;
+    const double material[4] = {rgba[0], rgba[1], rgba[2], rgba[3]};
     int n;
     int *order = front_triangles(mesh, modelview, &n);
     for (int t = 0; t < n; ++t) {

@@ -26,10 +26,7 @@ static GLuint tex[2], fbo; /* uploaded, rendered */
 
 static void matrices(double projection[16], double modelview[16]) {
     const gt_view view = gt_current_view();
-    gt_ref_matrix_identity(projection);
-    gt_ref_matrix_frustum(projection, -0.5, 0.5, -0.5, 0.5, 1.5, 10);
-    gt_ref_matrix_identity(modelview);
-    gt_ref_matrix_translate(modelview, 0, 0, -4.5 / view.zoom);
+    gt_env_camera(projection, modelview, 0, 4.5);
     gt_ref_matrix_rotate(modelview, view.pitch - 55, 1, 0, 0);
     gt_ref_matrix_rotate(modelview, view.yaw + 20, 0, 0, 1);
 }

@@ -30,12 +30,9 @@ static GLuint tex[2];
 
 static void matrices(int view, double projection[16], double modelview[16]) {
     const gt_view orbit = gt_current_view();
-    gt_ref_matrix_identity(projection);
-    gt_ref_matrix_frustum(projection, -0.5, 0.5, -0.5, 0.5, 1.5, 10);
-    gt_ref_matrix_identity(modelview);
     /* singular: the inner equator's vertex (ring - tube, 0, 0), normal (-1, 0, 0), onto the
      * view axis (exactly: 0.5 is a binary fraction). */
-    gt_ref_matrix_translate(modelview, view ? -(ring - tube) : 0, 0, -5 / orbit.zoom);
+    gt_env_camera(projection, modelview, view ? -(ring - tube) : 0, 5);
     gt_ref_matrix_rotate(modelview, orbit.pitch + (view ? 0 : -60), 1, 0, 0);
     gt_ref_matrix_rotate(modelview, orbit.yaw + (view ? 0 : 25), 0, 0, 1);
 }

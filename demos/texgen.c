@@ -10,8 +10,8 @@
  * textures/env_patterns. Keys: G texgen mode, mouse drag / wheel turn and zoom.
  * --set mode=object_linear|eye_linear|sphere_map|reflection_map|normal_map
  * Try:  ./gltexlab show texgen --set mode=eye_linear */
-#include "env_patterns.h"
 #include "gt_demo.h"
+#include "gt_env_gl.h"
 
 #include <GL/gl.h>
 #include <string.h>
@@ -25,15 +25,13 @@ static const gt_choice modes[] = {{"object_linear", GL_OBJECT_LINEAR},
 static const gt_option options[] = {{"mode", 'g', "GL_TEXTURE_GEN_MODE", GT_TOKENS(modes)}};
 
 #define PLAID 32
-#define SPHERE_MAP 128
+#define MAP 128 /* the sphere map, texels across */
 #define FACE 64
-static unsigned char plaid[PLAID * PLAID * 3], sphere_map[SPHERE_MAP * SPHERE_MAP * 3],
-    faces[6][FACE * FACE * 3];
+static unsigned char plaid[PLAID * PLAID * 3], sphere_map[MAP * MAP * 3], faces[6][FACE * FACE * 3];
 static const double planes[2][4] = {{0.75, 0, 0, 0.5}, {0, 0.75, 0, 0.5}}; /* s, t */
 static const float clear_color[4] = {0.1f, 0.1f, 0.15f, 1.0f};
 static const double light_dir[4] = {-1.0, 1.0, 1.5, 0.0};
 static gt_env_mesh sphere;
-static int order[2048];
 static GLuint tex_ids[3]; /* plaid, sphere map, cube map */
 
 static int is_cube(int mode) {
@@ -45,10 +43,7 @@ static int texture_index(int mode) {
 
 static void matrices(double projection[16], double modelview[16]) {
     const gt_view view = gt_current_view();
-    gt_ref_matrix_identity(projection);
-    gt_ref_matrix_frustum(projection, -0.5, 0.5, -0.5, 0.5, 1.5, 10);
-    gt_ref_matrix_identity(modelview);
-    gt_ref_matrix_translate(modelview, 0, 0, -4 / view.zoom);
+    gt_env_camera(projection, modelview, 0, 4);
     gt_ref_matrix_rotate(modelview, view.pitch, 1, 0, 0);
     gt_ref_matrix_rotate(modelview, view.yaw + 25, 0, 1, 0); /* a fixed angle headless */
     gt_ref_matrix_rotate(modelview, -60, 1, 0, 0);
@@ -56,7 +51,7 @@ static void matrices(double projection[16], double modelview[16]) {
 
 static void init(void) {
     gt_env_plaid(plaid, PLAID);
-    gt_env_sphere_map_traced(SPHERE_MAP, sphere_map);
+    gt_env_sphere_map_traced(MAP, sphere_map);
     for (int f = 0; f < 6; ++f)
         gt_env_cube_face(f, FACE, faces[f]);
     sphere = gt_env_sphere(16, 32);
@@ -65,8 +60,7 @@ static void init(void) {
     glBindTexture(GL_TEXTURE_2D, tex_ids[0]);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, PLAID, PLAID, 0, GL_RGB, GL_UNSIGNED_BYTE, plaid);
     glBindTexture(GL_TEXTURE_2D, tex_ids[1]);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, SPHERE_MAP, SPHERE_MAP, 0, GL_RGB, GL_UNSIGNED_BYTE,
-                 sphere_map);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, MAP, MAP, 0, GL_RGB, GL_UNSIGNED_BYTE, sphere_map);
     glBindTexture(GL_TEXTURE_CUBE_MAP, tex_ids[2]);
     for (int f = 0; f < 6; ++f)
         glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + f, 0, GL_RGB8, FACE, FACE, 0, GL_RGB,
@@ -86,16 +80,14 @@ static void draw(const gt_value *opt, int width, int height) {
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity(); /* the light and the eye planes are given in eye space */
     glLightfv(GL_LIGHT0, GL_POSITION, light);
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHTING), glEnable(GL_LIGHT0);
     glTexGendv(GL_S, GL_OBJECT_PLANE, planes[0]);
     glTexGendv(GL_T, GL_OBJECT_PLANE, planes[1]);
     glTexGendv(GL_S, GL_EYE_PLANE, planes[0]);
     glTexGendv(GL_T, GL_EYE_PLANE, planes[1]);
     glTexGeni(GL_S, GL_TEXTURE_GEN_MODE, mode);
     glTexGeni(GL_T, GL_TEXTURE_GEN_MODE, mode);
-    glEnable(GL_TEXTURE_GEN_S);
-    glEnable(GL_TEXTURE_GEN_T);
+    glEnable(GL_TEXTURE_GEN_S), glEnable(GL_TEXTURE_GEN_T);
     if (is_cube(mode)) {
         glTexGeni(GL_R, GL_TEXTURE_GEN_MODE, mode);
         glEnable(GL_TEXTURE_GEN_R);
@@ -108,14 +100,7 @@ static void draw(const gt_value *opt, int width, int height) {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glEnable(target);
     glLoadMatrixd(modelview);
-    const int n = gt_env_front_triangles(&sphere, modelview, order);
-    glBegin(GL_TRIANGLES);
-    for (int k = 0; k < 3 * n; ++k) {
-        const gt_env_vertex *v = &sphere.vertices[3 * order[k / 3] + k % 3];
-        glNormal3dv(v->normal);
-        glVertex3dv(v->position);
-    }
-    glEnd();
+    gt_env_draw_front(&sphere, modelview); /* glNormal3dv, glVertex3dv: no glTexCoord */
     glDisable(target);
     glDisable(GL_TEXTURE_GEN_S), glDisable(GL_TEXTURE_GEN_T), glDisable(GL_TEXTURE_GEN_R);
     glDisable(GL_LIGHTING);
@@ -128,8 +113,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     if (!textures[0]) {
         const unsigned char *f[6] = {faces[0], faces[1], faces[2], faces[3], faces[4], faces[5]};
         textures[0] = gt_ref_texture_image(GL_TEXTURE_2D, GL_RGB, PLAID, PLAID, 1, plaid);
-        textures[1] =
-            gt_ref_texture_image(GL_TEXTURE_2D, GL_RGB, SPHERE_MAP, SPHERE_MAP, 1, sphere_map);
+        textures[1] = gt_ref_texture_image(GL_TEXTURE_2D, GL_RGB, MAP, MAP, 1, sphere_map);
         textures[2] = gt_ref_texture_cube(GL_RGB, FACE, f);
     }
     const int mode = opt[MODE].gl;
@@ -142,10 +126,8 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     gt_ref_lighting lighting = gt_ref_lighting_defaults();
     gt_ref_light_position(&lighting.lights[0], light_dir, identity);
     gt_ref_texgen gen = gt_ref_texgen_defaults();
-    for (int c = 0; c < (is_cube(mode) ? 3 : 2); ++c) {
-        gen.enabled[c] = 1;
-        gen.mode[c] = mode;
-    }
+    for (int c = 0; c < (is_cube(mode) ? 3 : 2); ++c)
+        gen.enabled[c] = 1, gen.mode[c] = mode;
     for (int c = 0; c < 2; ++c) {
         memcpy(gen.object_plane[c], planes[c], sizeof planes[c]);
         gt_ref_texgen_eye_plane(&gen, c, planes[c], identity);
@@ -153,18 +135,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     matrices(projection, modelview);
     gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, projection, modelview);
     gt_ref_scene_unit(scene, 0, textures[texture_index(mode)], &sampler, &env);
-    const int n = gt_env_front_triangles(&sphere, modelview, order);
-    for (int t = 0; t < n; ++t) {
-        gt_ref_vertex v[3];
-        for (int k = 0; k < 3; ++k) {
-            const gt_env_vertex *m = &sphere.vertices[3 * order[t] + k];
-            const double white[4] = {1, 1, 1, 1};
-            v[k] = gt_ref_vertex_at(m->position[0], m->position[1], m->position[2], 1);
-            gt_ref_vertex_light(expect, &lighting, modelview, m->normal, white, &v[k]);
-            gt_ref_vertex_texgen(expect, &gen, modelview, NULL, m->normal, 0, 0, &v[k]);
-        }
-        gt_ref_scene_triangle(scene, v);
-    }
+    gt_env_ref_front(scene, expect, &sphere, modelview, NULL, &lighting, &gen);
     gt_ref_scene_end(scene);
 }
 
