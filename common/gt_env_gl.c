@@ -13,6 +13,18 @@ void gt_env_camera(double projection[16], double modelview[16], double x, double
     gt_ref_matrix_translate(modelview, x, 0, -distance / gt_current_view().zoom);
 }
 
+void gt_env_half(int right, double m[16]) {
+    gt_ref_matrix_identity(m);
+    gt_ref_matrix_translate(m, right ? 0.5 : -0.5, 0, 0);
+    gt_ref_matrix_scale(m, 0.5, 1, 1);
+}
+
+void gt_env_alpha_to_one(void) {
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+}
+
 /* The front triangles' indices (malloc'd, *count of them), or NULL if out of memory. */
 static int *front_triangles(const gt_env_mesh *mesh, const double modelview[16], int *count) {
     int *order =

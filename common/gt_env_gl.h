@@ -20,6 +20,15 @@ extern "C" {
  * the object on from there. */
 void gt_env_camera(double projection[16], double modelview[16], double x, double distance);
 
+/* The split-screen demos (light_map, bump_mapping): modelview m shows the wall (-1..1) in
+ * the left (right 0) or right (right 1) half of the frame, the projection the identity. */
+void gt_env_half(int right, double m[16]);
+
+/* After the frame: glColorMask(0, 0, 0, 1), glClear, the mask back, so the frame's alpha is
+ * the clear colour's 1 for the PNG files (docs/authoring.md, "Alpha"): the reference says so
+ * with gt_ref_scene_color_mask(scene, 1, 1, 1, 0). Blending has read the alpha drawn. */
+void gt_env_alpha_to_one(void);
+
 /* glBegin(GL_TRIANGLES), then per vertex glNormal3dv and glVertex3dv, of the mesh's front
  * faces under modelview, farthest first (gt_env_front_triangles: no depth buffer needed). */
 void gt_env_draw_front(const gt_env_mesh *mesh, const double modelview[16]);

@@ -8,21 +8,19 @@
  * (glTranslatef on the texture matrix; Up/Down step it).
  * --set shift=-0.5..0.5 (steps of 0.125)
  * Try:  ./gltexlab show light_map --set shift=0.25 */
-#include "env_patterns.h"
 #include "gt_demo.h"
+#include "gt_env_gl.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
-#include <string.h>
 
 enum { SHIFT };
 static const double shifts[] = {0.0, 0.25};
 static const gt_option options[] = {
     {"shift", 's', "glTranslatef (GL_TEXTURE)", GT_NUMBER(-0.5, 0.5, 0.125, shifts)}};
 
-#define BRICK 64
-#define LIGHT 64
-static unsigned char brick[BRICK * BRICK * 4], light[LIGHT * LIGHT * 3];
+#define TEX 64
+static unsigned char brick[TEX * TEX * 4], light[TEX * TEX * 3];
 static const float clear_color[4] = {0, 0, 0, 1}, lamp_color[4] = {1.0f, 0.95f, 0.7f, 1};
 /* The slide's white; alpha 1/2 changes no colour (DECAL keeps it, the blend reads none) but
  * lets a blend factor that reads alpha show if one is swapped in. */
@@ -31,31 +29,28 @@ static const double wall[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}, lamp_z = 
 static const double lamp[4][2] = {{-0.15, 0.5}, {0.15, 0.5}, {0.15, 0.74}, {-0.15, 0.74}};
 static GLuint tex[2]; /* brick, light map */
 
-/* Each half shows the slide's whole wall (-1..1) in half the frame. */
-static void half(int right, double m[16]) {
-    gt_ref_matrix_identity(m);
-    gt_ref_matrix_translate(m, right ? 0.5 : -0.5, 0, 0);
-    gt_ref_matrix_scale(m, 0.5, 1, 1);
-}
-
 static void init(void) {
-    gt_env_bricks(brick, BRICK);
-    gt_env_light_map(light, LIGHT);
+    gt_env_bricks(brick, TEX);
+    gt_env_light_map(light, TEX);
     glGenTextures(2, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glBindTexture(GL_TEXTURE_2D, tex[0]);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, BRICK, BRICK, 0, GL_RGBA, GL_UNSIGNED_BYTE, brick);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, TEX, TEX, 0, GL_RGBA, GL_UNSIGNED_BYTE, brick);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR); /* one level */
     glBindTexture(GL_TEXTURE_2D, tex[1]);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, LIGHT, LIGHT, 0, GL_RGB, GL_UNSIGNED_BYTE, light);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, TEX, TEX, 0, GL_RGB, GL_UNSIGNED_BYTE, light);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE); /* shifted: no wrap */
 }
 
-static void quad(const double v[4][2], double z, double repeat) {
+/* The slide's quads: unit 0's texcoords (glTexCoord2f is unit 0's glMultiTexCoord2fARB) run
+ * 0..repeat across the wall; two_units: the slide's wall(), a texcoord pair per corner. */
+static void quad(const double v[4][2], double z, float repeat, int two_units) {
     glBegin(GL_QUADS);
     for (int k = 0; k < 4; ++k) {
-        glTexCoord2d((v[k][0] + 1) / 2 * repeat, (v[k][1] + 1) / 2 * repeat);
+        const float s = (float)(v[k][0] + 1) / 2, t = (float)(v[k][1] + 1) / 2;
+        glMultiTexCoord2fARB(GL_TEXTURE0_ARB, repeat * s, repeat * t);
+        if (two_units) glMultiTexCoord2fARB(GL_TEXTURE1_ARB, s, t);
         glVertex3d(v[k][0], v[k][1], z);
     }
     glEnd();
@@ -64,18 +59,7 @@ static void quad(const double v[4][2], double z, double repeat) {
 static void draw_lamp(void) {
     glDisable(GL_TEXTURE_2D);
     glColor4fv(lamp_color);
-    quad(lamp, lamp_z, 1);
-}
-
-static void wall_multitexture(void) { /* the slide's wall(): a texcoord pair per corner */
-    glBegin(GL_QUADS);
-    for (int k = 0; k < 4; ++k) {
-        const float s = (float)(wall[k][0] + 1) / 2, t = (float)(wall[k][1] + 1) / 2;
-        glMultiTexCoord2fARB(GL_TEXTURE0_ARB, 5 * s, 5 * t);
-        glMultiTexCoord2fARB(GL_TEXTURE1_ARB, s, t);
-        glVertex2d(wall[k][0], wall[k][1]);
-    }
-    glEnd();
+    quad(lamp, lamp_z, 1, 0);
 }
 
 static void draw(const gt_value *opt, int width, int height) {
@@ -85,14 +69,14 @@ static void draw(const gt_value *opt, int width, int height) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glMatrixMode(GL_MODELVIEW);
-    half(0, m);
+    gt_env_half(0, m); /* each half shows the slide's whole wall (-1..1) */
     glLoadMatrixd(m);
     /* Left, pass 1: the brick without light (the lamp in front of it too). */
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
     glBindTexture(GL_TEXTURE_2D, tex[0]);
     glEnable(GL_TEXTURE_2D);
     glColor4fv(white);
-    quad(wall, 0, 5);
+    quad(wall, 0, 5, 0);
     draw_lamp();
     /* Pass 2: the light map, multiplied into what is drawn where the wall is. */
     glPushAttrib(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -105,12 +89,12 @@ static void draw(const gt_value *opt, int width, int height) {
     glMatrixMode(GL_TEXTURE);
     glPushMatrix();
     glTranslatef((float)opt[SHIFT].number, 0, 0);
-    quad(wall, 0, 1);
+    quad(wall, 0, 1, 0);
     glPopMatrix();
     glMatrixMode(GL_MODELVIEW);
     glPopAttrib();
     /* Right: both textures in one pass. */
-    half(1, m);
+    gt_env_half(1, m);
     glLoadMatrixd(m);
     glActiveTextureARB(GL_TEXTURE0_ARB);
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_DECAL);
@@ -124,17 +108,14 @@ static void draw(const gt_value *opt, int width, int height) {
     glPushMatrix();
     glTranslatef((float)opt[SHIFT].number, 0, 0);
     glColor4fv(white);
-    wall_multitexture();
+    quad(wall, 0, 5, 1);
     glPopMatrix();
     glMatrixMode(GL_MODELVIEW);
     glDisable(GL_TEXTURE_2D);
     glActiveTextureARB(GL_TEXTURE0_ARB);
     draw_lamp();
     glDisable(GL_DEPTH_TEST);
-    /* Alpha back to 1 for the PNG files (docs/authoring.md, "Alpha"). */
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gt_env_alpha_to_one(); /* for the PNG files */
 }
 
 /* A quad for the reference: unit 0 reads (s, t) * repeat0 through the texture matrix
@@ -145,35 +126,30 @@ static void ref_quad(gt_ref_scene *scene, gt_expect *expect, const double v[4][2
                      double shift1) {
     const gt_ref_texgen none = gt_ref_texgen_defaults();
     const double normal[3] = {0, 0, 1};
-    double worst[2] = {0, 0}, matrix[2][16];
+    double matrix[2][16];
     gt_ref_vertex q[4];
-    memset(q, 0, sizeof q);
     for (int u = 0; u < 2; ++u) {
         gt_ref_matrix_identity(matrix[u]);
         gt_ref_matrix_translate(matrix[u], u ? shift1 : shift0, 0, 0);
     }
     for (int k = 0; k < 4; ++k) {
-        const double s = (v[k][0] + 1) / 2, t = (v[k][1] + 1) / 2, p[4] = {v[k][0], v[k][1], z, 1};
-        memcpy(q[k].position, p, sizeof p);
+        const double s = (v[k][0] + 1) / 2, t = (v[k][1] + 1) / 2;
+        q[k] = gt_ref_vertex_at(v[k][0], v[k][1], z, 1);
         for (int c = 0; c < 4; ++c)
             q[k].color[c] = color[c];
         for (int u = 0; u < 1 + two_units; ++u) {
-            const double st[4] = {u ? s : s * repeat0, u ? t : t * repeat0, 0, 1};
-            const double e = gt_ref_texgen_vertex(expect, &none, matrix[u], matrix[u], p, normal, 0,
-                                                  st, q[k].texcoord[u]);
-            worst[u] = e > worst[u] ? e : worst[u];
+            q[k].texcoord[u][0] = u ? s : s * repeat0, q[k].texcoord[u][1] = u ? t : t * repeat0;
+            gt_ref_vertex_texgen(expect, &none, matrix[u], matrix[u], normal, 0, u, &q[k]);
         }
     }
-    for (int u = 0; u < 1 + two_units; ++u)
-        gt_ref_scene_texcoord_latitude(scene, u, worst[u]);
     gt_ref_scene_quad(scene, q);
 }
 
 static void reference(const gt_value *opt, gt_expect *expect) {
     static gt_ref_texture *bricks, *lights;
     if (!bricks) {
-        bricks = gt_ref_texture_image(GL_TEXTURE_2D, GL_RGBA, BRICK, BRICK, 1, brick);
-        lights = gt_ref_texture_image(GL_TEXTURE_2D, GL_RGB, LIGHT, LIGHT, 1, light);
+        bricks = gt_ref_texture_image(GL_TEXTURE_2D, GL_RGBA, TEX, TEX, 1, brick);
+        lights = gt_ref_texture_image(GL_TEXTURE_2D, GL_RGB, TEX, TEX, 1, light);
     }
     gt_ref_sampler bs = gt_ref_sampler_defaults(), ls = gt_ref_sampler_defaults();
     bs.min_filter = bs.mag_filter = ls.min_filter = ls.mag_filter = GL_LINEAR;
@@ -183,14 +159,14 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     const double shift = opt[SHIFT].number;
     double identity[16], m[16];
     gt_ref_matrix_identity(identity);
-    half(0, m);
+    gt_env_half(0, m);
     /* Pass 1 over the whole frame: shapes 0 (left wall), 1 (left lamp), 2, 3 (right). */
     gt_ref_scene *first = gt_ref_scene_begin(expect, clear_color, identity, m);
     gt_ref_scene_unit(first, 0, bricks, &bs, &decal);
     ref_quad(first, expect, wall, 0, white, 5, 0, 0, 0);
     gt_ref_scene_disable_unit(first, 0);
     ref_quad(first, expect, lamp, lamp_z, lamp_color, 1, 0, 0, 0);
-    half(1, m);
+    gt_env_half(1, m);
     gt_ref_scene_modelview(first, m);
     gt_ref_scene_unit(first, 0, bricks, &bs, &decal);
     gt_ref_scene_unit(first, 1, lights, &ls, &modulate);
@@ -199,7 +175,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     gt_ref_scene_disable_unit(first, 1);
     ref_quad(first, expect, lamp, lamp_z, lamp_color, 1, 0, 0, 0);
     /* Pass 2: the left wall with the light map (DECAL on an RGB texture: its colour). */
-    half(0, m);
+    gt_env_half(0, m);
     gt_ref_scene *second = gt_ref_scene_begin(expect, clear_color, identity, m);
     gt_ref_scene_second_pass(second, first, GL_ZERO, GL_SRC_COLOR, 0);
     gt_ref_scene_color_mask(second, 1, 1, 1, 0);
