@@ -33,13 +33,20 @@ static int *front_triangles(const gt_env_mesh *mesh, const double modelview[16],
     return order;
 }
 
-void gt_env_draw_front(const gt_env_mesh *mesh, const double modelview[16]) {
+void gt_env_draw_front(const gt_env_mesh *mesh, const double modelview[16], gt_env_color_fn color,
+                       int texcoords) {
     int n;
     int *order = front_triangles(mesh, modelview, &n);
     glBegin(GL_TRIANGLES);
     for (int k = 0; k < 3 * n; ++k) {
         const gt_env_vertex *v = &mesh->vertices[3 * order[k / 3] + k % 3];
+        double rgba[4];
+        if (color) {
+            color(v, rgba);
+            glColor4dv(rgba);
+        }
         glNormal3dv(v->normal);
+        if (texcoords) glTexCoord2dv(v->texcoord);
         glVertex3dv(v->position);
     }
     glEnd();
@@ -47,22 +54,26 @@ void gt_env_draw_front(const gt_env_mesh *mesh, const double modelview[16]) {
 }
 
 void gt_env_ref_front(gt_ref_scene *scene, gt_expect *expect, const gt_env_mesh *mesh,
-                      const double modelview[16], const float color[4],
+                      const double modelview[16], gt_env_color_fn color, const float current[4],
                       const gt_ref_lighting *lighting, const gt_ref_texgen *texgen) {
-    const float white[4] = {1, 1, 1, 1}, *rgba = color ? color : white;
-    const double material[4] = {rgba[0], rgba[1], rgba[2], rgba[3]};
+    const float white[4] = {1, 1, 1, 1}, *rgba = current ? current : white;
     int n;
     int *order = front_triangles(mesh, modelview, &n);
     for (int t = 0; t < n; ++t) {
         gt_ref_vertex v[3];
         for (int k = 0; k < 3; ++k) {
             const gt_env_vertex *m = &mesh->vertices[3 * order[t] + k];
+            double material[4] = {rgba[0], rgba[1], rgba[2], rgba[3]};
+            if (color) color(m, material);
             v[k] = gt_ref_vertex_at(m->position[0], m->position[1], m->position[2], 1);
             for (int c = 0; c < 4; ++c)
                 v[k].color[c] = material[c];
             if (lighting)
                 gt_ref_vertex_light(expect, lighting, modelview, m->normal, material, &v[k]);
-            gt_ref_vertex_texgen(expect, texgen, modelview, NULL, m->normal, 0, 0, &v[k]);
+            if (texgen)
+                gt_ref_vertex_texgen(expect, texgen, modelview, NULL, m->normal, 0, 0, &v[k]);
+            else
+                v[k].texcoord[0][0] = m->texcoord[0], v[k].texcoord[0][1] = m->texcoord[1];
         }
         gt_ref_scene_triangle(scene, v);
     }

@@ -74,7 +74,7 @@ static void draw(const gt_value *opt, int width, int height) {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glEnable(GL_TEXTURE_2D);
     glColor4fv(tint);
-    gt_env_draw_front(&torus, modelview); /* glNormal3dv, glVertex3dv: no glTexCoord */
+    gt_env_draw_front(&torus, modelview, NULL, 0); /* glNormal3dv, glVertex3dv: no glTexCoord */
     glDisable(GL_TEXTURE_2D);
     glDisable(GL_TEXTURE_GEN_S), glDisable(GL_TEXTURE_GEN_T);
 }
@@ -96,7 +96,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     matrices(opt[VIEW].gl, projection, modelview);
     gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, projection, modelview);
     gt_ref_scene_unit(scene, 0, textures[opt[MAP].gl], &sampler, &env);
-    gt_env_ref_front(scene, expect, &torus, modelview, tint, NULL, &gen);
+    gt_env_ref_front(scene, expect, &torus, modelview, NULL, tint, NULL, &gen);
     gt_ref_scene_end(scene);
 }
 

@@ -8,8 +8,8 @@
  * (on RGB, DECAL is REPLACE: the table gives both Cs). Keys: M texture environment mode.
  * --set mode=modulate|replace|decal|blend|add
  * Try:  ./gltexlab show texenv_modes --set mode=decal */
-#include "env_patterns.h"
 #include "gt_demo.h"
+#include "gt_env_gl.h"
 
 #include <GL/gl.h>
 #include <string.h>
@@ -29,7 +29,6 @@ static const float env_color[4] = {0.1f, 0.3f, 0.9f, 1.0f}; /* Cc for GL_BLEND *
 static const double light_dir[4] = {-1.0, 1.0, 1.5, 0.0};   /* directional, eye space */
 static const float specular[4] = {0.5f, 0.5f, 0.5f, 1.0f}, shininess = 24.0f;
 static gt_env_mesh sphere;
-static int order[2][2048], visible[2];
 static GLuint tex_ids[2];
 
 /* Sphere 0 (RGB) on the left, sphere 1 (RGBA) on the right. */
@@ -53,11 +52,6 @@ static void init(void) {
     gt_env_tiles(rgb, TEX, 3);
     gt_env_tiles(rgba, TEX, 4);
     sphere = gt_env_sphere(16, 32);
-    for (int k = 0; k < 2; ++k) {
-        double projection[16], modelview[16];
-        matrices(k, projection, modelview);
-        visible[k] = gt_env_front_triangles(&sphere, modelview, order[k]);
-    }
     glGenTextures(2, tex_ids);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glBindTexture(GL_TEXTURE_2D, tex_ids[0]);
@@ -78,8 +72,7 @@ static void draw(const gt_value *opt, int width, int height) {
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glLightfv(GL_LIGHT0, GL_POSITION, light); /* stored in eye space: the identity here */
-    glEnable(GL_LIGHTING);
-    glEnable(GL_LIGHT0);
+    glEnable(GL_LIGHTING), glEnable(GL_LIGHT0);
     glColorMaterial(GL_FRONT, GL_AMBIENT_AND_DIFFUSE);
     glEnable(GL_COLOR_MATERIAL);
     glMaterialfv(GL_FRONT, GL_SPECULAR, specular);
@@ -93,25 +86,10 @@ static void draw(const gt_value *opt, int width, int height) {
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
         matrices(s, projection, modelview);
         glLoadMatrixd(modelview);
-        glBegin(GL_TRIANGLES);
-        for (int k = 0; k < 3 * visible[s]; ++k) {
-            const gt_env_vertex *v = &sphere.vertices[3 * order[s][k / 3] + k % 3];
-            double c[4];
-            vertex_color(v, c);
-            glColor4dv(c);
-            glNormal3dv(v->normal);
-            glTexCoord2dv(v->texcoord);
-            glVertex3dv(v->position);
-        }
-        glEnd();
+        gt_env_draw_front(&sphere, modelview, vertex_color, 1); /* with glColor, glTexCoord */
     }
-    glDisable(GL_TEXTURE_2D);
-    glDisable(GL_COLOR_MATERIAL);
-    glDisable(GL_LIGHTING);
-    /* Alpha back to 1 for the PNG files (docs/authoring.md, "Alpha"); the colours stay. */
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDisable(GL_TEXTURE_2D), glDisable(GL_COLOR_MATERIAL), glDisable(GL_LIGHTING);
+    gt_env_alpha_to_one(); /* for the PNG files; the colours stay */
 }
 
 /* The lighting equation per vertex (common/ref/lighting.hpp), interpolated, then the
@@ -141,26 +119,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
         matrices(s, projection, modelview);
         gt_ref_scene_modelview(scene, modelview);
         gt_ref_scene_unit(scene, 0, textures[s], &sampler, &env);
-        for (int t = 0; t < visible[s]; ++t) {
-            gt_ref_vertex v[3];
-            double worst[4] = {0, 0, 0, 0};
-            memset(v, 0, sizeof v);
-            for (int k = 0; k < 3; ++k) {
-                const gt_env_vertex *m = &sphere.vertices[3 * order[s][t] + k];
-                const double p[4] = {m->position[0], m->position[1], m->position[2], 1};
-                double c[4], error[4];
-                vertex_color(m, c);
-                gt_ref_light_vertex(expect, &lighting, modelview, p, m->normal, c, v[k].color,
-                                    error);
-                memcpy(v[k].position, p, sizeof p);
-                v[k].texcoord[0][0] = m->texcoord[0], v[k].texcoord[0][1] = m->texcoord[1];
-                v[k].texcoord[0][3] = 1;
-                for (int i = 0; i < 4; ++i)
-                    worst[i] = error[i] > worst[i] ? error[i] : worst[i];
-            }
-            gt_ref_scene_color_latitude(scene, worst);
-            gt_ref_scene_triangle(scene, v);
-        }
+        gt_env_ref_front(scene, expect, &sphere, modelview, vertex_color, NULL, &lighting, NULL);
     }
     gt_ref_scene_end(scene);
 }

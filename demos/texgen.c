@@ -100,7 +100,7 @@ static void draw(const gt_value *opt, int width, int height) {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glEnable(target);
     glLoadMatrixd(modelview);
-    gt_env_draw_front(&sphere, modelview); /* glNormal3dv, glVertex3dv: no glTexCoord */
+    gt_env_draw_front(&sphere, modelview, NULL, 0); /* glNormal3dv, glVertex3dv: no glTexCoord */
     glDisable(target);
     glDisable(GL_TEXTURE_GEN_S), glDisable(GL_TEXTURE_GEN_T), glDisable(GL_TEXTURE_GEN_R);
     glDisable(GL_LIGHTING);
@@ -135,7 +135,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     matrices(projection, modelview);
     gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, projection, modelview);
     gt_ref_scene_unit(scene, 0, textures[texture_index(mode)], &sampler, &env);
-    gt_env_ref_front(scene, expect, &sphere, modelview, NULL, &lighting, &gen);
+    gt_env_ref_front(scene, expect, &sphere, modelview, NULL, NULL, &lighting, &gen);
     gt_ref_scene_end(scene);
 }
 
