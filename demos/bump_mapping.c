@@ -7,14 +7,13 @@
  * interpolated l per pixel. Keys: L light direction (degrees around the wall; Up/Down step).
  * --set light=0..330 (steps of 30)
  * Try:  ./gltexlab show bump_mapping --set light=210 */
-#include "env_patterns.h"
 #include "gt_demo.h"
+#include "gt_env_gl.h"
 #include "gt_shader.h"
 
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <math.h>
-#include <string.h>
 
 enum { LIGHT };
 static const double angles[] = {30, 210};
@@ -28,40 +27,33 @@ static double heights[TEX * TEX];
 static const float clear_color[4] = {0, 0, 0, 1};
 static GLuint tex[2], program; /* normal map, bricks */
 
-static void half(int right, double m[16]) {
-    gt_ref_matrix_identity(m);
-    gt_ref_matrix_translate(m, right ? 0.5 : -0.5, 0, 0);
-    gt_ref_matrix_scale(m, 0.5, 1, 1);
-}
-
-/* Corner k of square (i, j): position on the wall [-1, 1]^2, texcoords 0..2, and the light
- * vector from it to a lamp in front of the wall, encoded as a colour (tangent space is the
- * wall's: x, y along it, z out of it). */
-static void corner(int i, int j, int k, double angle, double p[4], double st[2], double c[4]) {
+/* Vertex n of the wall's triangles (two a square, row by row): position on [-1, 1]^2, texcoords
+ * 0..2 on both units, and the light vector from it to a lamp in front of the wall, encoded as a
+ * colour (tangent space is the wall's: x, y along it, z out of it). */
+static gt_ref_vertex corner(int n, double angle) {
+    const int i = n / 6 % GRID, j = n / 6 / GRID, k = n % 6;
     const int di[6] = {0, 1, 1, 0, 1, 0}, dj[6] = {0, 0, 1, 0, 1, 1}; /* two triangles */
     const double x = -1 + 2.0 * (i + di[k]) / GRID, y = -1 + 2.0 * (j + dj[k]) / GRID;
     const double a = angle * 3.14159265358979323846 / 180;
     const double l[3] = {0.9 * cos(a) - x, 0.9 * sin(a) - y, 0.7};
     const double len = sqrt(l[0] * l[0] + l[1] * l[1] + l[2] * l[2]);
-    p[0] = x, p[1] = y, p[2] = 0, p[3] = 1;
-    st[0] = x + 1, st[1] = y + 1;
-    for (int n = 0; n < 3; ++n)
-        c[n] = (l[n] / len + 1) / 2;
-    c[3] = 1;
+    gt_ref_vertex v = gt_ref_vertex_at(x, y, 0, 1);
+    for (int c = 0; c < 3; ++c)
+        v.color[c] = (l[c] / len + 1) / 2;
+    for (int u = 0; u < 2; ++u)
+        v.texcoord[u][0] = x + 1, v.texcoord[u][1] = y + 1;
+    return v;
 }
 
 static void wall(double angle) {
     glBegin(GL_TRIANGLES);
-    for (int j = 0; j < GRID; ++j)
-        for (int i = 0; i < GRID; ++i)
-            for (int k = 0; k < 6; ++k) {
-                double p[4], st[2], c[4];
-                corner(i, j, k, angle, p, st, c);
-                glColor4dv(c);
-                glMultiTexCoord2f(GL_TEXTURE0, (float)st[0], (float)st[1]);
-                glMultiTexCoord2f(GL_TEXTURE1, (float)st[0], (float)st[1]);
-                glVertex2d(p[0], p[1]);
-            }
+    for (int n = 0; n < 6 * GRID * GRID; ++n) {
+        const gt_ref_vertex v = corner(n, angle);
+        glColor4dv(v.color);
+        glMultiTexCoord2f(GL_TEXTURE0, (float)v.texcoord[0][0], (float)v.texcoord[0][1]);
+        glMultiTexCoord2f(GL_TEXTURE1, (float)v.texcoord[1][0], (float)v.texcoord[1][1]);
+        glVertex2d(v.position[0], v.position[1]);
+    }
     glEnd();
 }
 
@@ -93,7 +85,7 @@ static void draw(const gt_value *opt, int width, int height) {
     glLoadIdentity();
     glMatrixMode(GL_MODELVIEW);
     /* Left: n . l in the texture environment, then times the bricks. */
-    half(0, m);
+    gt_env_half(0, m);
     glLoadMatrixd(m);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, tex[0]);
@@ -110,15 +102,12 @@ static void draw(const gt_value *opt, int width, int height) {
     glActiveTexture(GL_TEXTURE0);
     glDisable(GL_TEXTURE_2D);
     /* Right: the same inputs through the GLSL program (its samplers: units 0 and 1). */
-    half(1, m);
+    gt_env_half(1, m);
     glLoadMatrixd(m);
     glUseProgram(program);
     wall(opt[LIGHT].number);
     glUseProgram(0);
-    /* Alpha back to 1 for the PNG files (docs/authoring.md, "Alpha"). */
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-    glClear(GL_COLOR_BUFFER_BIT);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gt_env_alpha_to_one(); /* for the PNG files */
 }
 
 static void reference(const gt_value *opt, gt_expect *expect) {
@@ -133,32 +122,23 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     dot3.mode = GL_COMBINE;
     dot3.combine_rgb = GL_DOT3_RGB;
     dot3.source_rgb[1] = GL_PRIMARY_COLOR;
+    const double angle = opt[LIGHT].number;
     double identity[16], m[16];
     gt_ref_matrix_identity(identity);
-    half(0, m);
+    gt_env_half(0, m);
     gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, identity, m);
     gt_ref_scene_color_mask(scene, 1, 1, 1, 0);
     gt_ref_scene_unit(scene, 0, normal_map, &sampler, &dot3);
     gt_ref_scene_unit(scene, 1, base, &sampler, &modulate);
     for (int right = 0; right < 2; ++right) {
-        half(right, m);
+        gt_env_half(right, m);
         gt_ref_scene_modelview(scene, m);
         gt_ref_scene_bump_shader(scene, right);
-        for (int j = 0; j < GRID; ++j)
-            for (int i = 0; i < GRID; ++i)
-                for (int t = 0; t < 2; ++t) {
-                    gt_ref_vertex v[3];
-                    memset(v, 0, sizeof v);
-                    for (int k = 0; k < 3; ++k) {
-                        double st[2];
-                        corner(i, j, 3 * t + k, opt[LIGHT].number, v[k].position, st, v[k].color);
-                        for (int u = 0; u < 2; ++u) {
-                            v[k].texcoord[u][0] = st[0], v[k].texcoord[u][1] = st[1];
-                            v[k].texcoord[u][3] = 1;
-                        }
-                    }
-                    gt_ref_scene_triangle(scene, v);
-                }
+        for (int n = 0; n < 6 * GRID * GRID; n += 3) {
+            const gt_ref_vertex v[3] = {corner(n, angle), corner(n + 1, angle),
+                                        corner(n + 2, angle)};
+            gt_ref_scene_triangle(scene, v);
+        }
     }
     gt_ref_scene_end(scene);
 }
