@@ -120,26 +120,24 @@ static void draw(const gt_value *opt, int width, int height) {
 
 /* A quad for the reference: unit 0 reads (s, t) * repeat0 through the texture matrix
  * translate(shift0); with two_units, unit 1 reads (s, t) through translate(shift1) (GL's float
- * arithmetic there: gt_ref_texgen_vertex with nothing generated). */
+ * arithmetic there: gt_ref_vertex_texgen with nothing generated). */
 static void ref_quad(gt_ref_scene *scene, gt_expect *expect, const double v[4][2], double z,
                      const float color[4], double repeat0, double shift0, int two_units,
                      double shift1) {
     const gt_ref_texgen none = gt_ref_texgen_defaults();
     const double normal[3] = {0, 0, 1};
-    double matrix[2][16];
     gt_ref_vertex q[4];
-    for (int u = 0; u < 2; ++u) {
-        gt_ref_matrix_identity(matrix[u]);
-        gt_ref_matrix_translate(matrix[u], u ? shift1 : shift0, 0, 0);
-    }
     for (int k = 0; k < 4; ++k) {
         const double s = (v[k][0] + 1) / 2, t = (v[k][1] + 1) / 2;
         q[k] = gt_ref_vertex_at(v[k][0], v[k][1], z, 1);
         for (int c = 0; c < 4; ++c)
             q[k].color[c] = color[c];
         for (int u = 0; u < 1 + two_units; ++u) {
+            double matrix[16];
+            gt_ref_matrix_identity(matrix);
+            gt_ref_matrix_translate(matrix, u ? shift1 : shift0, 0, 0);
             q[k].texcoord[u][0] = u ? s : s * repeat0, q[k].texcoord[u][1] = u ? t : t * repeat0;
-            gt_ref_vertex_texgen(expect, &none, matrix[u], matrix[u], normal, 0, u, &q[k]);
+            gt_ref_vertex_texgen(expect, &none, matrix, matrix, normal, 0, u, &q[k]);
         }
     }
     gt_ref_scene_quad(scene, q);
