@@ -1,4 +1,4 @@
-/* gt_env_gl.h: the environment demos' meshes and room in GL and in the reference. */
+/* gt_env_gl.h: the environment demos' meshes, room and halves in GL and in the reference. */
 #include "gt_env_gl.h"
 
 #include "gt_demo.h"

@@ -1,8 +1,10 @@
-/* The environment-mapping demos' shared geometry (textures/env_patterns.h) drawn in GL and
- * described to the reference the same way, so draw() and reference() cannot drift apart:
- * cube_map, sphere_map and texgen draw a mesh's front faces with a normal and a position per
- * vertex and nothing else (every texture coordinate is glTexGen's); cube_map renders the room
- * of gt_env_room into its faces. */
+/* What the lighting and environment-mapping demos (textures/env_patterns.h) draw without it
+ * being their slide's point, in GL and for the reference the same way, so draw() and
+ * reference() cannot drift apart: cube_map, sphere_map and texgen draw a mesh's front faces
+ * with a normal and a position per vertex and nothing else (every texture coordinate is
+ * glTexGen's), texenv_modes with a colour and texcoords too; cube_map renders the room of
+ * gt_env_room into its faces; light_map and bump_mapping split the frame in two halves. The
+ * slide's own state calls stay in the demo. (Branch short-b.) */
 #ifndef GT_ENV_GL_H
 #define GT_ENV_GL_H
 
