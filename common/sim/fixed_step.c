@@ -7,3 +7,11 @@ int gt_clock_advance(gt_clock *clock, double dt) {
     clock->ticks += steps;
     return steps;
 }
+
+gt_clock gt_demo_clock;
+void gt_demo_clock_reset(void) {
+    gt_demo_clock = (gt_clock){0, 0};
+}
+void gt_demo_clock_update(double dt) {
+    gt_clock_advance(&gt_demo_clock, dt);
+}

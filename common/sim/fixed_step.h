@@ -20,6 +20,14 @@ typedef struct gt_clock {
  * sums round either way. */
 int gt_clock_advance(gt_clock *clock, double dt);
 
+/* The clock of a demo whose animation is its tick count alone (a card, a camera, a walk):
+ * GT_DEMO(..., .update = gt_demo_clock_update, .reset = gt_demo_clock_reset) and read
+ * gt_demo_clock.ticks. Frame N is N - 1 steps of 1/60 s after the reset: any frame is
+ * reproducible. */
+extern gt_clock gt_demo_clock;
+void gt_demo_clock_reset(void);
+void gt_demo_clock_update(double dt);
+
 #ifdef __cplusplus
 }
 #endif
