@@ -15,6 +15,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/glu.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,7 +34,7 @@ static const float sand[4] = {0.9f, 0.75f, 0.5f, 1}, model_ambient[4] = {0.2f, 0
                    light_ambient[4] = {0.15f, 0.15f, 0.15f, 1};
 static const double light_dir[4] = {-1.0, 1.2, 1.0, 0.0};
 static unsigned char heights[TEX * TEX];
-static double st[GRID + 1][GRID + 1][2], normal[GRID + 1][GRID + 1][3];
+static gt_env_mesh grid; /* textures/env_patterns.h: in an order that needs no depth buffer */
 static GLuint height_map, program;
 static GLint depth_uniform;
 
@@ -47,32 +48,6 @@ static void matrices(int elevation, int right, double projection[16], double mod
     gt_ref_matrix_rotate(modelview, elevation - 90, 1, 0, 0);
 }
 
-/* Corner k of triangle n, in an order that needs no depth buffer: the camera looks from the
- * front (y < -1) at x = 0, and a ray's ground track moves away from it in x and y, so rows go
- * far to near, each row's cells from the outside in, and each cell is split across the ray's
- * direction, its far triangle first. */
-static void corner(int n, int k, int *i, int *j) {
-    const int cell = n / 2, far = n % 2 == 0, step = cell % GRID;
-    const int right = step % 2, ci = right ? GRID - 1 - step / 2 : step / 2;
-    static const int di[2][2][3] = {{{0, 1, 0}, {0, 1, 1}}, {{1, 1, 0}, {0, 1, 0}}};
-    static const int dj[2][2][3] = {{{0, 1, 1}, {0, 0, 1}}, {{0, 1, 1}, {0, 0, 1}}};
-    *i = ci + di[right][!far][k];
-    *j = GRID - 1 - cell / GRID + dj[right][!far][k];
-}
-
-static void grid(void) {
-    glBegin(GL_TRIANGLES);
-    for (int n = 0; n < 2 * GRID * GRID; ++n)
-        for (int k = 0; k < 3; ++k) {
-            int i, j;
-            corner(n, k, &i, &j);
-            glTexCoord2f((float)st[i][j][0], (float)st[i][j][1]);
-            glNormal3dv(normal[i][j]);
-            glVertex2d(-1 + 2.0 * i / GRID, -1 + 2.0 * j / GRID);
-        }
-    glEnd();
-}
-
 static void init(void) {
     GLint vertex_units = 0;
     glGetIntegerv(GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS, &vertex_units);
@@ -82,14 +57,7 @@ static void init(void) {
         exit(1);
     }
     gt_env_hill_map(heights, TEX);
-    for (int i = 0; i <= GRID; ++i)
-        for (int j = 0; j <= GRID; ++j) {
-            double h, dh[2]; /* the hills' own normal, per object unit (x = 2 s - 1) */
-            st[i][j][0] = (i + 0.5) / GRID, st[i][j][1] = (j + 0.5) / GRID;
-            gt_env_hills(st[i][j][0], st[i][j][1], &h, dh);
-            normal[i][j][0] = -depth * dh[0] / 2, normal[i][j][1] = -depth * dh[1] / 2;
-            normal[i][j][2] = 1;
-        }
+    if (!grid.vertices) grid = gt_env_hill_grid(GRID, depth);
     glGenTextures(1, &height_map);
     glBindTexture(GL_TEXTURE_2D, height_map);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
@@ -126,32 +94,31 @@ static void draw(const gt_value *opt, int width, int height) {
         glMatrixMode(GL_MODELVIEW);
         glLoadMatrixd(modelview);
         glUniform1f(depth_uniform, right ? 0.0f : depth); /* right: bump mapping's flat grid */
-        grid();
+        glBegin(GL_TRIANGLES);
+        for (int k = 0; k < 3 * grid.triangle_count; ++k) {
+            const gt_env_vertex *v = &grid.vertices[k];
+            glTexCoord2f((float)v->texcoord[0], (float)v->texcoord[1]);
+            glNormal3dv(v->normal);
+            glVertex2d(v->position[0], v->position[1]);
+        }
+        glEnd();
     }
     glUseProgram(0);
 }
 
 /* Per vertex what the shader computes: the height as the sampler returns it at LOD 0, whose
  * interval (times depth, plus the float rounding of depth * h) is the position's latitude, and
- * the lit colour with its float latitude (common/ref lighting). */
-static gt_ref_vertex vertex[GRID + 1][GRID + 1];
-static double position_error[GRID + 1][GRID + 1], color_error[GRID + 1][GRID + 1][4];
-
+ * the lit colour with its float latitude (common/ref lighting); the triangle takes the largest. */
 static void shade(gt_expect *expect, const gt_ref_texture *texture, const gt_ref_sampler *sampler,
-                  const gt_ref_lighting *lighting, const double modelview[16], double d) {
+                  const gt_ref_lighting *lighting, const double modelview[16], double d,
+                  const gt_env_vertex *m, gt_ref_vertex *v) {
     const double one[4] = {1, 1, 1, 1};
-    for (int i = 0; i <= GRID; ++i)
-        for (int j = 0; j <= GRID; ++j) {
-            double h[4], lo[4], hi[4];
-            gt_ref_texture_lookup_lod(expect, texture, sampler, st[i][j][0], st[i][j][1], 0.0, h,
-                                      lo, hi);
-            const double p[4] = {-1 + 2.0 * i / GRID, -1 + 2.0 * j / GRID, d * h[0], 1};
-            memcpy(vertex[i][j].position, p, sizeof p);
-            position_error[i][j] = d * (hi[0] - h[0] > h[0] - lo[0] ? hi[0] - h[0] : h[0] - lo[0]) +
-                                   d * h[0] / (1 << 24);
-            gt_ref_light_vertex(expect, lighting, modelview, p, normal[i][j], one,
-                                vertex[i][j].color, color_error[i][j]);
-        }
+    double h[4], lo[4], hi[4];
+    gt_ref_texture_lookup_lod(expect, texture, sampler, m->texcoord[0], m->texcoord[1], 0.0, h, lo,
+                              hi);
+    *v = gt_ref_vertex_at(m->position[0], m->position[1], d * h[0], 1);
+    v->position_error = d * fmax(hi[0] - h[0], h[0] - lo[0]) + d * h[0] / (1 << 24);
+    gt_ref_vertex_light(expect, lighting, modelview, m->normal, one, v);
 }
 
 static void reference(const gt_value *opt, gt_expect *expect) {
@@ -174,20 +141,11 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     for (int right = 0; right < 2; ++right) {
         matrices(opt[VIEW].gl, right, projection, modelview);
         gt_ref_scene_projection(scene, projection);
-        shade(expect, texture, &sampler, &lighting, modelview, right ? 0.0 : depth);
-        for (int n = 0; n < 2 * GRID * GRID; ++n) {
+        for (int t = 0; t < grid.triangle_count; ++t) {
             gt_ref_vertex v[3];
-            double position = 0, color[4] = {0};
-            for (int k = 0; k < 3; ++k) {
-                int i, j;
-                corner(n, k, &i, &j);
-                v[k] = vertex[i][j];
-                position = position_error[i][j] > position ? position_error[i][j] : position;
-                for (int c = 0; c < 4; ++c)
-                    color[c] = color_error[i][j][c] > color[c] ? color_error[i][j][c] : color[c];
-            }
-            gt_ref_scene_position_latitude(scene, position);
-            gt_ref_scene_color_latitude(scene, color);
+            for (int k = 0; k < 3; ++k)
+                shade(expect, texture, &sampler, &lighting, modelview, right ? 0.0 : depth,
+                      &grid.vertices[3 * t + k], &v[k]);
             gt_ref_scene_triangle(scene, v);
         }
     }

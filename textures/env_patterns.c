@@ -407,3 +407,31 @@ void gt_env_hill_map(unsigned char *luminance, int size) {
             luminance[j * size + i] = (unsigned char)(255 * h + 0.5);
         }
 }
+
+/* Corner k of triangle n of gt_env_hill_grid, in its drawing order. */
+static void hill_grid_corner(int grid, int n, int k, int *i, int *j) {
+    const int cell = n / 2, far = n % 2 == 0, step = cell % grid;
+    const int right = step % 2, ci = right ? grid - 1 - step / 2 : step / 2;
+    static const int di[2][2][3] = {{{0, 1, 0}, {0, 1, 1}}, {{1, 1, 0}, {0, 1, 0}}};
+    static const int dj[2][2][3] = {{{0, 1, 1}, {0, 0, 1}}, {{0, 1, 1}, {0, 0, 1}}};
+    *i = ci + di[right][!far][k];
+    *j = grid - 1 - cell / grid + dj[right][!far][k];
+}
+
+gt_env_mesh gt_env_hill_grid(int grid, double depth) {
+    gt_env_mesh mesh = {2 * grid * grid,
+                        malloc(sizeof(gt_env_vertex) * 6 * (size_t)grid * (size_t)grid)};
+    for (int n = 0; n < 2 * grid * grid; ++n)
+        for (int k = 0; k < 3; ++k) {
+            int i, j;
+            hill_grid_corner(grid, n, k, &i, &j);
+            gt_env_vertex *v = &mesh.vertices[3 * n + k];
+            double h, dh[2]; /* the hills' own normal, per object unit (x = 2 s - 1) */
+            v->position[0] = -1 + 2.0 * i / grid, v->position[1] = -1 + 2.0 * j / grid;
+            v->position[2] = 0;
+            v->texcoord[0] = (i + 0.5) / grid, v->texcoord[1] = (j + 0.5) / grid;
+            gt_env_hills(v->texcoord[0], v->texcoord[1], &h, dh);
+            v->normal[0] = -depth * dh[0] / 2, v->normal[1] = -depth * dh[1] / 2, v->normal[2] = 1;
+        }
+    return mesh;
+}

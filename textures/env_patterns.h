@@ -101,6 +101,15 @@ int gt_env_front_triangles(const gt_env_mesh *mesh, const double modelview[16], 
 void gt_env_hills(double s, double t, double *h, double gradient[2]);
 /* gt_env_hills at the texel centres of a size x size GL_LUMINANCE image, 255 h rounded. */
 void gt_env_hill_map(unsigned char *luminance, int size);
+/* The flat grid the displacement demo displaces: grid x grid cells over [-1, 1]^2 at z = 0, two
+ * triangles each, texture coordinates ((i + 1/2) / grid, (j + 1/2) / grid) at vertex (i, j) (two
+ * vertices per texel of a grid / 2 texel map, a quarter texel either side of its centre), and
+ * the normal of the hills displaced by depth, (-depth dh/ds / 2, -depth dh/dt / 2, 1), not
+ * normalized (the shader does). The triangles come in an order that needs no depth buffer for a
+ * camera in front (y < -1) at x = 0 looking at the grid: a ray's ground track moves away from
+ * it in x and y, so rows go far to near, each row's cells from the outside in, and each cell is
+ * split across the ray's direction, its far triangle first. */
+gt_env_mesh gt_env_hill_grid(int grid, double depth);
 
 #ifdef __cplusplus
 }
