@@ -1,5 +1,4 @@
 /* Slide "Billboards": 2D images in a 3D scene (trees, clouds), turned towards the viewer.
- *
  * Left to right the three orientations (common/sim/billboard.h): view-plane aligned (right,
  * up = the camera's), viewpoint oriented (normal n = (eye - c) / |eye - c|), axial (turns
  * about the world's up axis only). Transparency, the T key:
@@ -18,7 +17,6 @@
 
 #include <GL/gl.h>
 #include <math.h>
-#include <string.h>
 
 enum { TRANSPARENCY };
 enum { ALPHA_TEST, SORTED, UNSORTED };
@@ -27,58 +25,50 @@ static const gt_choice modes[] = {
 static const gt_option options[] = {
     {"transparency", 't', "GL_ALPHA_TEST / GL_BLEND + glDepthMask", GT_TOKENS(modes)}};
 
-#define TEX 32
+enum { TEX = 32, COUNT = 6 };
 #define M 0.0625f /* texcoords 2 texels beyond [0, 1]: the wrap mode shows at the trunk's foot */
-#define COUNT 6
 static const float sky[4] = {0.45f, 0.65f, 0.9f, 1.0f};
 static const double up_w[3] = {0, 1, 0};
 static unsigned char images[2][TEX * TEX * 4];
 static GLuint tex_ids[2];
-typedef struct billboard {
-    int orientation, image;
-    double centre[3], w, h;
-} billboard;
-static const billboard boards[COUNT] = {/* per orientation a tree, a cloud behind it */
-                                        {GT_BILLBOARD_VIEW_PLANE, 0, {-3.2, 1.1, 0.6}, 1.8, 2.2},
-                                        {GT_BILLBOARD_VIEW_PLANE, 1, {-2.7, 1.8, -1.6}, 2.6, 1.7},
-                                        {GT_BILLBOARD_VIEWPOINT, 0, {0.0, 1.1, 0.6}, 1.8, 2.2},
-                                        {GT_BILLBOARD_VIEWPOINT, 1, {0.5, 1.8, -1.6}, 2.6, 1.7},
-                                        {GT_BILLBOARD_AXIAL, 0, {3.2, 1.1, 0.6}, 1.8, 2.2},
-                                        {GT_BILLBOARD_AXIAL, 1, {3.7, 1.8, -1.6}, 2.6, 1.7}};
+/* Board b: orientation b / 2 (GT_BILLBOARD_VIEW_PLANE, ...), image b % 2 (a tree, a cloud). */
+static const double centres[COUNT][3] = {{-3.2, 1.1, 0.6}, {-2.7, 1.8, -1.6}, {0.0, 1.1, 0.6},
+                                         {0.5, 1.8, -1.6}, {3.2, 1.1, 0.6},   {3.7, 1.8, -1.6}};
+static const double sizes[2][2] = {{1.8, 2.2}, {2.6, 1.7}}; /* width, height: tree, cloud */
 
-/* Frame N is N - 1 steps of 1/60 s after reset() (fixed_step.h): any frame is reproducible. */
-static gt_clock anim;
-static void reset(void) {
-    anim = (gt_clock){0, 0};
-}
-static void update(double dt) {
-    gt_clock_advance(&anim, dt);
-}
-
-/* The camera sways sideways: each orientation reacts differently. */
-static gt_camera camera(int width, int height, double projection[16], double modelview[16]) {
-    const double eye[3] = {2.5 * sin(0.4 * (double)anim.ticks * GT_STEP), 3.2, 7.5},
-                 target[3] = {0, 1.0, 0};
-    const double top = 0.42, right = top * width / height;
-    gt_ref_matrix_identity(projection);
-    gt_ref_matrix_frustum(projection, -right, right, -top, top, 1, 40);
-    return gt_camera_look_at(eye, target, up_w, modelview);
-}
-
-/* Drawing order: back to front for sorted blending, front to back otherwise (the worst
- * case for blending with depth writes; the alpha test does not care). */
-static void order(int mode, const gt_camera *cam, int out[COUNT]) {
-    gt_back_to_front(cam->eye, boards[0].centre, sizeof boards[0], COUNT, out);
-    if (mode != SORTED)
-        for (int i = 0; i < COUNT / 2; ++i) {
-            const int t = out[i];
-            out[i] = out[COUNT - 1 - i], out[COUNT - 1 - i] = t;
+/* The camera sways sideways (each orientation reacts differently); the billboards in drawing
+ * order, GL's and the reference's: back to front for sorted blending, front to back otherwise
+ * (the worst case for blending with depth writes; the alpha test does not care). */
+typedef struct frame {
+    double projection[16], modelview[16];
+    int image[COUNT];
+    gt_ref_vertex v[COUNT][4];
+} frame;
+static frame make_frame(int mode, int width, int height) {
+    frame f;
+    static const double st[4][2] = {{-M, -M}, {1 + M, -M}, {1 + M, 1 + M}, {-M, 1 + M}};
+    const double eye[3] = {2.5 * sin(0.4 * (double)gt_demo_clock.ticks * GT_STEP), 3.2, 7.5},
+                 target[3] = {0, 1.0, 0}, top = 0.42, right = top * width / height;
+    gt_ref_matrix_identity(f.projection);
+    gt_ref_matrix_frustum(f.projection, -right, right, -top, top, 1, 40);
+    const gt_camera cam = gt_camera_look_at(eye, target, up_w, f.modelview);
+    int list[COUNT];
+    gt_back_to_front(cam.eye, centres[0], sizeof centres[0], COUNT, list);
+    for (int i = 0; i < COUNT; ++i) {
+        const int b = list[mode == SORTED ? i : COUNT - 1 - i], image = b % 2;
+        double c[4][3];
+        gt_billboard_corners(b / 2, &cam, centres[b], up_w, sizes[image][0], sizes[image][1], c);
+        f.image[i] = image;
+        for (int k = 0; k < 4; ++k) {
+            f.v[i][k] = gt_ref_vertex_at(c[k][0], c[k][1], c[k][2], 1);
+            f.v[i][k].texcoord[0][0] = st[k][0], f.v[i][k].texcoord[0][1] = st[k][1];
         }
+    }
+    return f;
 }
 
 static void init(void) {
-    gt_sprite_tree(images[0], TEX);
-    gt_sprite_cloud(images[1], TEX);
+    gt_sprite_tree(images[0], TEX), gt_sprite_cloud(images[1], TEX);
     glGenTextures(2, tex_ids);
     for (int i = 0; i < 2; ++i) {
         glBindTexture(GL_TEXTURE_2D, tex_ids[i]);
@@ -91,16 +81,14 @@ static void init(void) {
 }
 
 static void draw(const gt_value *opt, int width, int height) {
-    double projection[16], modelview[16];
-    const gt_camera cam = camera(width, height, projection, modelview);
-    int list[COUNT];
-    order(opt[TRANSPARENCY].gl, &cam, list);
+    const frame f = make_frame(opt[TRANSPARENCY].gl, width, height);
     glMatrixMode(GL_PROJECTION);
-    glLoadMatrixd(projection);
+    glLoadMatrixd(f.projection);
     glMatrixMode(GL_MODELVIEW);
-    glLoadMatrixd(modelview);
+    glLoadMatrixd(f.modelview);
     glClearColor(sky[0], sky[1], sky[2], sky[3]);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT); /* popped at the end */
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE); /* alpha stays 1: the image is opaque */
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
@@ -116,50 +104,32 @@ static void draw(const gt_value *opt, int width, int height) {
         glDepthMask(opt[TRANSPARENCY].gl == SORTED ? GL_FALSE : GL_TRUE);
     }
     for (int i = 0; i < COUNT; ++i) {
-        const billboard *b = &boards[list[i]];
-        double c[4][3];
-        gt_billboard_corners(b->orientation, &cam, b->centre, up_w, b->w, b->h, c);
-        glBindTexture(GL_TEXTURE_2D, tex_ids[b->image]);
-        /* clang-format off */
+        glBindTexture(GL_TEXTURE_2D, tex_ids[f.image[i]]);
         glBegin(GL_QUADS);
-        glTexCoord2f(-M, -M); glVertex3dv(c[0]);
-        glTexCoord2f(1 + M, -M); glVertex3dv(c[1]);
-        glTexCoord2f(1 + M, 1 + M); glVertex3dv(c[2]);
-        glTexCoord2f(-M, 1 + M); glVertex3dv(c[3]);
+        for (int k = 0; k < 4; ++k) {
+            glTexCoord2dv(f.v[i][k].texcoord[0]);
+            glVertex3dv(f.v[i][k].position);
+        }
         glEnd();
-        /* clang-format on */
     }
-    glDepthMask(GL_TRUE);
-    glDisable(GL_ALPHA_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_TEXTURE_2D);
-    glDisable(GL_DEPTH_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glPopAttrib(); /* the masks, tests and blending as they were */
 }
 
 /* The same quads, in the same order, through the same fragment operations (blend.hpp). */
 static void reference(const gt_value *opt, gt_expect *expect) {
     static gt_ref_texture *tex[2];
-    if (!tex[0]) {
-        gt_sprite_tree(images[0], TEX);
-        gt_sprite_cloud(images[1], TEX);
-        for (int i = 0; i < 2; ++i)
-            tex[i] = gt_ref_texture_2d(TEX, TEX, 4, images[i]);
-    }
-    double projection[16], modelview[16];
-    const gt_camera cam =
-        camera(gt_expect_width(expect), gt_expect_height(expect), projection, modelview);
-    int list[COUNT];
-    order(opt[TRANSPARENCY].gl, &cam, list);
+    if (!tex[0]) gt_sprite_tree(images[0], TEX), gt_sprite_cloud(images[1], TEX); /* as init() */
+    for (int i = 0; i < 2; ++i)
+        if (!tex[i]) tex[i] = gt_ref_texture_2d(TEX, TEX, 4, images[i]);
+    const frame f =
+        make_frame(opt[TRANSPARENCY].gl, gt_expect_width(expect), gt_expect_height(expect));
     gt_ref_sampler sampler = gt_ref_sampler_defaults();
     sampler.min_filter = sampler.mag_filter = GL_LINEAR;
     sampler.wrap_s = sampler.wrap_t = GL_CLAMP_TO_EDGE;
     gt_ref_texenv env = gt_ref_texenv_defaults();
     env.mode = GL_REPLACE;
     gt_ref_fragment_ops ops = gt_ref_fragment_ops_defaults();
-    ops.write_alpha = 0;
-    ops.depth_test = 1;
-    ops.depth_func = GL_LESS;
+    ops.write_alpha = 0, ops.depth_test = 1, ops.depth_func = GL_LESS;
     if (opt[TRANSPARENCY].gl == ALPHA_TEST) {
         ops.alpha_test = 1, ops.alpha_func = GL_GREATER, ops.alpha_ref = 0.1f;
     } else {
@@ -167,26 +137,14 @@ static void reference(const gt_value *opt, gt_expect *expect) {
         ops.depth_mask = opt[TRANSPARENCY].gl != SORTED;
     }
     gt_ref_canvas *canvas = gt_ref_canvas_begin(expect, sky);
-    static const double st[4][2] = {{-M, -M}, {1 + M, -M}, {1 + M, 1 + M}, {-M, 1 + M}};
-    for (int i = 0; i < COUNT; ++i) {
-        const billboard *b = &boards[list[i]];
-        double c[4][3];
-        gt_billboard_corners(b->orientation, &cam, b->centre, up_w, b->w, b->h, c);
-        gt_ref_vertex v[4];
-        memset(v, 0, sizeof v);
-        for (int k = 0; k < 4; ++k) {
-            for (int a = 0; a < 3; ++a)
-                v[k].position[a] = c[k][a];
-            v[k].position[3] = 1;
-            v[k].color[0] = v[k].color[1] = v[k].color[2] = v[k].color[3] = 1;
-            v[k].texcoord[0][0] = st[k][0], v[k].texcoord[0][1] = st[k][1], v[k].texcoord[0][3] = 1;
-        }
-        gt_ref_canvas_quad(canvas, projection, modelview, v, tex[b->image], &sampler, &env, &ops);
-    }
+    for (int i = 0; i < COUNT; ++i)
+        gt_ref_canvas_quad(canvas, f.projection, f.modelview, f.v[i], tex[f.image[i]], &sampler,
+                           &env, &ops);
     gt_ref_canvas_end(canvas);
 }
 
 GT_DEMO(.name = "billboards",
         .title = "Billboards: view-plane, viewpoint, axial; alpha test vs sorted blending",
         GT_OPTIONS(options), .width = 320, .height = 192, .needs_depth = 1, .gl_version = "1.4",
-        .init = init, .draw = draw, .update = update, .reset = reset, .reference = reference)
+        .init = init, .draw = draw, .update = gt_demo_clock_update, .reset = gt_demo_clock_reset,
+        .reference = reference)
