@@ -39,15 +39,6 @@ static const GLbyte M[64] = {  /* the slide's sprite, as written: rows bottom-up
 static const float cyan[4] = {0.0f, 1.0f, 1.0f, 1.0f};
 static unsigned char sheet[GT_SHEET_FRAMES * GT_SHEET_FRAME * GT_SHEET_FRAME * 4];
 
-/* Frame N is N - 1 steps of 1/60 s after reset() (fixed_step.h): any frame is reproducible. */
-static gt_clock anim;
-static void reset(void) {
-    anim = (gt_clock){0, 0};
-}
-static void update(double dt) {
-    gt_clock_advance(&anim, dt);
-}
-
 /* Where both sprites are at the current tick: whole window pixels, so no pixel centre lies
  * on a zoomed rectangle's edge, and inside the window (GL draws nothing from a raster position
  * outside it): a small window lowers M below its top edge and clips the map on the right. The
@@ -60,16 +51,14 @@ typedef struct layout {
     int frame;
 } layout;
 static layout place(double zoom, int width, int height) {
+    const long t = gt_demo_clock.ticks;
     const double wz = zoom > 1 ? zoom / 2 : 1, span = width - 2 * 16 - GT_SHEET_FRAME * wz;
-    layout l = {inside(16, width),
-                inside(fmin(72, height - 4 * zoom - 8), height),
-                16,
-                inside(8, height),
-                wz,
-                inside(width - 8 - GT_SHEET_FRAMES * GT_SHEET_FRAME, width),
-                inside(height - 8 - GT_SHEET_FRAME, height),
-                (int)(anim.ticks / 8 % GT_SHEET_FRAMES)};
-    l.walker_x = inside(l.walker_x + (double)(anim.ticks / 2 % (long)(span > 1 ? span : 1)), width);
+    layout l;
+    l.m_x = inside(16, width), l.m_y = inside(fmin(72, height - 4 * zoom - 8), height);
+    l.walker_x = inside(16 + (double)(t / 2 % (long)(span > 1 ? span : 1)), width);
+    l.walker_y = inside(8, height), l.walker_zoom = wz, l.frame = (int)(t / 8 % GT_SHEET_FRAMES);
+    l.sheet_x = inside(width - 8 - GT_SHEET_FRAMES * GT_SHEET_FRAME, width);
+    l.sheet_y = inside(height - 8 - GT_SHEET_FRAME, height);
     return l;
 }
 
@@ -119,10 +108,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     if (!made) gt_sprite_sheet_walk(sheet), made = 1;
     const layout l = place(opt[ZOOM].number, gt_expect_width(expect), gt_expect_height(expect));
     gt_ref_fragment_ops ops = gt_ref_fragment_ops_defaults();
-    ops.blend = 1;
-    ops.src_factor = opt[SRC].gl;
-    ops.dst_factor = opt[DST].gl;
-    ops.write_alpha = 0;
+    ops.blend = 1, ops.src_factor = opt[SRC].gl, ops.dst_factor = opt[DST].gl, ops.write_alpha = 0;
     gt_ref_canvas *canvas = gt_ref_canvas_begin(expect, cyan);
     const double z = opt[ZOOM].number;
     gt_ref_canvas_draw_pixels(canvas, l.m_x, l.m_y, z, z, 4, 4, GL_BYTE, M, 0, 0, 0, &ops);
@@ -136,4 +122,5 @@ static void reference(const gt_value *opt, gt_expect *expect) {
 
 GT_DEMO(.name = "sprites", .title = "Sprites: glDrawPixels, pixel zoom, blending, animation maps",
         GT_OPTIONS(options), .width = 256, .height = 128, .gl_version = "1.4", .init = init,
-        .draw = draw, .update = update, .reset = reset, .reference = reference)
+        .draw = draw, .update = gt_demo_clock_update, .reset = gt_demo_clock_reset,
+        .reference = reference)
