@@ -52,3 +52,6 @@ target_include_directories(gltexlab_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 target_compile_options(gltexlab_sim PRIVATE ${GLTEXLAB_WARNINGS} -ffp-contract=off) # bit-exact steps
 target_link_libraries(gltexlab_sim PUBLIC m)
 target_link_libraries(gltexlab_harness PUBLIC gltexlab_sim)
+
+# gt_draw.h: the reference's vertex lists drawn in GL, for every demo (branch short-a).
+target_sources(gltexlab_harness PRIVATE gt_draw.c)

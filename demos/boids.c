@@ -12,6 +12,7 @@
 #include "boids.h"
 #include "fixed_step.h"
 #include "gt_demo.h"
+#include "gt_draw.h"
 
 #include <GL/gl.h>
 #include <math.h>
@@ -31,22 +32,29 @@ static const double boid_colour[4] = {1.0, 0.85, 0.3, 1.0}, rock[4] = {0.45, 0.4
 static gt_flock flock;
 
 /* Frame N: the seed, WARMUP steps, then N - 1 steps of 1/60 s (fixed_step.h). */
-static gt_clock anim;
 static void reset(void) {
-    anim = (gt_clock){0, 0};
+    gt_demo_clock_reset();
     gt_flock_init(&flock, BOIDS, 1986);
     for (int i = 0; i < WARMUP; ++i)
         gt_flock_step(&flock, GT_STEP);
 }
 static void update(double dt) {
-    for (int n = gt_clock_advance(&anim, dt); n > 0; --n)
+    for (int n = gt_clock_advance(&gt_demo_clock, dt); n > 0; --n)
         gt_flock_step(&flock, GT_STEP);
 }
 
-/* The geometry, in the box's units, shared by draw() and reference(): a callback per
- * triangle (three corners and a colour). */
-typedef void (*emit_fn)(const double v[3][2], const double colour[4], void *data);
-static void scene(int view, emit_fn emit, void *data) {
+/* The geometry, in the box's units, shared by draw() and reference(): GL draws the very
+ * vertices the reference is given (gt_draw.h). */
+static gt_ref_vertex vertices[3 * (2 * GT_GRID_MAX_CELLS + GT_BOIDS_OBSTACLES * SIDES + BOIDS)];
+static int count;
+static void emit(const double p[3][2], const double colour[4]) {
+    for (int k = 0; k < 3; ++k, ++count) {
+        vertices[count] = gt_ref_vertex_at(p[k][0], p[k][1], 0, 1);
+        memcpy(vertices[count].color, colour, sizeof vertices[count].color);
+    }
+}
+static int scene(int view) {
+    count = 0;
     if (view == GRID) { /* each cell: two triangles, brighter the more boids it holds */
         static gt_grid grid;
         const gt_grid *g = &grid;
@@ -58,7 +66,7 @@ static void scene(int view, emit_fn emit, void *data) {
             const double shade[4] = {water[0] + 0.5 * k, water[1] + 0.3 * k, water[2] + 0.1 * k, 1};
             const double a[3][2] = {{x, y}, {x + g->cell, y}, {x + g->cell, y + g->cell}},
                          b[3][2] = {{x, y}, {x + g->cell, y + g->cell}, {x, y + g->cell}};
-            emit(a, shade, data), emit(b, shade, data);
+            emit(a, shade), emit(b, shade);
         }
     }
     for (int k = 0; k < GT_BOIDS_OBSTACLES; ++k)
@@ -68,7 +76,7 @@ static void scene(int view, emit_fn emit, void *data) {
             const double t[3][2] = {{o[0], o[1]},
                                     {o[0] + o[2] * cos(a0), o[1] + o[2] * sin(a0)},
                                     {o[0] + o[2] * cos(a1), o[1] + o[2] * sin(a1)}};
-            emit(t, rock, data);
+            emit(t, rock);
         }
     for (int i = 0; i < flock.count; ++i) {
         const double *p = flock.position[i], *v = flock.velocity[i], s = hypot(v[0], v[1]);
@@ -76,20 +84,14 @@ static void scene(int view, emit_fn emit, void *data) {
         const double t[3][2] = {{p[0] + 0.28 * f[0], p[1] + 0.28 * f[1]},
                                 {p[0] - 0.14 * f[0] - 0.1 * n[0], p[1] - 0.14 * f[1] - 0.1 * n[1]},
                                 {p[0] - 0.14 * f[0] + 0.1 * n[0], p[1] - 0.14 * f[1] + 0.1 * n[1]}};
-        emit(t, boid_colour, data);
+        emit(t, boid_colour);
     }
+    return count;
 }
 static void matrices(double projection[16], double modelview[16]) {
     gt_ref_matrix_identity(projection);
     gt_ref_matrix_ortho(projection, 0, flock.width, 0, flock.height, -1, 1);
     gt_ref_matrix_identity(modelview);
-}
-
-static void gl_triangle(const double v[3][2], const double colour[4], void *data) {
-    (void)data;
-    glColor4dv(colour);
-    for (int k = 0; k < 3; ++k)
-        glVertex2dv(v[k]);
 }
 
 static void draw(const gt_value *opt, int width, int height) {
@@ -102,20 +104,8 @@ static void draw(const gt_value *opt, int width, int height) {
     glLoadMatrixd(modelview);
     glClearColor(water[0], water[1], water[2], water[3]);
     glClear(GL_COLOR_BUFFER_BIT);
-    glBegin(GL_TRIANGLES);
-    scene(opt[VIEW].gl, gl_triangle, NULL);
-    glEnd();
+    gt_draw_vertices(GL_TRIANGLES, vertices, scene(opt[VIEW].gl));
     glColor4d(1, 1, 1, 1);
-}
-
-static void ref_triangle(const double v[3][2], const double colour[4], void *data) {
-    gt_ref_vertex t[3];
-    memset(t, 0, sizeof t);
-    for (int k = 0; k < 3; ++k) {
-        t[k].position[0] = v[k][0], t[k].position[1] = v[k][1], t[k].position[3] = 1;
-        memcpy(t[k].color, colour, sizeof t[k].color);
-    }
-    gt_ref_scene_triangle(data, t);
 }
 
 /* The same triangles in the same order, untextured (common/ref/scene.hpp). */
@@ -125,7 +115,9 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     gt_ref_scene *s = gt_ref_scene_begin(expect, water, projection, modelview);
     for (int u = 0; u < 3; ++u)
         gt_ref_scene_disable_unit(s, u);
-    scene(opt[VIEW].gl, ref_triangle, s);
+    const int n = scene(opt[VIEW].gl);
+    for (int k = 0; k < n; k += 3)
+        gt_ref_scene_triangle(s, &vertices[k]);
     gt_ref_scene_end(s);
 }
 
