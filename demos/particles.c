@@ -10,6 +10,7 @@
 #include "billboard.h"
 #include "fixed_step.h"
 #include "gt_demo.h"
+#include "gt_draw.h"
 #include "sprite_patterns.h"
 
 #include <GL/gl.h>
@@ -44,47 +45,37 @@ static void update(double dt) {
         gt_fountain_step(&fountain, GT_STEP);
 }
 
-/* The camera, and the particles back to front (over needs it; additive does not care), ties
- * by index: one order. */
-typedef struct frame {
-    double projection[16], modelview[16];
-    gt_camera cam;
-    int order[GT_PARTICLES_MAX];
-} frame;
-static frame make_frame(int width, int height) {
-    const double eye[3] = {0, 1.2, 3.6}, target[3] = {0, 0.75, 0}, top = 0.45,
-                 right = top * width / height;
-    frame f;
-    gt_ref_matrix_identity(f.projection);
-    gt_ref_matrix_frustum(f.projection, -right, right, -top, top, 1, 40);
-    f.cam = gt_camera_look_at(eye, target, up_w, f.modelview);
-    gt_back_to_front(f.cam.eye, fountain.p[0].position, sizeof fountain.p[0], fountain.count,
-                     f.order);
-    return f;
-}
-static void colour(const gt_particle *p, double c[4]) {
-    const double a = p->age / p->life;
-    c[0] = 1 - a / 2, c[1] = 1 - a / 4, c[2] = 1, c[3] = 1 - a;
-}
-/* The square of particle order[i]: a view-plane billboard of side SIZE (object coordinates),
- * or (sprite) the point sprite's, the window-space square of side POINT_SIZE around the point,
- * s from 0 to 1 left to right, t from 1 to 0 bottom to top (GL 2.1 eq. 3.4, origin upper
- * left), with the point's window z, in normalized device coordinates. */
-static void square(const frame *f, int i, int sprite, int w, int h, gt_ref_vertex v[4]) {
+/* The frame: the camera, and each particle's square back to front (over needs it; additive
+ * does not care; ties by index: one order), coloured by its age: a view-plane billboard of side
+ * SIZE (object coordinates), or (sprite) the point sprite's, the window-space square of side
+ * POINT_SIZE around the point, s from 0 to 1 left to right, t from 1 to 0 bottom to top (GL 2.1
+ * eq. 3.4, origin upper left), with the point's window z, in normalized device coordinates. */
+static gt_ref_vertex squares[4 * GT_PARTICLES_MAX]; /* GL's quads and the reference's */
+static int order[GT_PARTICLES_MAX];
+static gt_camera frame(int sprite, int w, int h, double projection[16], double modelview[16]) {
     static const double st[2][4][2] = {{{0, 0}, {1, 0}, {1, 1}, {0, 1}},
                                        {{0, 1}, {1, 1}, {1, 0}, {0, 0}}};
-    const gt_particle *p = &fountain.p[f->order[i]];
-    double c[4][4], q[4][3];
-    gt_billboard_corners(GT_BILLBOARD_VIEW_PLANE, &f->cam, p->position, up_w, SIZE, SIZE, q);
-    for (int k = 0; k < 4; ++k)
-        c[k][0] = q[k][0], c[k][1] = q[k][1], c[k][2] = q[k][2], c[k][3] = 1;
-    if (sprite)
-        gt_point_sprite_square(f->projection, f->modelview, p->position, POINT_SIZE, w, h, c);
-    for (int k = 0; k < 4; ++k) {
-        v[k] = gt_ref_vertex_at(c[k][0], c[k][1], c[k][2], c[k][3]);
-        colour(p, v[k].color);
-        v[k].texcoord[0][0] = st[sprite][k][0], v[k].texcoord[0][1] = st[sprite][k][1];
+    const double eye[3] = {0, 1.2, 3.6}, target[3] = {0, 0.75, 0}, top = 0.45, right = top * w / h;
+    gt_ref_matrix_identity(projection);
+    gt_ref_matrix_frustum(projection, -right, right, -top, top, 1, 40);
+    const gt_camera cam = gt_camera_look_at(eye, target, up_w, modelview);
+    gt_back_to_front(cam.eye, fountain.p[0].position, sizeof fountain.p[0], fountain.count, order);
+    for (int i = 0; i < fountain.count; ++i) {
+        const gt_particle *p = &fountain.p[order[i]];
+        const double a = p->age / p->life;
+        double c[4][4], q[4][3];
+        gt_billboard_corners(GT_BILLBOARD_VIEW_PLANE, &cam, p->position, up_w, SIZE, SIZE, q);
+        for (int k = 0; k < 4; ++k)
+            c[k][0] = q[k][0], c[k][1] = q[k][1], c[k][2] = q[k][2], c[k][3] = 1;
+        if (sprite) gt_point_sprite_square(projection, modelview, p->position, POINT_SIZE, w, h, c);
+        for (int k = 0; k < 4; ++k) {
+            gt_ref_vertex *v = &squares[4 * i + k];
+            *v = gt_ref_vertex_at(c[k][0], c[k][1], c[k][2], c[k][3]);
+            v->color[0] = 1 - a / 2, v->color[1] = 1 - a / 4, v->color[3] = 1 - a;
+            v->texcoord[0][0] = st[sprite][k][0], v->texcoord[0][1] = st[sprite][k][1];
+        }
     }
+    return cam;
 }
 
 static void init(void) {
@@ -98,12 +89,13 @@ static void init(void) {
 }
 
 static void draw(const gt_value *opt, int width, int height) {
-    const frame f = make_frame(width, height);
-    double c[4];
+    const int sprites = opt[PRIMITIVE].gl == GL_POINT_SPRITE;
+    double projection[16], modelview[16];
+    frame(sprites, width, height, projection, modelview);
     glMatrixMode(GL_PROJECTION);
-    glLoadMatrixd(f.projection);
+    glLoadMatrixd(projection);
     glMatrixMode(GL_MODELVIEW);
-    glLoadMatrixd(f.modelview);
+    glLoadMatrixd(modelview);
     glClearColor(night[0], night[1], night[2], night[3]);
     glClear(GL_COLOR_BUFFER_BIT);
     glPushAttrib(GL_ENABLE_BIT | GL_COLOR_BUFFER_BIT | GL_CURRENT_BIT); /* popped at the end */
@@ -112,29 +104,18 @@ static void draw(const gt_value *opt, int width, int height) {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glEnable(GL_BLEND);
     glBlendFunc(GL_SRC_ALPHA, opt[BLEND].gl);
-    if (opt[PRIMITIVE].gl == GL_POINT_SPRITE) {
+    if (sprites) {
         glEnable(GL_POINT_SPRITE);
         glTexEnvi(GL_POINT_SPRITE, GL_COORD_REPLACE, GL_TRUE); /* s, t across the square */
         glPointSize((float)POINT_SIZE);
         glBegin(GL_POINTS);
         for (int i = 0; i < fountain.count; ++i) {
-            colour(&fountain.p[f.order[i]], c);
-            glColor4dv(c);
-            glVertex3dv(fountain.p[f.order[i]].position);
+            glColor4dv(squares[4 * i].color);
+            glVertex3dv(fountain.p[order[i]].position);
         }
         glEnd();
-    } else {
-        glBegin(GL_QUADS); /* view-plane aligned billboards */
-        for (int i = 0; i < fountain.count; ++i) {
-            gt_ref_vertex v[4];
-            square(&f, i, 0, width, height, v);
-            glColor4dv(v[0].color);
-            for (int k = 0; k < 4; ++k) {
-                glTexCoord2dv(v[k].texcoord[0]);
-                glVertex3dv(v[k].position);
-            }
-        }
-        glEnd();
+    } else { /* view-plane aligned billboards */
+        gt_draw_vertices(GL_QUADS, squares, 4 * fountain.count);
     }
     glPopAttrib(); /* colour, masks, blending and enables as they were */
 }
@@ -144,10 +125,9 @@ static void draw(const gt_value *opt, int width, int height) {
 static void reference(const gt_value *opt, gt_expect *expect) {
     static gt_ref_texture *tex;
     if (!tex) gt_sprite_glow(glow, TEX), tex = gt_ref_texture_2d(TEX, TEX, 4, glow);
-    const int w = gt_expect_width(expect), h = gt_expect_height(expect);
     const int sprites = opt[PRIMITIVE].gl == GL_POINT_SPRITE;
-    const frame f = make_frame(w, h);
-    double identity[16];
+    double projection[16], modelview[16], identity[16];
+    frame(sprites, gt_expect_width(expect), gt_expect_height(expect), projection, modelview);
     gt_ref_matrix_identity(identity);
     gt_ref_sampler sampler = gt_ref_sampler_defaults();
     sampler.min_filter = sampler.mag_filter = GL_LINEAR;
@@ -156,12 +136,9 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     ops.blend = 1, ops.src_factor = GL_SRC_ALPHA, ops.dst_factor = opt[BLEND].gl,
     ops.write_alpha = 0;
     gt_ref_canvas *canvas = gt_ref_canvas_begin(expect, night);
-    for (int i = 0; i < fountain.count; ++i) {
-        gt_ref_vertex v[4];
-        square(&f, i, sprites, w, h, v);
-        gt_ref_canvas_quad(canvas, sprites ? identity : f.projection,
-                           sprites ? identity : f.modelview, v, tex, &sampler, &env, &ops);
-    }
+    for (int i = 0; i < fountain.count; ++i)
+        gt_ref_canvas_quad(canvas, sprites ? identity : projection, sprites ? identity : modelview,
+                           &squares[4 * i], tex, &sampler, &env, &ops);
     gt_ref_canvas_end(canvas);
 }
 
