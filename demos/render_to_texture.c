@@ -10,6 +10,7 @@
  * Try: build/demos/render_to_texture --set filter=linear */
 #include "fixed_step.h"
 #include "gt_demo.h"
+#include "gt_draw.h"
 #include "test_card.h"
 
 #include <GL/gl.h>
@@ -30,8 +31,8 @@ static GLuint tex_id, fbo;
 
 /* Quad q of the final image in clip coordinates (GL draws them with identity matrices): q = -1
  * the monitor in perspective, q = k >= 0 level k at 1:1 along the bottom (level 0 at 2:1). */
-static void quad_corners(int q, int w, int h, double clip[4][4]) {
-    double p[16], m[16], eye[4];
+static void quad(int q, int w, int h, gt_ref_vertex v[4]) {
+    double p[16], m[16], eye[4], clip[4];
     gt_ref_matrix_identity(p);
     gt_ref_matrix_frustum(p, -0.5 * w / h, 0.5 * w / h, -0.5, 0.5, 1, 20);
     gt_ref_matrix_identity(m);
@@ -40,13 +41,15 @@ static void quad_corners(int q, int w, int h, double clip[4][4]) {
     int x = 8, side = 2 * SIZE; /* level 0 twice: magnified */
     for (int k = 0; k < q; ++k)
         x += side + 6, side = SIZE >> (k + 1);
-    for (int k = 0; k < 4; ++k) {
-        const double corner[4] = {2 * st[k][0] - 1, 1.5 * st[k][1] - 0.75, 0, 1};
+    for (int k = 0; k < 4; ++k) { /* the monitor's corner, or the window pixel (x, 8) + side st */
+        const double corner[4] = {2 * st[k][0] - 1, 1.5 * st[k][1] - 0.75, 0, 1},
+                     pixel[4] = {2.0 * (x + side * st[k][0]) / w - 1,
+                                 2.0 * (8 + side * st[k][1]) / h - 1, 0, 1};
         gt_ref_matrix_transform(m, corner, eye);
-        gt_ref_matrix_transform(p, eye, clip[k]);
-        if (q < 0) continue;
-        clip[k][0] = 2.0 * (x + side * st[k][0]) / w - 1; /* window pixels (x, 8) + side st */
-        clip[k][1] = 2.0 * (8 + side * st[k][1]) / h - 1, clip[k][2] = 0, clip[k][3] = 1;
+        gt_ref_matrix_transform(p, eye, clip);
+        const double *c = q < 0 ? clip : pixel;
+        v[k] = gt_ref_vertex_at(c[0], c[1], c[2], c[3]);
+        v[k].texcoord[0][0] = st[k][0], v[k].texcoord[0][1] = st[k][1];
     }
 }
 
@@ -101,14 +104,9 @@ static void draw(const gt_value *opt, int width, int height) {
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
             glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST_MIPMAP_NEAREST);
         }
-        double clip[4][4];
-        quad_corners(q, width, height, clip);
-        glBegin(GL_QUADS);
-        for (int k = 0; k < 4; ++k) {
-            glTexCoord2dv(st[k]);
-            glVertex4dv(clip[k]);
-        }
-        glEnd();
+        gt_ref_vertex v[4];
+        quad(q, width, height, v);
+        gt_draw_vertices(GL_QUADS, v, 4);
     }
     glDisable(GL_TEXTURE_2D);
 }
@@ -121,7 +119,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     gt_test_card_texels(r, gt_test_card(gt_demo_clock.ticks, r), texels);
     gt_ref_texture *tex = gt_ref_texture_2d(SIZE, SIZE, 4, texels);
     gt_ref_texture_generate_mipmaps(expect, tex);
-    double identity[16], clip[4][4];
+    double identity[16];
     gt_ref_matrix_identity(identity);
     gt_ref_scene *s = gt_ref_scene_begin(expect, grey, identity, identity);
     gt_ref_texenv env = gt_ref_texenv_defaults();
@@ -131,12 +129,8 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     for (int q = -1; q < LEVELS; ++q) {
         if (q == 0) smp.mag_filter = GL_NEAREST, smp.min_filter = GL_NEAREST_MIPMAP_NEAREST;
         gt_ref_scene_unit(s, 0, tex, &smp, &env);
-        quad_corners(q, gt_expect_width(expect), gt_expect_height(expect), clip);
         gt_ref_vertex v[4];
-        for (int k = 0; k < 4; ++k) {
-            v[k] = gt_ref_vertex_at(clip[k][0], clip[k][1], clip[k][2], clip[k][3]);
-            v[k].texcoord[0][0] = st[k][0], v[k].texcoord[0][1] = st[k][1];
-        }
+        quad(q, gt_expect_width(expect), gt_expect_height(expect), v);
         gt_ref_scene_quad(s, v);
     }
     gt_ref_scene_end(s);
