@@ -13,6 +13,7 @@
 #include "billboard.h"
 #include "fixed_step.h"
 #include "gt_demo.h"
+#include "gt_draw.h"
 #include "sprite_patterns.h"
 
 #include <GL/gl.h>
@@ -105,12 +106,7 @@ static void draw(const gt_value *opt, int width, int height) {
     }
     for (int i = 0; i < COUNT; ++i) {
         glBindTexture(GL_TEXTURE_2D, tex_ids[f.image[i]]);
-        glBegin(GL_QUADS);
-        for (int k = 0; k < 4; ++k) {
-            glTexCoord2dv(f.v[i][k].texcoord[0]);
-            glVertex3dv(f.v[i][k].position);
-        }
-        glEnd();
+        gt_draw_vertices(GL_QUADS, f.v[i], 4);
     }
     glPopAttrib(); /* the masks, tests and blending as they were */
 }
