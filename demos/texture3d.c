@@ -44,51 +44,58 @@ static const int walls[5][4] = {
 static const unsigned char wall_rgb[5][3] = {
     {235, 225, 200}, {190, 160, 130}, {245, 245, 240}, {170, 195, 225}, {225, 180, 165}};
 static gt_env_mesh sphere;
-static int order[2048];
+static int order[2048], ball_count;
+static gt_ref_vertex room_vertices[20], ball_vertices[3 * 2048]; /* GL's and the reference's */
+static double projection[16], room[16], ball_modelview[16];
 
-/* A wall's corner: its place in the room is its place in the light's block. */
-static void wall_vertex(int wall, int k, gt_ref_vertex *v) {
-    *v = (gt_ref_vertex){{0, 0, 0, 1}, {0, 0, 0, 1}, {{0, 0, 0, 1}}};
-    for (int c = 0; c < 3; ++c) {
-        const int bit = walls[wall][k] >> c & 1;
-        v->position[c] = bit ? room_max[c] : room_min[c];
-        v->texcoord[0][c] = bit;
-        v->color[c] = wall_rgb[wall][c] / 255.0;
-    }
-}
-/* A point of the unit ball: carved out of the block [-1, 1]^3 of wood. */
-static void ball_vertex(int triangle, int k, gt_ref_vertex *v) {
-    const double *p = sphere.vertices[3 * triangle + k].position;
-    *v = (gt_ref_vertex){{p[0], p[1], p[2], 1}, {1, 1, 1, 1}, {{0, 0, 0, 1}}};
-    for (int c = 0; c < 3; ++c)
-        v->texcoord[0][c] = (p[c] + 1) / 2;
-}
-static void gl_vertex(const gt_ref_vertex *v) {
-    glColor4dv(v->color);
-    glTexCoord3dv(v->texcoord[0]);
-    glVertex3dv(v->position);
-}
-
-static void matrices(double projection[16], double room[16], double ball_modelview[16]) {
+/* Once, for init() and reference(): the texels, the matrices and the vertices. A wall's
+ * corner: its place in the room is its place in the light's block. The ball (it does not
+ * move): the unit sphere's front faces, each point carved out of the block [-1, 1]^3 of wood. */
+static void make_scene(void) {
+    if (sphere.vertices) return;
+    gt_solid_room_light(light, sizes[LIGHT], room_min, room_max, lamp, ball);
+    gt_solid_wood(wood, sizes[WOOD]);
+    sphere = gt_env_sphere(16, 32);
     gt_ref_matrix_identity(projection);
     gt_ref_matrix_frustum(projection, -0.6, 0.6, -0.45, 0.45, 1, 20);
     gt_ref_matrix_identity(room);
     gt_ref_matrix_rotate(room, 10, 1, 0, 0); /* from a little above, looking down */
     gt_ref_matrix_translate(room, 0, -0.4, 0);
-    memcpy(ball_modelview, room, 16 * sizeof(double));
+    memcpy(ball_modelview, room, sizeof room);
     gt_ref_matrix_translate(ball_modelview, ball[0], ball[1], ball[2]);
     gt_ref_matrix_scale(ball_modelview, ball[3], ball[3], ball[3]);
+    for (int k = 0; k < 20; ++k) {
+        gt_ref_vertex *v = &room_vertices[k];
+        *v = gt_ref_vertex_at(0, 0, 0, 1);
+        for (int c = 0; c < 3; ++c) {
+            const int bit = walls[k / 4][k % 4] >> c & 1;
+            v->position[c] = bit ? room_max[c] : room_min[c];
+            v->texcoord[0][c] = bit;
+            v->color[c] = wall_rgb[k / 4][c] / 255.0;
+        }
+    }
+    ball_count = gt_env_front_triangles(&sphere, ball_modelview, order);
+    for (int k = 0; k < 3 * ball_count; ++k) {
+        const double *p = sphere.vertices[3 * order[k / 3] + k % 3].position;
+        ball_vertices[k] = gt_ref_vertex_at(p[0], p[1], p[2], 1);
+        for (int c = 0; c < 3; ++c)
+            ball_vertices[k].texcoord[0][c] = (p[c] + 1) / 2;
+    }
 }
 
-static void make_textures(void) { /* once: init() per context and reference() share them */
-    if (sphere.vertices) return;
-    gt_solid_room_light(light, sizes[LIGHT], room_min, room_max, lamp, ball);
-    gt_solid_wood(wood, sizes[WOOD]);
-    sphere = gt_env_sphere(16, 32);
+/* glTexCoord3d: each vertex's place in the block. */
+static void gl_vertices(GLenum mode, const gt_ref_vertex *v, int count) {
+    glBegin(mode);
+    for (int k = 0; k < count; ++k) {
+        glColor4dv(v[k].color);
+        glTexCoord3dv(v[k].texcoord[0]);
+        glVertex3dv(v[k].position);
+    }
+    glEnd();
 }
 
 static void init(void) {
-    make_textures();
+    make_scene();
     glGenTextures(2, tex);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     for (int k = 0; k < 2; ++k) {
@@ -104,9 +111,6 @@ static void init(void) {
 
 static void draw(const gt_value *opt, int width, int height) {
     (void)width, (void)height;
-    double projection[16], room[16], ball_modelview[16];
-    gt_ref_vertex v;
-    matrices(projection, room, ball_modelview);
     glClearColor(clear_color[0], clear_color[1], clear_color[2], clear_color[3]);
     glClear(GL_COLOR_BUFFER_BIT);
     glMatrixMode(GL_PROJECTION);
@@ -121,28 +125,17 @@ static void draw(const gt_value *opt, int width, int height) {
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glEnable(GL_TEXTURE_3D);
     glBindTexture(GL_TEXTURE_3D, tex[LIGHT]);
-    glBegin(GL_QUADS);
-    for (int k = 0; k < 20; ++k) {
-        wall_vertex(k / 4, k % 4, &v);
-        gl_vertex(&v);
-    }
-    glEnd();
+    gl_vertices(GL_QUADS, room_vertices, 20);
     glLoadMatrixd(ball_modelview);
     glBindTexture(GL_TEXTURE_3D, tex[WOOD]);
-    const int n = gt_env_front_triangles(&sphere, ball_modelview, order);
-    glBegin(GL_TRIANGLES);
-    for (int k = 0; k < 3 * n; ++k) {
-        ball_vertex(order[k / 3], k % 3, &v);
-        gl_vertex(&v);
-    }
-    glEnd();
+    gl_vertices(GL_TRIANGLES, ball_vertices, 3 * ball_count);
     glDisable(GL_TEXTURE_3D);
 }
 
 /* The same walls, ball, texels and levels (this driver's glGenerateMipmap) and filters. */
 static void reference(const gt_value *opt, gt_expect *expect) {
     static gt_ref_texture *textures[2];
-    make_textures();
+    make_scene();
     for (int k = 0; k < 2 && !textures[1]; ++k) { /* once */
         textures[k] =
             gt_ref_texture_image(GL_TEXTURE_3D, GL_RGB, sizes[k], sizes[k], sizes[k], texels[k]);
@@ -150,27 +143,16 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     }
     gt_ref_sampler sampler = gt_ref_sampler_defaults();
     sampler.wrap_s = sampler.wrap_t = sampler.wrap_r = GL_CLAMP_TO_EDGE;
-    sampler.mag_filter = mag_filter(opt[FILTER].gl);
-    sampler.min_filter = opt[FILTER].gl;
+    sampler.mag_filter = mag_filter(opt[FILTER].gl), sampler.min_filter = opt[FILTER].gl;
     const gt_ref_texenv env = gt_ref_texenv_defaults(); /* GL_MODULATE */
-    double projection[16], room[16], ball_modelview[16];
-    gt_ref_vertex v[4];
-    matrices(projection, room, ball_modelview);
     gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, projection, room);
     gt_ref_scene_unit(scene, 0, textures[LIGHT], &sampler, &env);
-    for (int w = 0; w < 5; ++w) {
-        for (int k = 0; k < 4; ++k)
-            wall_vertex(w, k, &v[k]);
-        gt_ref_scene_quad(scene, v);
-    }
+    for (int w = 0; w < 5; ++w)
+        gt_ref_scene_quad(scene, &room_vertices[4 * w]);
     gt_ref_scene_modelview(scene, ball_modelview);
     gt_ref_scene_unit(scene, 0, textures[WOOD], &sampler, &env);
-    const int n = gt_env_front_triangles(&sphere, ball_modelview, order);
-    for (int t = 0; t < n; ++t) {
-        for (int k = 0; k < 3; ++k)
-            ball_vertex(order[t], k, &v[k]);
-        gt_ref_scene_triangle(scene, v);
-    }
+    for (int t = 0; t < ball_count; ++t)
+        gt_ref_scene_triangle(scene, &ball_vertices[3 * t]);
     gt_ref_scene_end(scene);
 }
 
