@@ -55,3 +55,4 @@ target_link_libraries(gltexlab_harness PUBLIC gltexlab_sim)
 
 # gt_draw.h: the reference's vertex lists drawn in GL, for every demo (branch short-a).
 target_sources(gltexlab_harness PRIVATE gt_draw.c)
+target_link_libraries(gltexlab_harness PUBLIC gltexlab_textures) # gt_draw_test_card

@@ -1,6 +1,8 @@
 /* gt_draw.h: gt_ref_vertex lists in GL. */
 #include "gt_draw.h"
 
+#include "test_card.h"
+
 #include <GL/gl.h>
 
 void gt_draw_vertices(int mode, const gt_ref_vertex *v, int count) {
@@ -11,4 +13,35 @@ void gt_draw_vertices(int mode, const gt_ref_vertex *v, int count) {
         glVertex4dv(v[k].position);
     }
     glEnd();
+}
+
+void gt_draw_mesh(const gt_env_mesh *mesh) {
+    glBegin(GL_TRIANGLES);
+    for (int k = 0; k < 3 * mesh->triangle_count; ++k) {
+        const gt_env_vertex *v = &mesh->vertices[k];
+        glTexCoord2f((float)v->texcoord[0], (float)v->texcoord[1]);
+        glNormal3dv(v->normal);
+        glVertex3dv(v->position);
+    }
+    glEnd();
+}
+
+void gt_draw_test_card(long tick) {
+    gt_card_rect r[GT_CARD_RECTS];
+    const int n = gt_test_card(tick, r);
+    glViewport(0, 0, GT_CARD_SIZE, GT_CARD_SIZE);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, GT_CARD_SIZE, 0, GT_CARD_SIZE, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+    glDisable(GL_TEXTURE_2D);
+    glBegin(GL_QUADS);
+    for (int i = 0; i < n; ++i) {
+        glColor4ubv(r[i].rgba);
+        glVertex2i(r[i].x0, r[i].y0), glVertex2i(r[i].x1, r[i].y0);
+        glVertex2i(r[i].x1, r[i].y1), glVertex2i(r[i].x0, r[i].y1);
+    }
+    glEnd();
+    glColor4ub(255, 255, 255, 255);
 }

@@ -5,6 +5,7 @@
 #ifndef GT_DRAW_H
 #define GT_DRAW_H
 
+#include "env_patterns.h"
 #include "gt_ref.h"
 
 #ifdef __cplusplus
@@ -14,6 +15,17 @@ extern "C" {
 /* glBegin(mode); per vertex glColor4dv(color), glTexCoord4dv(texcoord[0]) (unit 0, q included)
  * and glVertex4dv(position); glEnd(). The latitudes are the reference's only. */
 void gt_draw_vertices(int mode, const gt_ref_vertex *v, int count);
+
+/* glBegin(GL_TRIANGLES); per vertex of the mesh, in its order, glTexCoord2f(s, t) (in float),
+ * glNormal3dv and glVertex3dv; glEnd(). */
+void gt_draw_mesh(const gt_env_mesh *mesh);
+
+/* The test card of textures/test_card.h at animation tick `tick` into the bound framebuffer,
+ * GT_CARD_SIZE square: glViewport(0, 0, GT_CARD_SIZE, GT_CARD_SIZE), glOrtho over its texels
+ * (the modelview the identity, current), GL_TEXTURE_2D disabled, one glBegin(GL_QUADS) of a
+ * glColor4ubv and four glVertex2i per rectangle, then the current colour white again: every
+ * edge on whole texels, so it writes exactly gt_test_card_texels' bytes. */
+void gt_draw_test_card(long tick);
 
 #ifdef __cplusplus
 }

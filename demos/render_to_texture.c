@@ -66,25 +66,9 @@ static void init(void) {
 }
 
 static void draw(const gt_value *opt, int width, int height) {
-    gt_card_rect r[GT_CARD_RECTS];
-    const int n = gt_test_card(gt_demo_clock.ticks, r);
-    /* 1. Into the texture: the card with flat colours, in texel coordinates. */
+    /* 1. Into the texture: the card with flat colours, in texel coordinates (gt_draw.h). */
     glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, fbo);
-    glViewport(0, 0, SIZE, SIZE);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, SIZE, 0, SIZE, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-    glDisable(GL_TEXTURE_2D);
-    glBegin(GL_QUADS);
-    for (int i = 0; i < n; ++i) {
-        glColor4ubv(r[i].rgba);
-        glVertex2i(r[i].x0, r[i].y0), glVertex2i(r[i].x1, r[i].y0);
-        glVertex2i(r[i].x1, r[i].y1), glVertex2i(r[i].x0, r[i].y1);
-    }
-    glEnd();
-    glColor4ub(255, 255, 255, 255);
+    gt_draw_test_card(gt_demo_clock.ticks);
     /* 2. Back to the harness's framebuffer (not 0); the mipmaps from the new level 0. */
     glBindFramebufferEXT(GL_FRAMEBUFFER_EXT, gt_target_framebuffer());
     glViewport(0, 0, width, height);
