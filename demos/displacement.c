@@ -10,6 +10,7 @@
  * Try:  ./gltexlab show displacement --set view=side */
 #include "env_patterns.h"
 #include "gt_demo.h"
+#include "gt_draw.h"
 #include "gt_shader.h"
 
 #include <GL/gl.h>
@@ -94,14 +95,7 @@ static void draw(const gt_value *opt, int width, int height) {
         glMatrixMode(GL_MODELVIEW);
         glLoadMatrixd(modelview);
         glUniform1f(depth_uniform, right ? 0.0f : depth); /* right: bump mapping's flat grid */
-        glBegin(GL_TRIANGLES);
-        for (int k = 0; k < 3 * grid.triangle_count; ++k) {
-            const gt_env_vertex *v = &grid.vertices[k];
-            glTexCoord2f((float)v->texcoord[0], (float)v->texcoord[1]);
-            glNormal3dv(v->normal);
-            glVertex2d(v->position[0], v->position[1]);
-        }
-        glEnd();
+        gt_draw_mesh(&grid); /* glTexCoord2f, glNormal3dv, glVertex3dv per vertex (gt_draw.h) */
     }
     glUseProgram(0);
 }
@@ -109,18 +103,6 @@ static void draw(const gt_value *opt, int width, int height) {
 /* Per vertex what the shader computes: the height as the sampler returns it at LOD 0, whose
  * interval (times depth, plus the float rounding of depth * h) is the position's latitude, and
  * the lit colour with its float latitude (common/ref lighting); the triangle takes the largest. */
-static void shade(gt_expect *expect, const gt_ref_texture *texture, const gt_ref_sampler *sampler,
-                  const gt_ref_lighting *lighting, const double modelview[16], double d,
-                  const gt_env_vertex *m, gt_ref_vertex *v) {
-    const double one[4] = {1, 1, 1, 1};
-    double h[4], lo[4], hi[4];
-    gt_ref_texture_lookup_lod(expect, texture, sampler, m->texcoord[0], m->texcoord[1], 0.0, h, lo,
-                              hi);
-    *v = gt_ref_vertex_at(m->position[0], m->position[1], d * h[0], 1);
-    v->position_error = d * fmax(hi[0] - h[0], h[0] - lo[0]) + d * h[0] / (1 << 24);
-    gt_ref_vertex_light(expect, lighting, modelview, m->normal, one, v);
-}
-
 static void reference(const gt_value *opt, gt_expect *expect) {
     static gt_ref_texture *texture;
     if (!texture)
@@ -141,12 +123,17 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     for (int right = 0; right < 2; ++right) {
         matrices(opt[VIEW].gl, right, projection, modelview);
         gt_ref_scene_projection(scene, projection);
-        for (int t = 0; t < grid.triangle_count; ++t) {
-            gt_ref_vertex v[3];
-            for (int k = 0; k < 3; ++k)
-                shade(expect, texture, &sampler, &lighting, modelview, right ? 0.0 : depth,
-                      &grid.vertices[3 * t + k], &v[k]);
-            gt_ref_scene_triangle(scene, v);
+        const double d = right ? 0.0 : depth, one[4] = {1, 1, 1, 1};
+        gt_ref_vertex v[3];
+        for (int k = 0; k < 3 * grid.triangle_count; ++k) {
+            const gt_env_vertex *m = &grid.vertices[k];
+            double h[4], lo[4], hi[4];
+            gt_ref_texture_lookup_lod(expect, texture, &sampler, m->texcoord[0], m->texcoord[1],
+                                      0.0, h, lo, hi);
+            v[k % 3] = gt_ref_vertex_at(m->position[0], m->position[1], d * h[0], 1);
+            v[k % 3].position_error = d * fmax(hi[0] - h[0], h[0] - lo[0]) + d * h[0] / (1 << 24);
+            gt_ref_vertex_light(expect, &lighting, modelview, m->normal, one, &v[k % 3]);
+            if (k % 3 == 2) gt_ref_scene_triangle(scene, v);
         }
     }
     gt_ref_scene_end(scene);
