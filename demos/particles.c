@@ -52,7 +52,7 @@ static void update(double dt) {
  * eq. 3.4, origin upper left), with the point's window z, in normalized device coordinates. */
 static gt_ref_vertex squares[4 * GT_PARTICLES_MAX]; /* GL's quads and the reference's */
 static int order[GT_PARTICLES_MAX];
-static gt_camera frame(int sprite, int w, int h, double projection[16], double modelview[16]) {
+static void frame(int sprite, int w, int h, double projection[16], double modelview[16]) {
     static const double st[2][4][2] = {{{0, 0}, {1, 0}, {1, 1}, {0, 1}},
                                        {{0, 1}, {1, 1}, {1, 0}, {0, 0}}};
     const double eye[3] = {0, 1.2, 3.6}, target[3] = {0, 0.75, 0}, top = 0.45, right = top * w / h;
@@ -75,7 +75,6 @@ static gt_camera frame(int sprite, int w, int h, double projection[16], double m
             v->texcoord[0][0] = st[sprite][k][0], v->texcoord[0][1] = st[sprite][k][1];
         }
     }
-    return cam;
 }
 
 static void init(void) {
