@@ -1,7 +1,7 @@
 /* Vertices drawn in GL exactly as the reference is given them (gt_ref_vertex, gt_ref.h), so
  * draw() and reference() share one list and cannot drift apart. For the geometry a slide draws
- * without being about it (a billboard's quad, a room's walls, a boid): the slide's own state
- * calls stay in the demo. */
+ * without being about it (a billboard's quad, a monitor's quad, a boid): the slide's own
+ * state calls stay in the demo. */
 #ifndef GT_DRAW_H
 #define GT_DRAW_H
 
@@ -13,7 +13,8 @@ extern "C" {
 #endif
 
 /* glBegin(mode); per vertex glColor4dv(color), glTexCoord4dv(texcoord[0]) (unit 0, q included)
- * and glVertex4dv(position); glEnd(). The latitudes are the reference's only. */
+ * and glVertex4dv(position); glEnd(). The latitudes are the reference's only; the last
+ * vertex's colour and texture coordinates stay current. */
 void gt_draw_vertices(int mode, const gt_ref_vertex *v, int count);
 
 /* glBegin(GL_TRIANGLES); per vertex of the mesh, in its order, glTexCoord2f(s, t) (in float),
