@@ -31,10 +31,11 @@ target_compile_options(gltexlab_backends PRIVATE ${GLTEXLAB_WARNINGS})
 target_link_libraries(gltexlab_backends PUBLIC
   PkgConfig::OSMesa gltexlab_glu OpenGL::EGL gltexlab_verify)
 
-# The harness: main(), command line, headless runs, the window. Linked into every demo.
+# The harness: main(), command line, headless runs, the window, and the C helpers the demos
+# share (gt_env_gl: meshes and halves; gt_draw: vertex lists drawn in GL). Linked into every demo.
 add_library(gltexlab_harness STATIC main.cpp cli.cpp variants.cpp headless.cpp window.cpp
   gl_checks.cpp overlay.cpp report_csv.cpp view.cpp shader.cpp shader_mutation.cpp notes.cpp
-  gt_env_gl.c)
+  gt_env_gl.c gt_draw.c)
 target_include_directories(gltexlab_harness PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(gltexlab_harness PRIVATE
   GT_REFERENCE_DIR="${PROJECT_SOURCE_DIR}/reference_images"
@@ -53,7 +54,3 @@ target_include_directories(gltexlab_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/sim)
 target_compile_options(gltexlab_sim PRIVATE ${GLTEXLAB_WARNINGS} -ffp-contract=off) # bit-exact steps
 target_link_libraries(gltexlab_sim PUBLIC m)
 target_link_libraries(gltexlab_harness PUBLIC gltexlab_sim)
-
-# gt_draw.h: the reference's vertex lists drawn in GL, for every demo (branch short-a).
-target_sources(gltexlab_harness PRIVATE gt_draw.c)
-target_link_libraries(gltexlab_harness PUBLIC gltexlab_textures) # gt_draw_test_card
