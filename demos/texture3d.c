@@ -1,6 +1,6 @@
 /* Slides "More...: 3D textures" and "2D texture vs 3D texture": a texture can be a block of
- * texels, indexed by (s, t, r). glTexImage3D uploads it; glTexCoord3d gives each vertex its
- * place in the block.
+ * texels, indexed by (s, t, r). glTexImage3D uploads it; glTexCoord (s, t, r) gives each vertex
+ * its place in the block (the vertex lists below, drawn by gt_draw_vertices).
  * Carve the object out of a block: the ball's texture coordinates are its own points,
  * (s, t, r) = (p + 1) / 2, so the wood's rings run through it with no seam and no stretch.
  * Store light in a room: a 32^3 volume holds the lamp's light at every point of the room, the
@@ -12,6 +12,7 @@
  * Try:  ./gltexlab show texture3d --set filter=nearest */
 #include "env_patterns.h"
 #include "gt_demo.h"
+#include "gt_draw.h"
 #include "solid_patterns.h"
 
 #include <GL/gl.h>
@@ -25,9 +26,7 @@ static const gt_choice filters[] = {{"linear_mipmap_linear", GL_LINEAR_MIPMAP_LI
 static const gt_option options[] = {
     {"filter", 'f', "GL_TEXTURE_MIN_FILTER (MAG: NEAREST or LINEAR)", GT_TOKENS(filters)}};
 /* Magnified, GL_NEAREST shows the texels as cubes; the mipmapped filter magnifies with LINEAR. */
-static int mag_filter(int min_filter) {
-    return min_filter == GL_NEAREST ? GL_NEAREST : GL_LINEAR;
-}
+#define MAG_FILTER(min_filter) ((min_filter) == GL_NEAREST ? GL_NEAREST : GL_LINEAR)
 
 enum { LIGHT, WOOD };
 static const int sizes[2] = {32, 64};
@@ -61,7 +60,7 @@ static void make_scene(void) {
     gt_ref_matrix_identity(room);
     gt_ref_matrix_rotate(room, 10, 1, 0, 0); /* from a little above, looking down */
     gt_ref_matrix_translate(room, 0, -0.4, 0);
-    memcpy(ball_modelview, room, sizeof room);
+    memcpy(ball_modelview, room, sizeof room); /* the ball: in the room, moved and scaled */
     gt_ref_matrix_translate(ball_modelview, ball[0], ball[1], ball[2]);
     gt_ref_matrix_scale(ball_modelview, ball[3], ball[3], ball[3]);
     for (int k = 0; k < 20; ++k) {
@@ -81,17 +80,6 @@ static void make_scene(void) {
         for (int c = 0; c < 3; ++c)
             ball_vertices[k].texcoord[0][c] = (p[c] + 1) / 2;
     }
-}
-
-/* glTexCoord3d: each vertex's place in the block. */
-static void gl_vertices(GLenum mode, const gt_ref_vertex *v, int count) {
-    glBegin(mode);
-    for (int k = 0; k < count; ++k) {
-        glColor4dv(v[k].color);
-        glTexCoord3dv(v[k].texcoord[0]);
-        glVertex3dv(v[k].position);
-    }
-    glEnd();
 }
 
 static void init(void) {
@@ -119,16 +107,16 @@ static void draw(const gt_value *opt, int width, int height) {
     glLoadMatrixd(room);
     for (int k = 0; k < 2; ++k) {
         glBindTexture(GL_TEXTURE_3D, tex[k]);
-        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, mag_filter(opt[FILTER].gl));
+        glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, MAG_FILTER(opt[FILTER].gl));
         glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, opt[FILTER].gl);
     }
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
     glEnable(GL_TEXTURE_3D);
     glBindTexture(GL_TEXTURE_3D, tex[LIGHT]);
-    gl_vertices(GL_QUADS, room_vertices, 20);
+    gt_draw_vertices(GL_QUADS, room_vertices, 20); /* glTexCoord4dv: (s, t, r, 1) */
     glLoadMatrixd(ball_modelview);
     glBindTexture(GL_TEXTURE_3D, tex[WOOD]);
-    gl_vertices(GL_TRIANGLES, ball_vertices, 3 * ball_count);
+    gt_draw_vertices(GL_TRIANGLES, ball_vertices, 3 * ball_count);
     glDisable(GL_TEXTURE_3D);
 }
 
@@ -143,7 +131,7 @@ static void reference(const gt_value *opt, gt_expect *expect) {
     }
     gt_ref_sampler sampler = gt_ref_sampler_defaults();
     sampler.wrap_s = sampler.wrap_t = sampler.wrap_r = GL_CLAMP_TO_EDGE;
-    sampler.mag_filter = mag_filter(opt[FILTER].gl), sampler.min_filter = opt[FILTER].gl;
+    sampler.mag_filter = MAG_FILTER(opt[FILTER].gl), sampler.min_filter = opt[FILTER].gl;
     const gt_ref_texenv env = gt_ref_texenv_defaults(); /* GL_MODULATE */
     gt_ref_scene *scene = gt_ref_scene_begin(expect, clear_color, projection, room);
     gt_ref_scene_unit(scene, 0, textures[LIGHT], &sampler, &env);
