@@ -2,6 +2,7 @@
 // fixed seeds. Wrapping must stay periodic far from the origin, and the conforming interval
 // must always contain the ideal value and stay within the representable range plus slack.
 #include "random_tiles.hpp"
+#include "ref/anisotropic.hpp"
 #include "ref/fast_sampler.hpp"
 #include "ref/gl_tokens.hpp"
 #include "ref/precision.hpp"
@@ -20,6 +21,10 @@ namespace {
 const int kWraps[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE,
                       GL_CLAMP_TO_BORDER};
 const int kFilters[] = {GL_NEAREST, GL_LINEAR};
+
+double unit_angle(std::mt19937 &rng) {
+    return std::uniform_real_distribution<double>(0, 6.283185307179586)(rng);
+}
 
 Level random_texture(std::mt19937 &rng, int w, int h) {
     std::vector<std::uint8_t> rgba(static_cast<size_t>(w) * h * 4);
@@ -128,6 +133,117 @@ TEST(Stress, FastIdealEqualsTheGenericSampler) {
                 }
     }
     EXPECT_EQ(cases, 4L * 5 * 6 * 2 * 200);
+}
+
+TEST(Stress, EwaKernelExpWithinItsDerivedError) {
+    // The AVX2 EWA kernel's exp (anisotropic.cpp) against std::exp on [-2, 0], the range of
+    // -2 r^2 it is used on, to kEwaExpError (2^-47, derived there) relative, plus glibc's own
+    // error (< 1 ulp, 2^-52). Without AVX2 there is no kernel: ewa_level is ewa_level_exact.
+    const double x0[4] = {0, -1, -2, -0.5};
+    double probe[4];
+    if (!ewa_exp4(x0, probe)) {
+        std::mt19937 rng(11);
+        const Level level = random_texture(rng, 8, 8);
+        const glm::dmat2 J(1.5, 0.3, -0.2, 4);
+        EXPECT_EQ(ewa_level(level, Sampler{}, {3.1, 2.7}, J),
+                  ewa_level_exact(level, Sampler{}, {3.1, 2.7}, J));
+        return;
+    }
+    double worst = 0;
+    constexpr int kSteps = 1 << 20;
+    for (int n = 0; n <= kSteps; n += 4) {
+        double x[4], y[4];
+        for (int k = 0; k < 4; ++k)
+            x[k] = -2.0 * std::min(n + k, kSteps) / kSteps;
+        ASSERT_TRUE(ewa_exp4(x, y));
+        for (int k = 0; k < 4; ++k)
+            worst = std::max(worst, std::abs(y[k] - std::exp(x[k])) / std::exp(x[k]));
+    }
+    EXPECT_LE(worst, kEwaExpError + 1.0 / (1LL << 52)) << "worst relative error " << worst;
+}
+
+TEST(Stress, FastEwaWithinItsDerivedErrorOfTheExactOne) {
+    // ewa_level (the ideal: AVX2, four texels at a time, polynomial exp) against
+    // ewa_level_exact (the definition) to kEwaIdealError (2^-22, derived in anisotropic.hpp
+    // for up to 2^20 texels; these footprints hold at most a few thousand), on every wrap
+    // mode, random positions (far ones included) and random footprints up to 40 texels long.
+    std::mt19937 rng(12);
+    std::uniform_real_distribution<double> pos(-60, 60), axis(-20, 20), unit(0, 1);
+    long cases = 0;
+    for (int size : {1, 3, 8, 37, 64}) {
+        const Level level = random_texture(rng, size, std::max(1, size / 2));
+        for (int wrap_s : kWraps)
+            for (int wrap_t : kWraps) {
+                Sampler smp;
+                smp.wrap_s = wrap_s;
+                smp.wrap_t = wrap_t;
+                smp.border = Color(rng() & 255, rng() & 255, rng() & 255, rng() & 255);
+                for (int n = 0; n < 200; ++n, ++cases) {
+                    const glm::dvec2 p(pos(rng), pos(rng));
+                    // Every fourth footprint thin (minor axis below a texel), as under 16x.
+                    const double thin = n % 4 == 0 ? 0.05 : 1;
+                    const glm::dmat2 J(axis(rng), axis(rng), thin * axis(rng),
+                                       thin * axis(rng) * unit(rng));
+                    const Color a = ewa_level(level, smp, p, J);
+                    const Color b = ewa_level_exact(level, smp, p, J);
+                    for (int c = 0; c < 4; ++c)
+                        ASSERT_NEAR(a[c], b[c], kEwaIdealError)
+                            << "size " << size << " wrap 0x" << std::hex << wrap_s << " 0x"
+                            << wrap_t << std::dec << " p (" << p.x << ", " << p.y << ")";
+                }
+            }
+    }
+    EXPECT_EQ(cases, 5L * 5 * 5 * 200);
+}
+
+TEST(Stress, AnisotropicIdealLiesInsideItsBounds) {
+    // The verifier passes a byte within 0.5 of the ideal without computing the bounds
+    // (verify.cpp). Under anisotropy that is sound because the ideal is a convex combination
+    // of texels inside the criterion's footprint hull, which the bounds widen by more than
+    // 0.5 (anisotropic.hpp): ideal +- 0.5 must lie inside sample_anisotropic_range on random
+    // textures, samplers, coordinates and footprints (the exact derivatives and four
+    // perturbed candidates, as the quad differences give).
+    std::mt19937 rng(13);
+    std::uniform_real_distribution<double> coord(-3, 3), scale(0.01, 3), jitter(0.9, 1.1);
+    const int min_filters[] = {GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+                               GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR};
+    long cases = 0;
+    for (int size : {4, 16, 37}) {
+        const auto tex = gt::random_tiles::random_mip_texture(rng, GL_RGBA, size, size);
+        for (int wrap : kWraps)
+            for (int min_filter : min_filters)
+                for (double degree : {2.0, 4.0, 16.0}) {
+                    Sampler smp;
+                    smp.wrap_s = wrap;
+                    smp.wrap_t = kWraps[rng() % 5];
+                    smp.min_filter = min_filter;
+                    smp.mag_filter = GL_LINEAR;
+                    smp.max_anisotropy = degree;
+                    smp.border = Color(rng() & 255, rng() & 255, rng() & 255, rng() & 255);
+                    for (int n = 0; n < 60; ++n, ++cases) {
+                        const glm::dvec3 str(coord(rng), coord(rng), 0);
+                        // Up to 16:1 footprints of up to ~3 texels per pixel times size.
+                        const double major = scale(rng) * size, minor = major / (1 + rng() % 16);
+                        const double angle = unit_angle(rng);
+                        TexelDerivatives d[5];
+                        d[0].dx = {major * std::cos(angle), major * std::sin(angle), 0};
+                        d[0].dy = {-minor * std::sin(angle), minor * std::cos(angle), 0};
+                        for (int k = 1; k < 5; ++k) {
+                            d[k].dx = d[0].dx * jitter(rng);
+                            d[k].dy = d[0].dy * jitter(rng);
+                        }
+                        const Color ideal = sample_anisotropic(*tex, smp, str, d[0]);
+                        const ColorRange r = sample_anisotropic_range(*tex, smp, str, d, 5);
+                        for (int c = 0; c < 4; ++c) {
+                            ASSERT_LE(r.lo[c], ideal[c] - 0.5)
+                                << "size " << size << " min 0x" << std::hex << min_filter;
+                            ASSERT_GE(r.hi[c], ideal[c] + 0.5)
+                                << "size " << size << " min 0x" << std::hex << min_filter;
+                        }
+                    }
+                }
+    }
+    EXPECT_EQ(cases, 3L * 5 * 5 * 3 * 60);
 }
 
 TEST(Stress, FastIdealOfManyPointsEqualsOnePointAtATime) {

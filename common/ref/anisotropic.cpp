@@ -2,20 +2,36 @@
 // EXT_texture_filter_anisotropic, GL 4.6 compatibility section 8.14.1).
 #include "anisotropic.hpp"
 
+#include "cpu.hpp"
 #include "filter.hpp"
 #include "gl_tokens.hpp"
 #include "precision.hpp"
 #include "wrap.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <climits>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <utility>
+
+#if GT_REF_AVX2_KERNELS
+#include <immintrin.h>
+#endif
 
 namespace gt::ref {
 
 const double kEwaCutoffScale = std::sqrt(1024.0 / 1023.0);
+
+namespace {
+std::atomic<bool> g_ewa_kernel{true}; // set_ewa_kernel
+} // namespace
+
+void set_ewa_kernel(bool on) {
+    g_ewa_kernel = on;
+}
 
 namespace {
 
@@ -117,7 +133,7 @@ glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Le
     return glm::dmat2(d.dx.x * su, d.dx.y * sv, d.dy.x * su, d.dy.y * sv);
 }
 
-Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J) {
+Color ewa_level_exact(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J) {
     // M = J J^T + I: the footprint blurred by Heckbert's unit reconstruction filter.
     const Ellipse e = ellipse_of(J, 1.0, 1.0);
     const double extent_v = std::sqrt(e.m11);
@@ -149,12 +165,191 @@ Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm:
     return sum / weights;
 }
 
+#if GT_REF_AVX2_KERNELS
+namespace {
+// exp(x) for x in [-2, 0] on four lanes (ewa_level's weights), within kEwaExpError of e^x
+// (relative, anisotropic.hpp). x = k ln2 + r with k = round(x / ln2) in {-3 .. 0} and
+// |r| <= ln2 / 2 (Cody and Waite's split ln2 = C1 + C2: C1 = 22713/32768 has 15 significant
+// bits, so k C1 is exact and x - k C1 exact by Sterbenz; k C2 and the difference round once,
+// 2 u |r| in r, 2 u relative in e^r). e^r by Taylor's series to r^12: the remainder is below
+// r^13 / 13! e^|r| < 2.4e-16, 3.4e-16 relative to e^r >= 1/sqrt(2). Estrin's scheme passes
+// each term c_i r^i through at most 16 roundings (r^8 carries 7), so the sum is within
+// 16 u sum |c_i r^i| <= 16 u e^|r|, 3.6e-15 relative to e^r >= e^-|r| (u = 2^-53). 2^k is
+// exact.
+// In all below 6e-15 < 2^-47; ref_stress_tests measures it against std::exp.
+__attribute__((target("avx2"))) inline __m256d pair(double a, double b, __m256d r) { // a + b r
+    return _mm256_add_pd(_mm256_set1_pd(a), _mm256_mul_pd(_mm256_set1_pd(b), r));
+}
+
+__attribute__((target("avx2"))) __m256d exp_ewa4(__m256d x) {
+    const __m256d k = _mm256_round_pd(_mm256_mul_pd(x, _mm256_set1_pd(1.4426950408889634)),
+                                      _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    const __m256d c1 = _mm256_set1_pd(0.693145751953125),
+                  c2 = _mm256_set1_pd(1.4286068203094173e-6);
+    const __m256d r = _mm256_sub_pd(_mm256_sub_pd(x, _mm256_mul_pd(k, c1)), _mm256_mul_pd(k, c2));
+    // Estrin's scheme (short dependency chains): c0 + c1 r + ... + c12 r^12, c_i = 1 / i!.
+    const __m256d r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2);
+    const __m256d r8 = _mm256_mul_pd(r4, r4);
+    const __m256d s0 = _mm256_add_pd(pair(1, 1, r), _mm256_mul_pd(pair(1.0 / 2, 1.0 / 6, r), r2));
+    const __m256d s1 = _mm256_add_pd(pair(1.0 / 24, 1.0 / 120, r),
+                                     _mm256_mul_pd(pair(1.0 / 720, 1.0 / 5040, r), r2));
+    const __m256d s2 = _mm256_add_pd(pair(1.0 / 40320, 1.0 / 362880, r),
+                                     _mm256_mul_pd(pair(1.0 / 3628800, 1.0 / 39916800, r), r2));
+    const __m256d t0 = _mm256_add_pd(s0, _mm256_mul_pd(s1, r4));
+    const __m256d t1 = _mm256_add_pd(s2, _mm256_mul_pd(_mm256_set1_pd(1.0 / 479001600), r4));
+    const __m256d p = _mm256_add_pd(t0, _mm256_mul_pd(t1, r8));
+    // 2^k: k + 1023 in the exponent field (k >= -3 here).
+    const __m256i biased =
+        _mm256_add_epi64(_mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(k)), _mm256_set1_epi64x(1023));
+    return _mm256_mul_pd(p, _mm256_castsi256_pd(_mm256_slli_epi64(biased, 52)));
+}
+
+__attribute__((target("avx2"))) void exp_ewa4_store(const double *x, double *out) {
+    _mm256_storeu_pd(out, exp_ewa4(_mm256_loadu_pd(x)));
+}
+
+// static_cast<int>(std::clamp(x, -kIndexLimit, kIndexLimit)) on four integral values.
+__attribute__((target("avx2"))) __m128i clamped_index4(__m256d x) {
+    const __m256d limit = _mm256_set1_pd(kIndexLimit);
+    return _mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(x, -limit), limit));
+}
+
+__attribute__((target("avx2"))) __m256d texel4d(std::uint32_t word) {
+    return _mm256_cvtepi32_pd(_mm_cvtepu8_epi32(_mm_cvtsi32_si128(static_cast<int>(word))));
+}
+
+// ewa_level on AVX2, four texels of a row at a time. The same rows, chords, texels and r^2
+// (the same operations in the same order, no FMA), so the same texels pass r^2 <= 1; the
+// weights by exp_ewa4 and the sums in another order (four partial sums): see ewa_level.
+__attribute__((target("avx2"))) Color ewa_level_avx2(const Level &level, const Sampler &smp,
+                                                     glm::dvec2 p, const glm::dmat2 &J) {
+    const Ellipse e = ellipse_of(J, 1.0, 1.0);
+    const double extent_v = std::sqrt(e.m11);
+    __m256d acc0 = _mm256_setzero_pd(), acc1 = acc0, acc2 = acc0, acc3 = acc0;
+    __m256d weights = _mm256_setzero_pd();
+    const __m256d m11 = _mm256_set1_pd(e.m11), two_m01 = _mm256_set1_pd(2 * e.m01);
+    const __m256d det = _mm256_set1_pd(e.det), px = _mm256_set1_pd(p.x);
+    const __m256d half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1), zero = _mm256_setzero_pd();
+    const __m256d border = _mm256_loadu_pd(&smp.border[0]);
+    const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
+    const int j_first = first_index(p.y - extent_v), j_last = last_index(p.y + extent_v);
+    // Each row's column range, four rows at a time ahead of the rows' loop (so its branches
+    // resolve early): chord, first_index and last_index with the same operations in the same
+    // order, so the same ranges.
+    constexpr int kRows = 32;
+    alignas(16) int i_first[kRows + 3], i_after[kRows + 3];
+    const __m256d py = _mm256_set1_pd(p.y);
+    const __m256d m01 = _mm256_set1_pd(e.m01);
+    for (int j0 = j_first; j0 <= j_last; j0 += kRows) {
+        const int rows = std::min(kRows, j_last - j0 + 1);
+        for (int k = 0; k < rows; k += 4) {
+            const __m128i jj = _mm_add_epi32(_mm_set1_epi32(j0 + k), lane);
+            const __m256d dv = _mm256_sub_pd(_mm256_add_pd(_mm256_cvtepi32_pd(jj), half), py);
+            const __m256d root = _mm256_sqrt_pd(
+                _mm256_max_pd(_mm256_mul_pd(det, _mm256_sub_pd(m11, _mm256_mul_pd(dv, dv))), zero));
+            const __m256d m01_dv = _mm256_mul_pd(m01, dv);
+            const __m256d lo = _mm256_add_pd(px, _mm256_div_pd(_mm256_sub_pd(m01_dv, root), m11));
+            const __m256d hi = _mm256_add_pd(px, _mm256_div_pd(_mm256_add_pd(m01_dv, root), m11));
+            _mm_store_si128(reinterpret_cast<__m128i *>(i_first + k),
+                            clamped_index4(_mm256_ceil_pd(_mm256_sub_pd(lo, half))));
+            _mm_store_si128(reinterpret_cast<__m128i *>(i_after + k),
+                            _mm_add_epi32(clamped_index4(_mm256_floor_pd(_mm256_sub_pd(hi, half))),
+                                          _mm_set1_epi32(1)));
+        }
+        for (int n = 0; n < rows; ++n) {
+            const int j = j0 + n;
+            const double dv = j + 0.5 - p.y;
+            // wrap_index is the identity on [0, size) in every mode.
+            const int row =
+                j >= 0 && j < level.height ? j : wrap_index(smp.wrap_t, j, level.height, false);
+            const Texel *texels =
+                row == kBorderTexel ? nullptr
+                                    : level.texels.data() + static_cast<size_t>(row) * level.width;
+            const __m256d dv4 = _mm256_set1_pd(dv), v_term = _mm256_set1_pd(e.m00 * dv * dv);
+            const int i_end = i_after[n];
+            for (int i = i_first[n]; i < i_end; i += 4) {
+                const __m128i index = _mm_add_epi32(_mm_set1_epi32(i), lane);
+                const __m256d du =
+                    _mm256_sub_pd(_mm256_add_pd(_mm256_cvtepi32_pd(index), half), px);
+                // (m11 du du - 2 m01 du dv + v_term) / det, as ewa_level_exact groups it.
+                const __m256d r2 = _mm256_div_pd(
+                    _mm256_add_pd(_mm256_sub_pd(_mm256_mul_pd(_mm256_mul_pd(m11, du), du),
+                                                _mm256_mul_pd(_mm256_mul_pd(two_m01, du), dv4)),
+                                  v_term),
+                    det);
+                // Lanes in the chord with !(r^2 > 1), as ewa_level_exact's test.
+                const __m256d in_row = _mm256_castsi256_pd(
+                    _mm256_cvtepi32_epi64(_mm_cmpgt_epi32(_mm_set1_epi32(i_end), index)));
+                const __m256d use = _mm256_and_pd(in_row, _mm256_cmp_pd(r2, one, _CMP_NGT_UQ));
+                const int used = _mm256_movemask_pd(use);
+                const __m256d x =
+                    _mm256_blendv_pd(zero, _mm256_mul_pd(_mm256_set1_pd(-2), r2), use);
+                const __m256d w = _mm256_and_pd(use, exp_ewa4(x)); // Heckbert's Gaussian, alpha = 2
+                weights = _mm256_add_pd(weights, w);
+                __m256d c[4];
+                if (texels && i >= 0 && i + 3 < level.width) { // four texels in one load
+                    std::uint32_t word[4];
+                    std::memcpy(word, texels + i, sizeof word);
+                    for (int k = 0; k < 4; ++k)
+                        c[k] = texel4d(word[k]);
+                } else {
+                    for (int k = 0; k < 4; ++k) {
+                        const int column = !texels ? kBorderTexel
+                                           : i + k >= 0 && i + k < level.width
+                                               ? i + k
+                                               : wrap_index(smp.wrap_s, i + k, level.width, false);
+                        std::uint32_t word = 0;
+                        if (used >> k & 1 && column != kBorderTexel)
+                            std::memcpy(&word, texels + column, sizeof word);
+                        c[k] = column == kBorderTexel ? border : texel4d(word);
+                    }
+                }
+                // Unused lanes weigh 0 (and their texels are finite): they add nothing.
+                acc0 = _mm256_add_pd(acc0, _mm256_mul_pd(_mm256_permute4x64_pd(w, 0x00), c[0]));
+                acc1 = _mm256_add_pd(acc1, _mm256_mul_pd(_mm256_permute4x64_pd(w, 0x55), c[1]));
+                acc2 = _mm256_add_pd(acc2, _mm256_mul_pd(_mm256_permute4x64_pd(w, 0xaa), c[2]));
+                acc3 = _mm256_add_pd(acc3, _mm256_mul_pd(_mm256_permute4x64_pd(w, 0xff), c[3]));
+            }
+        }
+    }
+    const __m256d sum = _mm256_add_pd(_mm256_add_pd(acc0, acc1), _mm256_add_pd(acc2, acc3));
+    alignas(32) double s[4], wsum[4];
+    _mm256_store_pd(s, sum);
+    _mm256_store_pd(wsum, weights);
+    const double total = (wsum[0] + wsum[1]) + (wsum[2] + wsum[3]);
+    return Color(s[0], s[1], s[2], s[3]) / total;
+}
+} // namespace
+#endif
+
+bool ewa_exp4(const double *x, double *out) {
+#if GT_REF_AVX2_KERNELS
+    if (!cpu_has_avx2()) return false;
+    exp_ewa4_store(x, out);
+    return true;
+#else
+    (void)x, (void)out;
+    return false;
+#endif
+}
+
+Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J) {
+#if GT_REF_AVX2_KERNELS
+    if (cpu_has_avx2() && g_ewa_kernel) return ewa_level_avx2(level, smp, p, J);
+#endif
+    return ewa_level_exact(level, smp, p, J);
+}
+
 Color sample_anisotropic(const Texture &tex, const Sampler &sampler, glm::dvec3 str,
                          const TexelDerivatives &d) {
     require_2d(tex);
     if (sampler.max_anisotropy <= 1)
         return sample_lod(tex, sampler, 0, str, lambda_from_rho(rho_exact(d), sampler));
-    const Sampler smp = with_texel_border(tex, sampler);
+    return sample_anisotropic_bordered(tex, with_texel_border(tex, sampler), str, d);
+}
+
+Color sample_anisotropic_bordered(const Texture &tex, const Sampler &smp, glm::dvec3 str,
+                                  const TexelDerivatives &d) {
     const LevelChoice c = choose_levels(tex, smp, anisotropic_lambda(d, smp));
     const Level &base = tex.level(smp.base_level);
     // GL_CLAMP clamps the coordinate before it becomes a texel position (GL 2.1 3.8.8).

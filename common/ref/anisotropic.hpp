@@ -73,14 +73,46 @@ glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Le
 
 // Heckbert's EWA on one level around texel-space position p (texel (i, j) has its center at
 // (i + 1/2, j + 1/2)); J in that level's texels. smp.border must already be a texel
-// (border_as_texel).
+// (border_as_texel). ewa_level_exact is the definition, one texel at a time with std::exp.
+// ewa_level is the ideal: where the CPU has AVX2, four texels at a time with a polynomial exp
+// (anisotropic.cpp), else ewa_level_exact.
+// Why the fast one is sound (both arguments hold):
+// - It is a convex combination of the same texels. It tests r^2 <= 1 on the same r^2 (the
+//   same operations in the same order, no FMA), so it reads exactly the texels that
+//   ewa_level_exact reads, with weights e^(-2 r^2) (1 + a), |a| <= kEwaExpError, all
+//   positive, normalized. Those texels lie inside the footprint hull of the criterion
+//   (M = J J^T + I lies within distance 1 of J * disc), so its value lies in the hull, and a
+//   byte within 0.5 of it lies in the bounds, which add kLinearArithmetic +
+//   kMipLerpArithmetic + kFramebufferRounding beyond the hull.
+// - It is within kEwaIdealError of ewa_level_exact. With n texels, each sum (of weights, and
+//   of weighted texels, all terms >= 0) is within b = kEwaExpError + (n + 3) u (u = 2^-53:
+//   the product, at most n additions, and the partial sums' 3) of its exact value relative to
+//   the exact weights, so the quotient is within (2 b / (1 - b) + u) * 255 of the exactly
+//   weighted average. ewa_level_exact is within the same with glibc's exp (< 1 ulp). For
+//   n <= 2^20 texels on a level: 2 * 255 * (2 * (2^-47 + 2^-33) + 2^-53) < 2^-22. The error
+//   grows by that per 2^20 texels and stays far below the 0.5 of latitude at any n that fits
+//   in memory. ref_stress_tests checks both.
 Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
+Color ewa_level_exact(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
+// The AVX2 kernel on (true, the default) or off, for the tests that compare both.
+void set_ewa_kernel(bool on);
+// The kernel's exp, relative to e^x on [-2, 0] (derived in anisotropic.cpp), and its distance
+// from ewa_level_exact in 8-bit units for up to 2^20 texels on a level (derived above).
+constexpr double kEwaExpError = 1.0 / (1LL << 47);
+constexpr double kEwaIdealError = 1.0 / (1 << 22);
+// The kernel's exp on four values in [-2, 0] (for ref_stress_tests); false where the CPU has no
+// AVX2 (out untouched).
+bool ewa_exp4(const double *x, double *out);
 
 // The ideal: N <= 1 sample_lod at lambda_from_rho(rho_exact); otherwise EWA on the levels
 // choose_levels picks at lambda' (blended by its weight), the base level when magnified.
 // d: exact derivatives in base-level texels. 2D textures only.
 Color sample_anisotropic(const Texture &tex, const Sampler &smp, glm::dvec3 str,
                          const TexelDerivatives &d);
+// The same with smp already through with_texel_border and max_anisotropy > 1: for callers that
+// look up many pixels with one sampler (the border's conversion is per sampler).
+Color sample_anisotropic_bordered(const Texture &tex, const Sampler &smp, glm::dvec3 str,
+                                  const TexelDerivatives &d);
 
 // The range of lambda' (bias and clamps applied) over the candidates, as described above.
 LodRange anisotropic_lambda_range(const TexelDerivatives *candidates, int count,

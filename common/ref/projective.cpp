@@ -63,6 +63,7 @@ ProjectiveTexture::ProjectiveTexture(std::shared_ptr<const Texture> tex, const S
     base_size_ = {base.width, base.height, base.depth};
     dims_ = tex_->dimensions();
     anisotropic_ = smp_.max_anisotropy > 1;
+    bordered_ = with_texel_border(*tex_, smp_);
     if (tex_->target == GL_TEXTURE_CUBE_MAP)
         throw std::invalid_argument("reference: a cube map is looked up by direction: "
                                     "describe it with a scene, not a projective map");
@@ -83,8 +84,8 @@ void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
         for (int x = x0; x < x1; ++x) {
             glm::dvec3 dx, dy;
             map_.derivatives(x + 0.5, py, dx, dy);
-            out[x - x0] = sample_anisotropic(*tex_, smp_, map_.at(x + 0.5, py),
-                                             texel_derivatives(dx, dy, 2, base_size_));
+            out[x - x0] = sample_anisotropic_bordered(*tex_, bordered_, map_.at(x + 0.5, py),
+                                                      texel_derivatives(dx, dy, 2, base_size_));
         }
         return;
     }

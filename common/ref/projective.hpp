@@ -43,6 +43,7 @@ class ProjectiveTexture : public PixelModel {
   private:
     std::shared_ptr<const Texture> tex_;
     Sampler smp_;
+    Sampler bordered_; // smp_ through with_texel_border, for the anisotropic ideal
     ProjectiveMap map_;
     FastTexture2D fast_;
     glm::ivec3 base_size_;
