@@ -122,7 +122,13 @@ double anisotropic_samples(const Footprint &f, double max_anisotropy) {
 }
 
 double anisotropic_lambda(const TexelDerivatives &d, const Sampler &smp) {
-    const Footprint f = footprint(d);
+    // footprint(d)'s Px and Py, without the axes (which only the criterion reads): the ideal
+    // takes this per pixel.
+    Footprint f;
+    f.px = std::hypot(d.dx.x, d.dx.y);
+    f.py = std::hypot(d.dy.x, d.dy.y);
+    f.p_max = std::max(f.px, f.py);
+    f.p_min = std::min(f.px, f.py);
     return lambda_from_rho(f.p_max / anisotropic_samples(f, smp.max_anisotropy), smp);
 }
 
@@ -239,6 +245,7 @@ __attribute__((target("avx2"))) Color ewa_level_avx2(const Level &level, const S
     constexpr int kRows = 32;
     alignas(16) int i_first[kRows + 3], i_after[kRows + 3];
     const __m256d py = _mm256_set1_pd(p.y);
+    const bool repeat_s = smp.wrap_s == GL_REPEAT;
     const __m256d m01 = _mm256_set1_pd(e.m01);
     for (int j0 = j_first; j0 <= j_last; j0 += kRows) {
         const int rows = std::min(kRows, j_last - j0 + 1);
@@ -267,6 +274,9 @@ __attribute__((target("avx2"))) Color ewa_level_avx2(const Level &level, const S
                                     : level.texels.data() + static_cast<size_t>(row) * level.width;
             const __m256d dv4 = _mm256_set1_pd(dv), v_term = _mm256_set1_pd(e.m00 * dv * dv);
             const int i_end = i_after[n];
+            // Under GL_REPEAT column i is i - shift (a multiple of the width) until the row
+            // crosses the seam; in the other modes the identity on [0, width).
+            const int shift = repeat_s ? i_first[n] - positive_mod(i_first[n], level.width) : 0;
             for (int i = i_first[n]; i < i_end; i += 4) {
                 const __m128i index = _mm_add_epi32(_mm_set1_epi32(i), lane);
                 const __m256d du =
@@ -287,9 +297,10 @@ __attribute__((target("avx2"))) Color ewa_level_avx2(const Level &level, const S
                 const __m256d w = _mm256_and_pd(use, exp_ewa4(x)); // Heckbert's Gaussian, alpha = 2
                 weights = _mm256_add_pd(weights, w);
                 __m256d c[4];
-                if (texels && i >= 0 && i + 3 < level.width) { // four texels in one load
+                const int column0 = i - shift;
+                if (texels && column0 >= 0 && column0 + 3 < level.width) { // one load of four
                     std::uint32_t word[4];
-                    std::memcpy(word, texels + i, sizeof word);
+                    std::memcpy(word, texels + column0, sizeof word);
                     for (int k = 0; k < 4; ++k)
                         c[k] = texel4d(word[k]);
                 } else {

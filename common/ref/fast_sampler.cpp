@@ -287,12 +287,46 @@ FastTexture2D::level_linear8(int level, const double *s, const double *t, Linear
 
 __attribute__((target("avx2"))) bool FastTexture2D::sample8(const double *s, const double *t,
                                                             const LevelPick *lv, Color *out) const {
+    float w[8];
+    for (int m = 0; m < 8; ++m)
+        w[m] = static_cast<float>(lv[m].w);
+    return sample8(s, t, lv[0].a, lv[0].b, w, out);
+}
+
+__attribute__((target("avx2"))) bool FastTexture2D::pick8(const double *lambda, int &a,
+                                                          float *w) const {
+    // pick() on eight lambdas between two levels (a LINEAR mip filter, not magnified, below
+    // the last level), all with the same floor: x = base + lambda, a = floor(x), w = x - a,
+    // the same operations (floor_to_int is floor in its range), so the same picks.
+    const __m256d base = _mm256_set1_pd(base_), sw = _mm256_set1_pd(switch_);
+    const __m256d last = _mm256_set1_pd(last_);
+    const __m256d l0 = _mm256_loadu_pd(lambda), l1 = _mm256_loadu_pd(lambda + 4);
+    const __m256d x0 = _mm256_add_pd(base, l0), x1 = _mm256_add_pd(base, l1);
+    const __m256d f0 = _mm256_floor_pd(x0), f1 = _mm256_floor_pd(x1);
+    const __m256d d = _mm256_permute4x64_pd(f0, 0); // lane 0's floor
+    const __m256d ok0 = _mm256_and_pd(
+        _mm256_and_pd(_mm256_cmp_pd(l0, sw, _CMP_GT_OQ), _mm256_cmp_pd(x0, last, _CMP_LT_OQ)),
+        _mm256_cmp_pd(f0, d, _CMP_EQ_OQ));
+    const __m256d ok1 = _mm256_and_pd(
+        _mm256_and_pd(_mm256_cmp_pd(l1, sw, _CMP_GT_OQ), _mm256_cmp_pd(x1, last, _CMP_LT_OQ)),
+        _mm256_cmp_pd(f1, d, _CMP_EQ_OQ));
+    if ((_mm256_movemask_pd(ok0) & _mm256_movemask_pd(ok1)) != 15) return false;
+    const double first = _mm256_cvtsd_f64(d);
+    if (!(std::abs(first) < 1073741824.0)) return false;
+    a = static_cast<int>(first);
+    _mm_storeu_ps(w, _mm256_cvtpd_ps(_mm256_sub_pd(x0, d)));
+    _mm_storeu_ps(w + 4, _mm256_cvtpd_ps(_mm256_sub_pd(x1, d)));
+    return true;
+}
+
+__attribute__((target("avx2"))) bool FastTexture2D::sample8(const double *s, const double *t, int a,
+                                                            int b, const float *weights,
+                                                            Color *out) const {
     Linear8 va, vb;
-    if (!level_linear8(lv[0].a, s, t, va)) return false;
-    if (lv[0].b != lv[0].a) {
-        if (!level_linear8(lv[0].b, s, t, vb)) return false;
-        const __m256 w =
-            _mm256_setr_ps(lv[0].w, lv[1].w, lv[2].w, lv[3].w, lv[4].w, lv[5].w, lv[6].w, lv[7].w);
+    if (!level_linear8(a, s, t, va)) return false;
+    if (b != a) {
+        if (!level_linear8(b, s, t, vb)) return false;
+        const __m256 w = _mm256_loadu_ps(weights);
         for (int c = 0; c < 4; ++c)
             va.channel[c] = lerp8(va.channel[c], vb.channel[c], w);
     }
@@ -339,6 +373,13 @@ void FastTexture2D::sample_n(const double *s, const double *t, const double *lam
     if (kernel_applies_) {
         const int group = kernel_width_;
         for (; k + group <= n; k += group) {
+#if GT_REF_AVX2_KERNELS
+            int a;
+            float w[8];
+            if (group == 8 && between_levels_ && pick8(lambda + k, a, w) &&
+                sample8(s + k, t + k, a, a + 1, w, out + k))
+                continue;
+#endif
             LevelPick lv[8];
             bool same = true;
             for (int m = 0; m < group; ++m) {

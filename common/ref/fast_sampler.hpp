@@ -80,6 +80,10 @@ class FastTexture2D {
 #if GT_REF_AVX2_KERNELS
     struct Linear8; // eight points' channels, one AVX register each
     bool sample8(const double *s, const double *t, const LevelPick *lv, Color *out) const;
+    // Levels a and b (b == a: one), blended by w per point.
+    bool sample8(const double *s, const double *t, int a, int b, const float *w, Color *out) const;
+    // Eight lambdas that pick the same two levels (a, a + 1): a and the weights; else false.
+    bool pick8(const double *lambda, int &a, float *w) const;
     bool level_linear8(int level, const double *s, const double *t, Linear8 &out) const;
 #endif
 
