@@ -14,6 +14,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <vector>
 
 using namespace gt::ref;
 
@@ -160,6 +161,36 @@ TEST(Stress, EwaKernelExpWithinItsDerivedError) {
             worst = std::max(worst, std::abs(y[k] - std::exp(x[k])) / std::exp(x[k]));
     }
     EXPECT_LE(worst, kEwaExpError + 1.0 / (1LL << 52)) << "worst relative error " << worst;
+}
+
+TEST(Stress, EwaCutoffWithoutDivisionIsTheDivisionsTest) {
+    // The kernel skips a texel where fl(q - det) > det 2^-53 (ewa_outside), ewa_level_exact
+    // where fl(q / det) > 1: the same decision for every q, det >= 1 (anisotropic.cpp). Near
+    // the boundary (q within 64 ulps of det either way, where the two could part) and far
+    // from it, on random determinants.
+    std::mt19937 rng(14);
+    std::uniform_real_distribution<double> exponent(0, 40), far(-3, 3);
+    long cases = 0, outside = 0;
+    for (int n = 0; n < 20000; ++n) {
+        const double det = std::exp2(exponent(rng));
+        std::vector<double> qs;
+        double q = det;
+        for (int k = 0; k < 64; ++k)
+            q = std::nextafter(q, HUGE_VAL), qs.push_back(q);
+        q = det;
+        for (int k = 0; k < 64; ++k)
+            q = std::nextafter(q, 0.0), qs.push_back(q);
+        qs.push_back(det);
+        qs.push_back(det * std::exp2(far(rng)));
+        qs.push_back(-det * 1e-17);
+        for (const double x : qs) {
+            ++cases;
+            outside += x / det > 1;
+            ASSERT_EQ(ewa_outside(x, det), x / det > 1) << "q " << x << " det " << det;
+        }
+    }
+    EXPECT_GT(outside, 0);
+    EXPECT_LT(outside, cases);
 }
 
 TEST(Stress, FastEwaWithinItsDerivedErrorOfTheExactOne) {

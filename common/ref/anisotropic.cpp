@@ -235,7 +235,8 @@ __attribute__((target("avx2"))) Color ewa_level_avx2(const Level &level, const S
     __m256d weights = _mm256_setzero_pd();
     const __m256d m11 = _mm256_set1_pd(e.m11), two_m01 = _mm256_set1_pd(2 * e.m01);
     const __m256d det = _mm256_set1_pd(e.det), px = _mm256_set1_pd(p.x);
-    const __m256d half = _mm256_set1_pd(0.5), one = _mm256_set1_pd(1), zero = _mm256_setzero_pd();
+    const __m256d det_ulp = _mm256_set1_pd(e.det * 0x1p-53), inv_det = _mm256_set1_pd(1 / e.det);
+    const __m256d half = _mm256_set1_pd(0.5), zero = _mm256_setzero_pd();
     const __m256d border = _mm256_loadu_pd(&smp.border[0]);
     const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
     const int j_first = first_index(p.y - extent_v), j_last = last_index(p.y + extent_v);
@@ -281,19 +282,27 @@ __attribute__((target("avx2"))) Color ewa_level_avx2(const Level &level, const S
                 const __m128i index = _mm_add_epi32(_mm_set1_epi32(i), lane);
                 const __m256d du =
                     _mm256_sub_pd(_mm256_add_pd(_mm256_cvtepi32_pd(index), half), px);
-                // (m11 du du - 2 m01 du dv + v_term) / det, as ewa_level_exact groups it.
-                const __m256d r2 = _mm256_div_pd(
+                // q = m11 du du - 2 m01 du dv + v_term, as ewa_level_exact groups it; its r^2
+                // is q / det.
+                const __m256d q =
                     _mm256_add_pd(_mm256_sub_pd(_mm256_mul_pd(_mm256_mul_pd(m11, du), du),
                                                 _mm256_mul_pd(_mm256_mul_pd(two_m01, du), dv4)),
-                                  v_term),
-                    det);
-                // Lanes in the chord with !(r^2 > 1), as ewa_level_exact's test.
+                                  v_term);
+                // ewa_level_exact skips a texel where fl(q / det) > 1, that is (round to
+                // nearest even) where q / det > 1 + 2^-53, that is where fl(q - det) >
+                // det 2^-53 (ewa_outside): exact for q in [det / 2, 2 det] (Sterbenz; det >= 1
+                // scales exactly), and right beyond it, where fl(q - det) is negative or at
+                // least det; NaN (degenerate footprints) reads the texel, as there. So the
+                // same texels, without a division.
                 const __m256d in_row = _mm256_castsi256_pd(
                     _mm256_cvtepi32_epi64(_mm_cmpgt_epi32(_mm_set1_epi32(i_end), index)));
-                const __m256d use = _mm256_and_pd(in_row, _mm256_cmp_pd(r2, one, _CMP_NGT_UQ));
+                const __m256d use = _mm256_and_pd(
+                    in_row, _mm256_cmp_pd(_mm256_sub_pd(q, det), det_ulp, _CMP_NGT_UQ));
                 const int used = _mm256_movemask_pd(use);
-                const __m256d x =
-                    _mm256_blendv_pd(zero, _mm256_mul_pd(_mm256_set1_pd(-2), r2), use);
+                // r^2 by the reciprocal: within 2 u of q / det, so e^(-2 r^2) within 4 u
+                // (r^2 <= 1), relative (anisotropic.hpp counts it).
+                const __m256d x = _mm256_blendv_pd(
+                    zero, _mm256_mul_pd(_mm256_mul_pd(q, inv_det), _mm256_set1_pd(-2)), use);
                 const __m256d w = _mm256_and_pd(use, exp_ewa4(x)); // Heckbert's Gaussian, alpha = 2
                 weights = _mm256_add_pd(weights, w);
                 __m256d c[4];

@@ -77,25 +77,32 @@ glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Le
 // ewa_level is the ideal: where the CPU has AVX2, four texels at a time with a polynomial exp
 // (anisotropic.cpp), else ewa_level_exact.
 // Why the fast one is sound (both arguments hold):
-// - It is a convex combination of the same texels. It tests r^2 <= 1 on the same r^2 (the
-//   same operations in the same order, no FMA), so it reads exactly the texels that
-//   ewa_level_exact reads, with weights e^(-2 r^2) (1 + a), |a| <= kEwaExpError, all
-//   positive, normalized. Those texels lie inside the footprint hull of the criterion
-//   (M = J J^T + I lies within distance 1 of J * disc), so its value lies in the hull, and a
-//   byte within 0.5 of it lies in the bounds, which add kLinearArithmetic +
+// - It is a convex combination of the same texels. Its rows, column ranges and r^2's
+//   numerator q take the same operations in the same order (no FMA), and its test
+//   fl(q - det) > det 2^-53 is exactly ewa_level_exact's fl(q / det) > 1 (anisotropic.cpp),
+//   so it reads exactly the texels that ewa_level_exact reads. Its weights are
+//   e^(-2 r^2) (1 + a), |a| <= kEwaExpError + 4 u < 2^-46 (the polynomial, and r^2 by the
+//   reciprocal of det: 2 u), all positive, normalized. Those texels lie inside the footprint hull
+//   of the criterion (M = J J^T + I lies within distance 1 of J * disc), so its value lies in the
+//   hull, and a byte within 0.5 of it lies in the bounds, which add kLinearArithmetic +
 //   kMipLerpArithmetic + kFramebufferRounding beyond the hull.
 // - It is within kEwaIdealError of ewa_level_exact. With n texels, each sum (of weights, and
-//   of weighted texels, all terms >= 0) is within b = kEwaExpError + (n + 3) u (u = 2^-53:
+//   of weighted texels, all terms >= 0) is within b = 2^-46 + (n + 3) u (u = 2^-53:
 //   the product, at most n additions, and the partial sums' 3) of its exact value relative to
 //   the exact weights, so the quotient is within (2 b / (1 - b) + u) * 255 of the exactly
 //   weighted average. ewa_level_exact is within the same with glibc's exp (< 1 ulp). For
-//   n <= 2^20 texels on a level: 2 * 255 * (2 * (2^-47 + 2^-33) + 2^-53) < 2^-22. The error
+//   n <= 2^20 texels on a level: 2 * 255 * (2 * (2^-46 + 2^-33) + 2^-53) < 2^-22. The error
 //   grows by that per 2^20 texels and stays far below the 0.5 of latitude at any n that fits
 //   in memory. ref_stress_tests checks both.
 Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
 Color ewa_level_exact(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
 // The AVX2 kernel on (true, the default) or off, for the tests that compare both.
 void set_ewa_kernel(bool on);
+// The kernel's cutoff: texel skipped where fl(q - det) > det 2^-53, for r^2 = q / det with
+// det >= 1; equal to ewa_level_exact's fl(q / det) > 1 (anisotropic.cpp says why).
+inline bool ewa_outside(double q, double det) {
+    return q - det > det * 0x1p-53;
+}
 // The kernel's exp, relative to e^x on [-2, 0] (derived in anisotropic.cpp), and its distance
 // from ewa_level_exact in 8-bit units for up to 2^20 texels on a level (derived above).
 constexpr double kEwaExpError = 1.0 / (1LL << 47);
