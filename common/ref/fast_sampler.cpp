@@ -285,14 +285,6 @@ FastTexture2D::level_linear8(int level, const double *s, const double *t, Linear
     return true;
 }
 
-__attribute__((target("avx2"))) bool FastTexture2D::sample8(const double *s, const double *t,
-                                                            const LevelPick *lv, Color *out) const {
-    float w[8];
-    for (int m = 0; m < 8; ++m)
-        w[m] = static_cast<float>(lv[m].w);
-    return sample8(s, t, lv[0].a, lv[0].b, w, out);
-}
-
 __attribute__((target("avx2"))) bool FastTexture2D::pick8(const double *lambda, int &a,
                                                           float *w) const {
     // pick() on eight lambdas between two levels (a LINEAR mip filter, not magnified, below
@@ -319,9 +311,10 @@ __attribute__((target("avx2"))) bool FastTexture2D::pick8(const double *lambda, 
     return true;
 }
 
-__attribute__((target("avx2"))) bool FastTexture2D::sample8(const double *s, const double *t, int a,
-                                                            int b, const float *weights,
-                                                            Color *out) const {
+__attribute__((target("avx2"))) inline bool FastTexture2D::sample8(const double *s, const double *t,
+                                                                   int a, int b,
+                                                                   const float *weights,
+                                                                   Color *out) const {
     Linear8 va, vb;
     if (!level_linear8(a, s, t, va)) return false;
     if (b != a) {
@@ -340,6 +333,15 @@ __attribute__((target("avx2"))) bool FastTexture2D::sample8(const double *s, con
             _mm256_storeu_pd(&out[4 * half + k][0], _mm256_cvtps_pd(p[k]));
     }
     return true;
+}
+
+__attribute__((target("avx2"))) bool FastTexture2D::sample8(const double *s, const double *t,
+                                                            const LevelPick *lv, Color *out) const {
+    float w[8] = {};
+    if (lv[0].b != lv[0].a)
+        for (int m = 0; m < 8; ++m)
+            w[m] = static_cast<float>(lv[m].w);
+    return sample8(s, t, lv[0].a, lv[0].b, w, out);
 }
 #endif
 
