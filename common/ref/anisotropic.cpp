@@ -9,7 +9,6 @@
 #include "wrap.hpp"
 
 #include <algorithm>
-#include <atomic>
 #include <climits>
 #include <cmath>
 #include <cstdint>
@@ -24,14 +23,6 @@
 namespace gt::ref {
 
 const double kEwaCutoffScale = std::sqrt(1024.0 / 1023.0);
-
-namespace {
-std::atomic<bool> g_ewa_kernel{true}; // set_ewa_kernel
-} // namespace
-
-void set_ewa_kernel(bool on) {
-    g_ewa_kernel = on;
-}
 
 namespace {
 
@@ -355,7 +346,7 @@ bool ewa_exp4(const double *x, double *out) {
 
 Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J) {
 #if GT_REF_AVX2_KERNELS
-    if (cpu_has_avx2() && g_ewa_kernel) return ewa_level_avx2(level, smp, p, J);
+    if (cpu_has_avx2()) return ewa_level_avx2(level, smp, p, J);
 #endif
     return ewa_level_exact(level, smp, p, J);
 }

@@ -96,8 +96,6 @@ glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Le
 //   in memory. ref_stress_tests checks both.
 Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
 Color ewa_level_exact(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
-// The AVX2 kernel on (true, the default) or off, for the tests that compare both.
-void set_ewa_kernel(bool on);
 // The kernel's cutoff: texel skipped where fl(q - det) > det 2^-53, for r^2 = q / det with
 // det >= 1; equal to ewa_level_exact's fl(q / det) > 1 (anisotropic.cpp says why).
 inline bool ewa_outside(double q, double det) {
