@@ -152,7 +152,7 @@ std::vector<Row> run_reference(int frames) {
     std::vector<Row> rows;
     for (const FilterCase &f : kCases) {
         const gt::ref::Sampler smp = sampler(f);
-        std::vector<double> ideal, bounds, ideal1, cpu1, cpu2;
+        std::vector<double> ideal, bounds, bounds_cpu, ideal1, cpu1, cpu2;
         // The ideal on one thread and on the default count (one per CPU), frame by frame
         // alternating, with the CPU time each took: wall / CPU tells waiting for a CPU apart
         // from work that grows with the threads (memory bandwidth, a shared core).
@@ -173,6 +173,7 @@ std::vector<Row> run_reference(int frames) {
             cpu2.push_back(cpu_seconds() - c0);
             if (k > 0) continue; // the bounds are slow and stable: once is enough
             t0 = std::chrono::steady_clock::now();
+            c0 = cpu_seconds();
             glm::u8vec4 lo, hi;
             long width = 0;
             for (int y = 0; y < g_size; ++y)
@@ -181,12 +182,13 @@ std::vector<Row> run_reference(int frames) {
                     width += hi.r - lo.r;
                 }
             bounds.push_back(seconds_since(t0));
+            bounds_cpu.push_back(cpu_seconds() - c0); // one thread: its CPU time
             std::fprintf(stderr, "  %s: mean bound width %.1f/255\n", f.name,
                          static_cast<double>(width) / (g_size * g_size));
         }
         rows.push_back({f.name, "reference ideal", median(ideal), median(cpu2)});
         rows.push_back({f.name, "reference ideal (1 thread)", median(ideal1), median(cpu1)});
-        rows.push_back({f.name, "reference bounds (1 thread)", median(bounds), median(bounds)});
+        rows.push_back({f.name, "reference bounds (1 thread)", median(bounds), median(bounds_cpu)});
     }
     return rows;
 }

@@ -2,17 +2,23 @@
 // bounds on its approximations, the slide's d = log2 sqrt(A), bias and clamps, the level each
 // min filter reads (BASE/MAX_LEVEL too), trilinear and 3D quadlinear values, and the bounds
 // over a lambda range, which must reject a one-token change of the min filter.
+#include "ref/anisotropic.hpp"
 #include "ref/expectation.hpp"
 #include "ref/filter.hpp"
 #include "ref/gl_tokens.hpp"
 #include "ref/lod.hpp"
+#include "ref/mipmap.hpp"
 #include "ref/precision.hpp"
+#include "ref/projective.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <random>
 #include <stdexcept>
+#include <vector>
 
 using namespace gt::ref;
 
@@ -341,4 +347,149 @@ TEST(Formats, IntensityReadsIEverywhereAndSoDoesItsBorder) {
     const std::uint8_t i = 77;
     EXPECT_EQ(expand_texel(GL_INTENSITY, &i), Texel(77, 77, 77, 77));
     EXPECT_EQ(border_as_texel(GL_INTENSITY, Color(10, 20, 30, 40)), Color(10, 10, 10, 10));
+}
+
+namespace {
+// lambda_range as it was: log2 of every candidate's rho bounds (the oracle for the version that
+// takes log2 only where it can decide, lod.cpp).
+LodRange lambda_range_every_log2(const TexelDerivatives *c, int count, const Sampler &smp) {
+    double lo = HUGE_VAL, hi = -HUGE_VAL;
+    for (int k = 0; k < count; ++k) {
+        lo = std::min(lo, std::log2(rho_lower(c[k])));
+        hi = std::max(hi, std::log2(rho_upper(c[k])));
+    }
+    return {bias_and_clamp(lo - kLodPrecision, smp) - kMipWeightPrecision,
+            bias_and_clamp(hi + kLodPrecision, smp) + kMipWeightPrecision};
+}
+bool same_bits(double a, double b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+}
+} // namespace
+
+// Random candidates with ties, near ties (a few ulps apart: where log2's own error could
+// reorder them), zeros, subnormals, infinities and NaNs, 1 to 10 of them (above 8 every log2 is
+// taken): the same lambda range as taking every log2, bit for bit.
+TEST(Lod, LambdaRangeTakesLog2OnlyWhereItDecidesAndGivesTheSameBits) {
+    std::mt19937 rng(1215);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    auto value = [&](double near) {
+        switch (rng() % 8) {
+        case 0:
+            return near; // a tie
+        case 1:
+            return near * (1 + (static_cast<int>(rng() % 9) - 4) * 0x1p-52); // ulps apart
+        case 2:
+            return near * (1 + (unit(rng) - 0.5) * 0x1p-19); // around the cut
+        case 3:
+            return 0.0;
+        case 4:
+            return std::ldexp(unit(rng), -1060); // subnormal
+        case 5:
+            return rng() % 4 ? std::pow(2.0, -20 + 40 * unit(rng)) : HUGE_VAL;
+        case 6:
+            return rng() % 8 ? -near : std::nan("");
+        default:
+            return near * (0.5 + unit(rng));
+        }
+    };
+    for (int k = 0; k < 200000; ++k) {
+        const int count = 1 + static_cast<int>(rng() % 10);
+        TexelDerivatives c[10];
+        const double near = std::pow(2.0, -10 + 20 * unit(rng));
+        for (int j = 0; j < count; ++j) {
+            for (int a = 0; a < 2; ++a) {
+                c[j].dx[a] = value(near);
+                c[j].dy[a] = value(near);
+            }
+            if (rng() % 4 == 0) c[j].dx.z = value(near);
+        }
+        Sampler smp;
+        smp.lod_bias = rng() % 2 ? 0.0 : -4 + 8 * unit(rng);
+        if (rng() % 4 == 0) {
+            smp.min_lod = -2 + 4 * unit(rng);
+            smp.max_lod = smp.min_lod + 6 * unit(rng);
+        }
+        const LodRange got = lambda_range(c, count, smp);
+        const LodRange want = lambda_range_every_log2(c, count, smp);
+        ASSERT_TRUE(same_bits(got.lo, want.lo) && same_bits(got.hi, want.hi))
+            << "case " << k << ": [" << got.lo << ", " << got.hi << "] against [" << want.lo << ", "
+            << want.hi << "]";
+    }
+}
+
+// quad_derivative_candidates writes texel_derivatives of the exact derivatives and of the
+// quad's four (row, column) differences, in that order, the same bits.
+TEST(Lod, QuadCandidatesAreTheTexelDerivativesOfTheDifferences) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> v(-3.0, 3.0);
+    for (int k = 0; k < 20000; ++k) {
+        const int dims = 1 + static_cast<int>(rng() % 3);
+        const glm::ivec3 size(1 + rng() % 512, 1 + rng() % 512, 1 + rng() % 64);
+        const glm::dvec3 dx(v(rng), v(rng), v(rng)), dy(v(rng), v(rng), v(rng));
+        glm::dvec3 quad[4];
+        for (auto &q : quad)
+            q = glm::dvec3(v(rng), v(rng), v(rng));
+        TexelDerivatives got[5];
+        ASSERT_EQ(5, quad_derivative_candidates(dx, dy, quad, dims, size, got));
+        const TexelDerivatives want[5] = {
+            texel_derivatives(dx, dy, dims, size),
+            texel_derivatives(quad[1] - quad[0], quad[2] - quad[0], dims, size),
+            texel_derivatives(quad[1] - quad[0], quad[3] - quad[1], dims, size),
+            texel_derivatives(quad[3] - quad[2], quad[2] - quad[0], dims, size),
+            texel_derivatives(quad[3] - quad[2], quad[3] - quad[1], dims, size)};
+        ASSERT_EQ(0, std::memcmp(got, want, sizeof got)) << "case " << k;
+    }
+}
+
+// ProjectiveTexture::bounds computes the pixel centre's quotient once for its position,
+// derivatives and coordinate error; the result is the composition of the public steps, the
+// same bits, for random planes, textures and every min filter (and anisotropy).
+TEST(Lod, ProjectiveBoundsAreTheComposedStepsBitForBit) {
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const int mins[] = {GL_NEAREST,
+                        GL_LINEAR,
+                        GL_NEAREST_MIPMAP_NEAREST,
+                        GL_LINEAR_MIPMAP_NEAREST,
+                        GL_NEAREST_MIPMAP_LINEAR,
+                        GL_LINEAR_MIPMAP_LINEAR};
+    const int wraps[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE,
+                         GL_CLAMP_TO_BORDER};
+    for (int k = 0; k < 40; ++k) {
+        const int w = 1 << (rng() % 7), h = 1 << (rng() % 7);
+        std::vector<std::uint8_t> bytes(static_cast<size_t>(w) * h * 4);
+        for (auto &b : bytes)
+            b = static_cast<std::uint8_t>(rng() & 255);
+        const auto tex = std::make_shared<const Texture>(
+            glu_build_mipmaps(GL_TEXTURE_2D, GL_RGBA, w, h, 1, bytes.data()));
+        Sampler smp;
+        smp.min_filter = mins[rng() % 6];
+        smp.mag_filter = rng() % 2 ? GL_LINEAR : GL_NEAREST;
+        smp.wrap_s = wraps[rng() % 5];
+        smp.wrap_t = wraps[rng() % 5];
+        smp.border = Color(255 * unit(rng), 255 * unit(rng), 255 * unit(rng), 255 * unit(rng));
+        if (k % 8 == 7) smp.max_anisotropy = 4;
+        ProjectiveMap map;
+        map.s = {(unit(rng) - 0.5) / 8, (unit(rng) - 0.5) / 8, 4 * unit(rng) - 2};
+        map.t = {(unit(rng) - 0.5) / 8, (unit(rng) - 0.5) / 8, 4 * unit(rng) - 2};
+        map.q = {0, unit(rng) / 32, 1};
+        const ProjectiveTexture model(tex, smp, map);
+        for (int y = 0; y < 24; ++y)
+            for (int x = 0; x < 24; ++x) {
+                TexelDerivatives d[5];
+                const int n = derivative_candidates(map, x, y, 2, {w, h, 1}, d);
+                const glm::dvec3 str = map.at(x + 0.5, y + 0.5);
+                const glm::dvec3 error = map.coordinate_error(x + 0.5, y + 0.5);
+                ColorRange want;
+                if (smp.max_anisotropy > 1) {
+                    want = sample_anisotropic_range(*tex, smp, str, d, n, error);
+                } else {
+                    const LodRange lod = lambda_range(d, n, smp);
+                    want = sample_lod_range(*tex, smp, 0, str, lod.lo, lod.hi, error);
+                }
+                const ColorRange got = model.bounds(x, y);
+                ASSERT_EQ(0, std::memcmp(&got, &want, sizeof got))
+                    << "case " << k << " pixel (" << x << ", " << y << ")";
+            }
+    }
 }

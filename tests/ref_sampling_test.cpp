@@ -4,8 +4,13 @@
 #include "ref/precision.hpp"
 #include "ref/sampling.hpp"
 #include "ref/screen_quad.hpp"
+#include "ref/wrap.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
 
 using namespace gt::ref;
 
@@ -122,4 +127,75 @@ TEST(ScreenQuad, TexcoordsAtPixelCentersAndLod) {
     // Non-square: rho is the larger of the two scale factors, 128/64 = 2 against 8/16.
     fullscreen_map({0, 0}, {1, 1}, 64, 16).derivatives(0.5, 0.5, dx, dy);
     EXPECT_DOUBLE_EQ(std::log2(rho_exact(texel_derivatives(dx, dy, 2, {128, 8, 1}))), 1.0);
+}
+
+// filter_level_range takes a one-cell shortcut where the box of conforming coordinates holds no
+// texel edge (sampling.cpp); it must give the candidate search's range bit for bit. Random
+// levels (1D/2D/3D, sizes 1 to 9, POT and NPOT), every wrap mode with a fractional border
+// colour, NEAREST and LINEAR, coordinates anywhere, snapped near texel edges and centres (where
+// the box straddles an edge and the search takes over), and coordinate errors from 0 to many
+// texels (the search's fallback to the hull).
+TEST(SamplingRange, OneCellShortcutEqualsTheCandidateSearchBitForBit) {
+    std::mt19937 rng(20261215);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const int wraps[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE,
+                         GL_CLAMP_TO_BORDER};
+    long shortcut = 0, searched = 0;
+    for (int k = 0; k < 30000; ++k) {
+        const int dims = 1 + static_cast<int>(rng() % 3);
+        Level level;
+        level.width = 1 + static_cast<int>(rng() % 9);
+        level.height = dims >= 2 ? 1 + static_cast<int>(rng() % 9) : 1;
+        level.depth = dims == 3 ? 1 + static_cast<int>(rng() % 5) : 1;
+        level.texels.resize(static_cast<size_t>(level.width) * level.height * level.depth);
+        for (Texel &t : level.texels)
+            t = Texel(rng() & 255, rng() & 255, rng() & 255, rng() & 255);
+        Sampler smp;
+        smp.wrap_s = wraps[rng() % 5];
+        smp.wrap_t = wraps[rng() % 5];
+        smp.wrap_r = wraps[rng() % 5];
+        smp.border = Color(255 * unit(rng), 255 * unit(rng), 255 * unit(rng), 255 * unit(rng));
+        const int filter = rng() % 2 ? GL_LINEAR : GL_NEAREST;
+        const int sizes[3] = {level.width, level.height, level.depth};
+        glm::dvec3 str(0.0), error(0.0);
+        bool one_cell = true;
+        for (int a = 0; a < dims; ++a) {
+            const double n = sizes[a];
+            switch (rng() % 3) {
+            case 0:
+                str[a] = -1.5 + 4 * unit(rng);
+                break;
+            case 1: // within 0.01 texel of an edge (LINEAR: of a centre)
+                str[a] = (std::floor(-2 * n + 5 * n * unit(rng)) + (filter == GL_LINEAR ? 0.5 : 0) +
+                          0.02 * (unit(rng) - 0.5)) /
+                         n;
+                break;
+            default: // exactly on one
+                str[a] =
+                    (std::floor(-2 * n + 5 * n * unit(rng)) + (filter == GL_LINEAR ? 0.5 : 0)) / n;
+            }
+            const int e = static_cast<int>(rng() % 4);
+            error[a] = e == 0   ? 0.0
+                       : e == 3 ? 6 * unit(rng) / n
+                                : std::pow(10.0, -8 + 6 * unit(rng));
+            const double u = wrap_coordinate(a == 0   ? smp.wrap_s
+                                             : a == 1 ? smp.wrap_t
+                                                      : smp.wrap_r,
+                                             str[a]) *
+                                 n -
+                             (filter == GL_LINEAR ? 0.5 : 0.0);
+            const double d = kSubTexel + error[a] * n;
+            one_cell = one_cell && std::ceil(u - d) > u + d;
+        }
+        const ColorRange fast = filter_level_range(level, smp, dims, filter, str, error);
+        const ColorRange search =
+            filter_level_range_by_search(level, smp, dims, filter, str, error);
+        ASSERT_EQ(0, std::memcmp(&fast, &search, sizeof fast))
+            << "case " << k << ": dims " << dims << ", filter " << filter << ", str (" << str.x
+            << ", " << str.y << ", " << str.z << ")";
+        (one_cell ? shortcut : searched) += 1;
+    }
+    // Both paths ran often.
+    EXPECT_GT(shortcut, 5000);
+    EXPECT_GT(searched, 5000);
 }

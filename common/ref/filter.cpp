@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -56,6 +57,20 @@ Sampler with_texel_border(const Texture &tex, Sampler smp) {
     smp.border = border_as_texel(tex.base_format, smp.border);
     return smp;
 }
+
+namespace {
+// with_texel_border's sampler without the copy where the border is already the texel's (every
+// GL_RGBA texture): smp itself, else scratch holding the copy. The same values either way
+// (bit for bit: compared as bytes). The bounds take it per pixel, and copying a sampler whose
+// border was just written in unaligned halves stalls the loads that copy it.
+const Sampler &texel_border_sampler(const Texture &tex, const Sampler &smp, Sampler &scratch) {
+    const Color b = border_as_texel(tex.base_format, smp.border);
+    if (std::memcmp(&b, &smp.border, sizeof b) == 0) return smp;
+    scratch = smp;
+    scratch.border = b;
+    return scratch;
+}
+} // namespace
 
 int last_mip_level(const Texture &tex, const Sampler &smp) {
     const glm::ivec3 size = level_size(tex.level(smp.base_level));
@@ -189,7 +204,8 @@ Color sample_lod(const Texture &tex, const Sampler &sampler, int face, glm::dvec
 ColorRange sample_lod_range_unrounded(const Texture &tex, const Sampler &sampler, int face,
                                       glm::dvec3 str, double lambda_lo, double lambda_hi,
                                       glm::dvec3 coord_error) {
-    const Sampler smp = with_texel_border(tex, sampler);
+    Sampler scratch;
+    const Sampler &smp = texel_border_sampler(tex, sampler, scratch);
     const int dims = tex.dimensions(), base = smp.base_level;
     if (undefined_lookup(str, dims, lambda_lo, lambda_hi)) return hull_of_levels(tex, smp, face);
     const double c = magnification_switch(smp);

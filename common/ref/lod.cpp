@@ -20,14 +20,32 @@ TexelDerivatives texel_derivatives(glm::dvec3 dstr_dx, glm::dvec3 dstr_dy, int d
 
 int quad_derivative_candidates(glm::dvec3 dx, glm::dvec3 dy, const glm::dvec3 quad[4], int dims,
                                glm::ivec3 base_size, TexelDerivatives out[5]) {
-    out[0] = texel_derivatives(dx, dy, dims, base_size);
-    const glm::dvec3 rows[2] = {quad[1] - quad[0], quad[3] - quad[2]};
-    const glm::dvec3 cols[2] = {quad[2] - quad[0], quad[3] - quad[1]};
-    int n = 1;
-    for (const auto &row : rows)
-        for (const auto &col : cols)
-            out[n++] = texel_derivatives(row, col, dims, base_size);
-    return n;
+    // texel_derivatives of (dx, dy) and of the four (row, column) differences, written one
+    // component at a time: the same products as texel_derivatives, without passing 48-byte
+    // values through the stack (copies of dvec3s in unaligned halves stall the loads that
+    // read them back, which cost more than the arithmetic).
+    double size[3] = {0, 0, 0};
+    for (int a = 0; a < dims; ++a)
+        size[a] = base_size[a];
+    double row[2][3], col[2][3];
+    for (int a = 0; a < 3; ++a) {
+        row[0][a] = quad[1][a] - quad[0][a];
+        row[1][a] = quad[3][a] - quad[2][a];
+        col[0][a] = quad[2][a] - quad[0][a];
+        col[1][a] = quad[3][a] - quad[1][a];
+    }
+    for (int k = 0; k < 5; ++k)
+        out[k] = TexelDerivatives{};
+    for (int a = 0; a < dims; ++a) {
+        out[0].dx[a] = dx[a] * size[a];
+        out[0].dy[a] = dy[a] * size[a];
+        for (int r = 0; r < 2; ++r)
+            for (int c = 0; c < 2; ++c) {
+                out[1 + 2 * r + c].dx[a] = row[r][a] * size[a];
+                out[1 + 2 * r + c].dy[a] = col[c][a] * size[a];
+            }
+    }
+    return 5;
 }
 
 glm::dvec3 quotient_error(glm::dvec3 n_over_q, glm::dvec3 dn, double dq, double q) {
@@ -59,10 +77,33 @@ double lambda_from_rho(double rho, const Sampler &smp) {
 }
 
 LodRange lambda_range(const TexelDerivatives *candidates, int count, const Sampler &smp) {
+    // The least log2(rho_lower) and the greatest log2(rho_upper) over the candidates, with
+    // log2 taken only where it can decide: log2 is monotone, and libm's is within a few ulps
+    // of it (glibc: 1 ulp; at most 1e-13 for any finite argument's log2, |log2| < 1075). A
+    // candidate more than a factor 1 + 2^-20 above the least rho_lower (below the greatest
+    // rho_upper) has an exact log2 at least log2(1 + 2^-20) = 1.4e-6 above (below) that
+    // candidate's, so its computed log2 cannot be the least (greatest): skipping it leaves
+    // the same value, bit for bit. Below 2^-1000 the factor is not representable in every
+    // case (subnormals): every candidate's log2 is taken. NaN is skipped by std::min/max as
+    // before (neither comparison holds).
+    constexpr double kDecides = 1.0 / (1 << 20);
+    double least = HUGE_VAL, greatest = -HUGE_VAL;
+    double lower[8], upper[8];
+    const bool few = count <= 8;
+    for (int k = 0; k < count && few; ++k) {
+        lower[k] = rho_lower(candidates[k]);
+        upper[k] = rho_upper(candidates[k]);
+        least = std::min(least, lower[k]);
+        greatest = std::max(greatest, upper[k]);
+    }
+    const bool tiny = !(least >= 0x1p-1000);
+    const double lower_cut = least * (1 + kDecides), upper_cut = greatest * (1 - kDecides);
     double lo = HUGE_VAL, hi = -HUGE_VAL;
     for (int k = 0; k < count; ++k) {
-        lo = std::min(lo, std::log2(rho_lower(candidates[k])));
-        hi = std::max(hi, std::log2(rho_upper(candidates[k])));
+        const double a = few ? lower[k] : rho_lower(candidates[k]);
+        const double b = few ? upper[k] : rho_upper(candidates[k]);
+        if (!few || tiny || a <= lower_cut) lo = std::min(lo, std::log2(a));
+        if (!few || !(greatest >= 0x1p-1000) || b >= upper_cut) hi = std::max(hi, std::log2(b));
     }
     // bias_and_clamp is monotone, so the ends map to the ends.
     return {bias_and_clamp(lo - kLodPrecision, smp) - kMipWeightPrecision,

@@ -37,13 +37,18 @@ void ProjectiveMap::derivatives(double x, double y, glm::dvec3 &dx, glm::dvec3 &
 }
 
 glm::dvec3 ProjectiveMap::coordinate_error(double x, double y) const {
+    const glm::dvec4 h = homogeneous(x, y);
+    return coordinate_error_at(x, y, h, glm::dvec3(h) / h.w);
+}
+
+glm::dvec3 ProjectiveMap::coordinate_error_at(double x, double y, const glm::dvec4 &h,
+                                              const glm::dvec3 &v) const {
     auto magnitude = [&](const glm::dvec3 &p) {
         return std::abs(p.x * x) + std::abs(p.y * y) + std::abs(p.z);
     };
-    const glm::dvec4 h = homogeneous(x, y);
     const glm::dvec3 dn(kPlaneEvaluation * magnitude(s), kPlaneEvaluation * magnitude(t),
                         kPlaneEvaluation * magnitude(r));
-    return quotient_error(glm::dvec3(h) / h.w, dn, kPlaneEvaluation * magnitude(q), h.w);
+    return quotient_error(v, dn, kPlaneEvaluation * magnitude(q), h.w);
 }
 
 int derivative_candidates(const ProjectiveMap &map, int px, int py, int dims, glm::ivec3 base_size,
@@ -133,14 +138,23 @@ void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
 }
 
 ColorRange ProjectiveTexture::bounds(int x, int y) const {
+    // map_.at, map_.derivatives and map_.coordinate_error at the pixel's centre share the
+    // homogeneous value h and the quotient v = h / h.w: computed once here with the same
+    // expressions as those three (so the same bits), where each would compute them again.
+    const double px = x + 0.5, py = y + 0.5;
+    const glm::dvec4 h = map_.homogeneous(px, py);
+    const glm::dvec3 v = glm::dvec3(h) / h.w;
+    const glm::dvec3 dx = (glm::dvec3(map_.s.x, map_.t.x, map_.r.x) - v * map_.q.x) / h.w;
+    const glm::dvec3 dy = (glm::dvec3(map_.s.y, map_.t.y, map_.r.y) - v * map_.q.y) / h.w;
+    const double x0 = (x & ~1) + 0.5, y0 = (y & ~1) + 0.5;
+    const glm::dvec3 quad[4] = {map_.at(x0, y0), map_.at(x0 + 1, y0), map_.at(x0, y0 + 1),
+                                map_.at(x0 + 1, y0 + 1)};
     TexelDerivatives d[5];
-    const int n = derivative_candidates(map_, x, y, dims_, base_size_, d);
-    if (anisotropic_)
-        return sample_anisotropic_range(*tex_, smp_, map_.at(x + 0.5, y + 0.5), d, n,
-                                        map_.coordinate_error(x + 0.5, y + 0.5));
+    const int n = quad_derivative_candidates(dx, dy, quad, dims_, base_size_, d);
+    const glm::dvec3 error = map_.coordinate_error_at(px, py, h, v);
+    if (anisotropic_) return sample_anisotropic_range(*tex_, smp_, v, d, n, error);
     const LodRange lod = lambda_range(d, n, smp_);
-    return sample_lod_range(*tex_, smp_, 0, map_.at(x + 0.5, y + 0.5), lod.lo, lod.hi,
-                            map_.coordinate_error(x + 0.5, y + 0.5));
+    return sample_lod_range(*tex_, smp_, 0, v, lod.lo, lod.hi, error);
 }
 
 std::string ProjectiveTexture::describe(int x, int y) const {

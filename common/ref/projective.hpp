@@ -21,6 +21,9 @@ struct ProjectiveMap {
     // How far an implementation's (s, t, r) at (x, y) may be from at(x, y): float32 planes
     // set up and evaluated from the window origin, then divided (precision.hpp).
     glm::dvec3 coordinate_error(double x, double y) const;
+    // The same, given h = homogeneous(x, y) and v = h / h.w (at(x, y)) already computed.
+    glm::dvec3 coordinate_error_at(double x, double y, const glm::dvec4 &h,
+                                   const glm::dvec3 &v) const;
 };
 
 // The derivative candidates at pixel (px, py), in base-level texels: the exact ones at its

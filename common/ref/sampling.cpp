@@ -1,11 +1,19 @@
 #include "sampling.hpp"
 
+#include "cpu.hpp"
 #include "gl_tokens.hpp"
 #include "precision.hpp"
 #include "wrap.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <type_traits>
+
+#if GT_REF_AVX2_KERNELS
+#include <immintrin.h>
+#endif
 
 namespace gt::ref {
 
@@ -149,7 +157,7 @@ ColorRange hull_of_level(const Level &level, const Sampler &smp) {
 
 namespace {
 ColorRange filter_level_range_at(const Level &level, const Sampler &smp, int dims, int filter,
-                                 glm::dvec3 str, glm::dvec3 coord_error);
+                                 glm::dvec3 str, glm::dvec3 coord_error, bool search_only);
 
 // Whether the filter may read the border colour on some axis (GL 2.1 section 3.8.8).
 bool reads_border(const Sampler &smp, int dims, bool linear) {
@@ -161,10 +169,11 @@ bool reads_border(const Sampler &smp, int dims, bool linear) {
 }
 } // namespace
 
-ColorRange filter_level_range(const Level &level, const Sampler &smp, int dims, int filter,
-                              glm::dvec3 str, glm::dvec3 coord_error) {
+namespace {
+ColorRange level_range_with_border(const Level &level, const Sampler &smp, int dims, int filter,
+                                   glm::dvec3 str, glm::dvec3 coord_error, bool search_only) {
     if (!reads_border(smp, dims, filter == GL_LINEAR))
-        return filter_level_range_at(level, smp, dims, filter, str, coord_error);
+        return filter_level_range_at(level, smp, dims, filter, str, coord_error, search_only);
     // GL_TEXTURE_BORDER_COLOR is a float colour (precision.hpp, float_color_latitude). Every
     // filter weighs the border non-negatively, per channel: its extremes over the border's
     // interval lie at the ends.
@@ -173,17 +182,28 @@ ColorRange filter_level_range(const Level &level, const Sampler &smp, int dims, 
         lo.border[k] -= float_color_latitude(smp.border[k]);
         hi.border[k] += float_color_latitude(smp.border[k]);
     }
-    ColorRange r = filter_level_range_at(level, lo, dims, filter, str, coord_error);
-    include(r, filter_level_range_at(level, hi, dims, filter, str, coord_error));
+    ColorRange r = filter_level_range_at(level, lo, dims, filter, str, coord_error, search_only);
+    include(r, filter_level_range_at(level, hi, dims, filter, str, coord_error, search_only));
     return r;
+}
+} // namespace
+
+ColorRange filter_level_range(const Level &level, const Sampler &smp, int dims, int filter,
+                              glm::dvec3 str, glm::dvec3 coord_error) {
+    return level_range_with_border(level, smp, dims, filter, str, coord_error, false);
+}
+
+ColorRange filter_level_range_by_search(const Level &level, const Sampler &smp, int dims,
+                                        int filter, glm::dvec3 str, glm::dvec3 coord_error) {
+    return level_range_with_border(level, smp, dims, filter, str, coord_error, true);
 }
 
 namespace {
+// The candidate search over every grid point of the box (the oracle: tests compare the
+// one-cell shortcut below with it).
 template <int dims>
-ColorRange filter_level_range_d(const Level &level, const Sampler &smp, int filter, glm::dvec3 str,
-                                glm::dvec3 coord_error) {
-    const bool linear = filter == GL_LINEAR;
-    const glm::dvec3 u = texel_space<dims>(level, smp, str) - (linear ? 0.5 : 0.0);
+ColorRange filter_level_range_search(const Level &level, const Sampler &smp, bool linear,
+                                     glm::dvec3 u, glm::dvec3 coord_error) {
     Candidates axis[3];
     for (int a = 0; a < 3; ++a) {
         if (a < dims) {
@@ -218,10 +238,156 @@ ColorRange filter_level_range_d(const Level &level, const Sampler &smp, int filt
     return r;
 }
 
+// The one-cell shortcut, LINEAR in 2D: the box [lo, hi] lies inside cell i0 on both axes, so
+// the search's candidates are its 4 corners (no integer inside on either axis), all read from
+// the same 4 texels. Each corner's value is weigh_cell's sum with the same operations in the
+// same order: weight (1 * w_x) * w_y = w_x * w_y (1 * w is exact), then ((((0 + W0 c0) + W1 c1)
+// + W2 c2) + W3 c3) per channel; min and max do not depend on the order of the corners (no NaN
+// reaches here, and no sum is -0: the weights and texels are >= +0). So the range is the
+// search's, bit for bit.
+struct Corners2 {
+    double w[4][4]; // w[corner of the cell][corner of the box]
+};
+void corner_weights(const double lo[2], const double hi[2], glm::ivec3 i0, Corners2 &k) {
+    double wx[2][2], wy[2][2]; // [box side][0: 1 - f, 1: f]
+    for (int side = 0; side < 2; ++side) {
+        const double fx = (side ? hi[0] : lo[0]) - static_cast<double>(i0.x);
+        const double fy = (side ? hi[1] : lo[1]) - static_cast<double>(i0.y);
+        wx[side][0] = 1 - fx;
+        wx[side][1] = fx;
+        wy[side][0] = 1 - fy;
+        wy[side][1] = fy;
+    }
+    for (int corner = 0; corner < 4; ++corner)
+        for (int box = 0; box < 4; ++box)
+            k.w[corner][box] = wx[box & 1][corner & 1] * wy[box >> 1][corner >> 1];
+}
+
+ColorRange one_cell_linear_2d_scalar(const LinearCell<2> &cell, const Corners2 &k) {
+    ColorRange r;
+    for (int ch = 0; ch < 4; ++ch) {
+        double lo = 1e300, hi = -1e300;
+        for (int box = 0; box < 4; ++box) {
+            double sum = 0.0;
+            for (int corner = 0; corner < 4; ++corner)
+                sum += k.w[corner][box] * cell.corner[corner][ch];
+            lo = std::min(lo, sum);
+            hi = std::max(hi, sum);
+        }
+        r.lo[ch] = lo;
+        r.hi[ch] = hi;
+    }
+    return r;
+}
+
+#if GT_REF_AVX2_KERNELS
+// The same cell, weights and sums with the four channels in one register (no FMA: the same
+// roundings): fetch_cell's texels (fetch's wrap and border, converted exactly to double), the
+// weight (1 - f or f on x) * (1 - f or f on y) of each cell corner at each box corner, and
+// ((((0 + W0 c0) + W1 c1) + W2 c2) + W3 c3). The texels are loaded here, not from a
+// LinearCell: a vector load of what was just stored in halves stalls.
+__attribute__((target("avx2"))) ColorRange
+one_cell_linear_2d_avx2(const Level &level, const Sampler &smp, glm::ivec3 i0, const double lo[2],
+                        const double hi[2]) {
+    __m256d texel[4];
+    for (int corner = 0; corner < 4; ++corner) {
+        const int i = wrap_index(smp.wrap_s, i0.x + (corner & 1), level.width, true);
+        const int j = wrap_index(smp.wrap_t, i0.y + (corner >> 1), level.height, true);
+        if (i == kBorderTexel || j == kBorderTexel) {
+            texel[corner] = _mm256_setr_pd(smp.border.r, smp.border.g, smp.border.b, smp.border.a);
+        } else {
+            std::uint32_t bytes;
+            std::memcpy(&bytes, &level.at(i, j), sizeof bytes);
+            texel[corner] =
+                _mm256_cvtepi32_pd(_mm_cvtepu8_epi32(_mm_cvtsi32_si128(static_cast<int>(bytes))));
+        }
+    }
+    double wx[2][2], wy[2][2]; // [box side][cell corner bit]
+    for (int side = 0; side < 2; ++side) {
+        const double fx = (side ? hi[0] : lo[0]) - static_cast<double>(i0.x);
+        const double fy = (side ? hi[1] : lo[1]) - static_cast<double>(i0.y);
+        wx[side][0] = 1 - fx;
+        wx[side][1] = fx;
+        wy[side][0] = 1 - fy;
+        wy[side][1] = fy;
+    }
+    __m256d value[4];
+    for (int box = 0; box < 4; ++box) {
+        const double *x = wx[box & 1], *y = wy[box >> 1];
+        __m256d sum = _mm256_add_pd(_mm256_setzero_pd(),
+                                    _mm256_mul_pd(_mm256_set1_pd(x[0] * y[0]), texel[0]));
+        sum = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_set1_pd(x[1] * y[0]), texel[1]));
+        sum = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_set1_pd(x[0] * y[1]), texel[2]));
+        value[box] = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_set1_pd(x[1] * y[1]), texel[3]));
+    }
+    const __m256d least =
+        _mm256_min_pd(_mm256_min_pd(value[0], value[1]), _mm256_min_pd(value[2], value[3]));
+    const __m256d most =
+        _mm256_max_pd(_mm256_max_pd(value[0], value[1]), _mm256_max_pd(value[2], value[3]));
+    // Stored in halves: the callers read a Color as two 128-bit halves, and a half of a
+    // 256-bit store does not always forward to such a load.
+    ColorRange r;
+    _mm_storeu_pd(&r.lo[0], _mm256_castpd256_pd128(least));
+    _mm_storeu_pd(&r.lo[2], _mm256_extractf128_pd(least, 1));
+    _mm_storeu_pd(&r.hi[0], _mm256_castpd256_pd128(most));
+    _mm_storeu_pd(&r.hi[2], _mm256_extractf128_pd(most, 1));
+    return r;
+}
+#endif
+
+template <int dims>
+ColorRange filter_level_range_d(const Level &level, const Sampler &smp, int filter, glm::dvec3 str,
+                                glm::dvec3 coord_error, bool search_only) {
+    const bool linear = filter == GL_LINEAR;
+    const glm::dvec3 u = texel_space<dims>(level, smp, str) - (linear ? 0.5 : 0.0);
+    if (search_only) return filter_level_range_search<dims>(level, smp, linear, u, coord_error);
+    // The search's end points, the same expressions as candidates(). Where no integer lies in
+    // [lo, hi] on any axis (ceil(lo) > hi; false for NaN and infinities), the candidates are the
+    // box's corners alone, all in one cell of the grid: NEAREST reads one texel at all of them,
+    // LINEAR one cell. That is the common case (the box is 2^-7 texel wide plus the
+    // coordinate error), and the shortcut gives the search's range bit for bit.
+    double lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
+    bool one_cell = true;
+    for (int a = 0; a < dims; ++a) {
+        const double d = kSubTexel + coord_error[a] * size_of(level, a);
+        lo[a] = u[a] - d;
+        hi[a] = u[a] + d;
+        one_cell = one_cell && std::ceil(lo[a]) > hi[a];
+    }
+    if (!one_cell) return filter_level_range_search<dims>(level, smp, linear, u, coord_error);
+    const glm::dvec3 p(lo[0], lo[1], lo[2]);
+    if (!linear) {
+        const Color v = nearest_texel_space<dims>(level, smp, p);
+        return {v, v};
+    }
+    if constexpr (dims == 2) {
+#if GT_REF_AVX2_KERNELS
+        if (cpu_has_avx2()) return one_cell_linear_2d_avx2(level, smp, cell_of<2>(p), lo, hi);
+#endif
+    }
+    LinearCell<dims> cell;
+    fetch_cell<dims>(level, smp, cell_of<dims>(p), cell);
+    if constexpr (dims == 2) {
+        Corners2 k;
+        corner_weights(lo, hi, cell.i0, k);
+        return one_cell_linear_2d_scalar(cell, k);
+    }
+    ColorRange r{Color(1e300), Color(-1e300)};
+    for (int box = 0; box < (1 << dims); ++box) {
+        glm::dvec3 q(0.0);
+        for (int a = 0; a < dims; ++a)
+            q[a] = (box >> a) & 1 ? hi[a] : lo[a];
+        const Color v = weigh_cell<dims>(cell, q);
+        r.lo = glm::min(r.lo, v);
+        r.hi = glm::max(r.hi, v);
+    }
+    return r;
+}
+
 ColorRange filter_level_range_at(const Level &level, const Sampler &smp, int dims, int filter,
-                                 glm::dvec3 str, glm::dvec3 coord_error) {
+                                 glm::dvec3 str, glm::dvec3 coord_error, bool search_only) {
     return with_dims(dims, [&](auto d) {
-        return filter_level_range_d<d()>(level, smp, filter, str, coord_error);
+        return filter_level_range_d<d()>(level, smp, filter, str, coord_error, search_only);
     });
 }
 } // namespace

@@ -80,6 +80,12 @@ Color filter_level(const Level &level, const Sampler &smp, int dims, int filter,
 // itself may be off). No arithmetic slack: callers add what their path rounds (precision.hpp).
 ColorRange filter_level_range(const Level &level, const Sampler &smp, int dims, int filter,
                               glm::dvec3 str, glm::dvec3 coord_error = glm::dvec3(0.0));
+// The same range by the plain candidate search over every grid point of the box, without the
+// one-cell shortcut filter_level_range takes where the box holds no texel edge: the oracle that
+// ref_sampling_tests compares the shortcut with, bit for bit.
+ColorRange filter_level_range_by_search(const Level &level, const Sampler &smp, int dims,
+                                        int filter, glm::dvec3 str,
+                                        glm::dvec3 coord_error = glm::dvec3(0.0));
 
 // The arithmetic slack of one level's filter, 8-bit units (precision.hpp).
 double filter_arithmetic(int filter);
