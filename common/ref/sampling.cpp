@@ -26,7 +26,9 @@ int wrap_of(const Sampler &smp, int axis) {
 }
 // f(std::integral_constant<int, dims>): the texel-space helpers below are templates on dims, so
 // their loops over axes and corners unroll (the same operations in the same order as a loop).
-template <class F> auto with_dims(int dims, F f) {
+// f by reference: a closure passed by value is stored in 8-byte halves and copied in 16-byte
+// loads, a store-forwarding stall on every call (a third of the bounds' time per level).
+template <class F> auto with_dims(int dims, const F &f) {
     switch (dims) {
     case 1:
         return f(std::integral_constant<int, 1>());
