@@ -187,7 +187,13 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
         !outside_mask && !s.no_skips && (s.mutation_test || (stop_env && !strcmp(stop_env, "1")))
             ? VerifyExtent::stop_at_first_outside
             : VerifyExtent::every_pixel;
-    r.verdict = verify(expect->impl, image, outside_mask, extent, s.no_skips);
+    // Where a failure would write its mask, the one verification pass paints it (a cheap pass
+    // over the pixels): a failing variant then pays for its bounds once, not twice. The mask
+    // is the same as a second pass would paint: same image, same bounds, same extent.
+    Image painted;
+    Image *mask_out = outside_mask;
+    if (!mask_out && !s.out_dir.empty() && extent == VerifyExtent::every_pixel) mask_out = &painted;
+    r.verdict = verify(expect->impl, image, mask_out, extent, s.no_skips);
     if (outside_mask) r.render = image;
     // A GL error fails the variant even where the image happens to pass: the state it was
     // meant to set was not set.
@@ -196,11 +202,14 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
     if (!s.out_dir.empty()) {
         write(s.out_dir + "/" + r.stem + ".expected.png", ideal_image(expect->impl));
         if (!r.verdict.pass() && !r.verdict.stopped_at_first) {
-            Image mask; // only failures pay for a second pass that paints the mask
-            verify(expect->impl, image, &mask, VerifyExtent::every_pixel, s.no_skips);
+            // Only failures write the mask and the difference. The mask is the pass's, unless
+            // that pass stopped early by design (then a pass over every pixel paints it).
+            Image mask;
+            if (!mask_out)
+                verify(expect->impl, image, &mask, VerifyExtent::every_pixel, s.no_skips);
             write(s.out_dir + "/" + r.stem + ".diff.png",
                   amplified_difference(expect->impl, image));
-            write(s.out_dir + "/" + r.stem + ".mask.png", mask);
+            write(s.out_dir + "/" + r.stem + ".mask.png", mask_out ? *mask_out : mask);
             r.has_diff = true;
         } else if (s.no_skips) { // the same work for a pass, not written (its outputs stay)
             Image mask;
