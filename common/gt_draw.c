@@ -26,15 +26,19 @@ void gt_draw_mesh(const gt_env_mesh *mesh) {
     glEnd();
 }
 
+void gt_draw_window_coordinates(int width, int height) {
+    glViewport(0, 0, width, height);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, width, 0, height, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}
+
 void gt_draw_test_card(long tick) {
     gt_card_rect r[GT_CARD_RECTS];
     const int n = gt_test_card(tick, r);
-    glViewport(0, 0, GT_CARD_SIZE, GT_CARD_SIZE);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, GT_CARD_SIZE, 0, GT_CARD_SIZE, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    gt_draw_window_coordinates(GT_CARD_SIZE, GT_CARD_SIZE);
     glDisable(GL_TEXTURE_2D);
     glBegin(GL_QUADS);
     for (int i = 0; i < n; ++i) {

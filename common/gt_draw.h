@@ -21,6 +21,10 @@ void gt_draw_vertices(int mode, const gt_ref_vertex *v, int count);
  * glNormal3dv and glVertex3dv; glEnd(). */
 void gt_draw_mesh(const gt_env_mesh *mesh);
 
+/* glViewport(0, 0, width, height), glOrtho(0, width, 0, height, -1, 1) as the projection and
+ * the identity modelview, current: a vertex at (x, y) lands on window position (x, y). */
+void gt_draw_window_coordinates(int width, int height);
+
 /* The test card of textures/test_card.h at animation tick `tick` into the bound framebuffer,
  * GT_CARD_SIZE square: glViewport(0, 0, GT_CARD_SIZE, GT_CARD_SIZE), glOrtho over its texels
  * (the modelview the identity, current), GL_TEXTURE_2D disabled, one glBegin(GL_QUADS) of a

@@ -2,6 +2,7 @@
 #include "gt_env_gl.h"
 
 #include "gt_demo.h"
+#include "gt_draw.h"
 
 #include <GL/gl.h>
 #include <stdlib.h>
@@ -84,12 +85,7 @@ void gt_env_draw_room_face(int face) {
     unsigned char wall[3];
     const gt_env_rect *r;
     const int n = gt_env_room(face, wall, &r);
-    glViewport(0, 0, GT_ENV_ROOM, GT_ENV_ROOM);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, GT_ENV_ROOM, 0, GT_ENV_ROOM, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    gt_draw_window_coordinates(GT_ENV_ROOM, GT_ENV_ROOM);
     glClearColor(wall[0] / 255.0f, wall[1] / 255.0f, wall[2] / 255.0f, 1);
     glClear(GL_COLOR_BUFFER_BIT);
     for (int k = 0; k < n; ++k) {

@@ -4,7 +4,7 @@
  * with a normal and a position per vertex and nothing else (every texture coordinate is
  * glTexGen's), texenv_modes with a colour and texcoords too; cube_map renders the room of
  * gt_env_room into its faces; light_map and bump_mapping split the frame in two halves. The
- * slide's own state calls stay in the demo. (Branch short-b.) */
+ * slide's own state calls stay in the demo. */
 #ifndef GT_ENV_GL_H
 #define GT_ENV_GL_H
 

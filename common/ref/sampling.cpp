@@ -250,8 +250,9 @@ ColorRange filter_level_range_search(const Level &level, const Sampler &smp, boo
 struct Corners2 {
     double w[4][4]; // w[corner of the cell][corner of the box]
 };
-void corner_weights(const double lo[2], const double hi[2], glm::ivec3 i0, Corners2 &k) {
-    double wx[2][2], wy[2][2]; // [box side][0: 1 - f, 1: f]
+// Per box side (0: lo, 1: hi) and axis, the cell corner weights 1 - f and f.
+inline void side_weights(const double lo[2], const double hi[2], glm::ivec3 i0, double wx[2][2],
+                         double wy[2][2]) {
     for (int side = 0; side < 2; ++side) {
         const double fx = (side ? hi[0] : lo[0]) - static_cast<double>(i0.x);
         const double fy = (side ? hi[1] : lo[1]) - static_cast<double>(i0.y);
@@ -260,6 +261,11 @@ void corner_weights(const double lo[2], const double hi[2], glm::ivec3 i0, Corne
         wy[side][0] = 1 - fy;
         wy[side][1] = fy;
     }
+}
+
+void corner_weights(const double lo[2], const double hi[2], glm::ivec3 i0, Corners2 &k) {
+    double wx[2][2], wy[2][2]; // [box side][0: 1 - f, 1: f]
+    side_weights(lo, hi, i0, wx, wy);
     for (int corner = 0; corner < 4; ++corner)
         for (int box = 0; box < 4; ++box)
             k.w[corner][box] = wx[box & 1][corner & 1] * wy[box >> 1][corner >> 1];
@@ -305,14 +311,7 @@ one_cell_linear_2d_avx2(const Level &level, const Sampler &smp, glm::ivec3 i0, c
         }
     }
     double wx[2][2], wy[2][2]; // [box side][cell corner bit]
-    for (int side = 0; side < 2; ++side) {
-        const double fx = (side ? hi[0] : lo[0]) - static_cast<double>(i0.x);
-        const double fy = (side ? hi[1] : lo[1]) - static_cast<double>(i0.y);
-        wx[side][0] = 1 - fx;
-        wx[side][1] = fx;
-        wy[side][0] = 1 - fy;
-        wy[side][1] = fy;
-    }
+    side_weights(lo, hi, i0, wx, wy);
     __m256d value[4];
     for (int box = 0; box < 4; ++box) {
         const double *x = wx[box & 1], *y = wy[box >> 1];
