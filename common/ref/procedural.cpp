@@ -15,34 +15,23 @@ const int kPerlinGradients[12][3] = {{1, 1, 0}, {-1, 1, 0}, {1, -1, 0}, {-1, -1,
 
 namespace {
 
-// The arithmetic the shader's formulas are written in. k(c): a literal or uniform.
-struct ExactOps {
-    using T = double;
-    T k(double c) const { return c; }
+// The arithmetic the shader's formulas are written in, plain in T: double (exact, as the
+// formulas are written) or float (as GLSL computes them). k(c): a literal or uniform.
+template <class F> struct PlainOps {
+    using T = F;
+    T k(double c) const { return static_cast<T>(c); }
     T add(T a, T b) const { return a + b; }
     T sub(T a, T b) const { return a - b; }
     T mul(T a, T b) const { return a * b; }
     T sqrt(T a) const { return std::sqrt(a); }
     T sin(T a) const { return std::sin(a); }
     T abs(T a) const { return std::abs(a); }
-    T clamp01(T a) const { return std::clamp(a, 0.0, 1.0); }
+    T clamp01(T a) const { return std::clamp(a, T(0), T(1)); }
     T fract(T a) const { return a - std::floor(a); }
     double value(T a) const { return a; }
 };
-
-struct FloatOps {
-    using T = float;
-    T k(double c) const { return static_cast<float>(c); }
-    T add(T a, T b) const { return a + b; }
-    T sub(T a, T b) const { return a - b; }
-    T mul(T a, T b) const { return a * b; }
-    T sqrt(T a) const { return std::sqrt(a); }
-    T sin(T a) const { return std::sin(a); }
-    T abs(T a) const { return std::abs(a); }
-    T clamp01(T a) const { return std::clamp(a, 0.0f, 1.0f); }
-    T fract(T a) const { return a - std::floor(a); }
-    double value(T a) const { return a; }
-};
+using ExactOps = PlainOps<double>;
+using FloatOps = PlainOps<float>;
 
 struct BoundedOps {
     using T = Bounded;
