@@ -3,6 +3,19 @@
 
 #include <GL/gl.h>
 
+/* A scene over the window, glOrtho(-1, 1, -1, 1, -1, 1), cleared to black, tex on unit 0. */
+static gt_ref_scene *ortho_scene(gt_expect *expect, const gt_ref_texture *tex,
+                                 const gt_ref_sampler *sampler, const gt_ref_texenv *env) {
+    double projection[16], modelview[16];
+    gt_ref_matrix_identity(projection);
+    gt_ref_matrix_ortho(projection, -1, 1, -1, 1, -1, 1);
+    gt_ref_matrix_identity(modelview);
+    const float clear[4] = {0, 0, 0, 1};
+    gt_ref_scene *scene = gt_ref_scene_begin(expect, clear, projection, modelview);
+    gt_ref_scene_unit(scene, 0, tex, sampler, env);
+    return scene;
+}
+
 /* 8x8 RGB texture of distinct texels; a quad filling the window with texcoords -1.5..2.5. */
 void gt_c_api_quad_scene(gt_expect *expect, int wrap, int filter) {
     static unsigned char texels[8 * 8 * 3];
@@ -14,13 +27,7 @@ void gt_c_api_quad_scene(gt_expect *expect, int wrap, int filter) {
     sampler.min_filter = sampler.mag_filter = filter;
     gt_ref_texenv env = gt_ref_texenv_defaults();
     env.mode = GL_REPLACE;
-    double projection[16], modelview[16];
-    gt_ref_matrix_identity(projection);
-    gt_ref_matrix_ortho(projection, -1, 1, -1, 1, -1, 1);
-    gt_ref_matrix_identity(modelview);
-    const float clear[4] = {0, 0, 0, 1};
-    gt_ref_scene *scene = gt_ref_scene_begin(expect, clear, projection, modelview);
-    gt_ref_scene_unit(scene, 0, tex, &sampler, &env);
+    gt_ref_scene *scene = ortho_scene(expect, tex, &sampler, &env);
     const double xy[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
     gt_ref_vertex v[4];
     for (int k = 0; k < 4; ++k) {
@@ -45,13 +52,7 @@ void gt_c_api_volume_scene(gt_expect *expect, int wrap_r, int filter) {
     sampler.min_filter = sampler.mag_filter = filter;
     gt_ref_texenv env = gt_ref_texenv_defaults();
     env.mode = GL_REPLACE;
-    double projection[16], modelview[16];
-    gt_ref_matrix_identity(projection);
-    gt_ref_matrix_ortho(projection, -1, 1, -1, 1, -1, 1);
-    gt_ref_matrix_identity(modelview);
-    const float clear[4] = {0, 0, 0, 1};
-    gt_ref_scene *scene = gt_ref_scene_begin(expect, clear, projection, modelview);
-    gt_ref_scene_unit(scene, 0, tex, &sampler, &env);
+    gt_ref_scene *scene = ortho_scene(expect, tex, &sampler, &env);
     const double xy[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
     gt_ref_vertex v[4];
     for (int k = 0; k < 4; ++k) {
