@@ -5,15 +5,12 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+extern "C" void gt_draw_window_coordinates(int width, int height); // gt_draw.h, below
+
 namespace gt {
 
 void gl_window_coordinates(int width, int height) {
-    glViewport(0, 0, width, height);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, width, 0, height, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
+    ::gt_draw_window_coordinates(width, height);
 }
 
 void gl_apply_sampler(unsigned target, const ref::Sampler &s) {
@@ -79,3 +76,14 @@ Image gl_render_tiles(const std::vector<GlTile> &tiles, int width, int height,
 }
 
 } // namespace gt
+
+// Declared in gt_draw.h for the demos' C helpers (the harness links this library); its
+// header is not included here, since it needs the texture generators' include path.
+extern "C" void gt_draw_window_coordinates(int width, int height) {
+    glViewport(0, 0, width, height);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, width, 0, height, -1, 1);
+    glMatrixMode(GL_MODELVIEW);
+    glLoadIdentity();
+}

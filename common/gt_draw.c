@@ -26,15 +26,6 @@ void gt_draw_mesh(const gt_env_mesh *mesh) {
     glEnd();
 }
 
-void gt_draw_window_coordinates(int width, int height) {
-    glViewport(0, 0, width, height);
-    glMatrixMode(GL_PROJECTION);
-    glLoadIdentity();
-    glOrtho(0, width, 0, height, -1, 1);
-    glMatrixMode(GL_MODELVIEW);
-    glLoadIdentity();
-}
-
 void gt_draw_test_card(long tick) {
     gt_card_rect r[GT_CARD_RECTS];
     const int n = gt_test_card(tick, r);

@@ -22,7 +22,8 @@ void gt_draw_vertices(int mode, const gt_ref_vertex *v, int count);
 void gt_draw_mesh(const gt_env_mesh *mesh);
 
 /* glViewport(0, 0, width, height), glOrtho(0, width, 0, height, -1, 1) as the projection and
- * the identity modelview, current: a vertex at (x, y) lands on window position (x, y). */
+ * the identity modelview, current: a vertex at (x, y) lands on window position (x, y). The
+ * tests' gt::gl_window_coordinates (gl_state.cpp, which defines this one too). */
 void gt_draw_window_coordinates(int width, int height);
 
 /* The test card of textures/test_card.h at animation tick `tick` into the bound framebuffer,
