@@ -8,6 +8,7 @@
  * Mesa 22.3.6's llvmpipe never caps the anisotropy at N: its N > 1 renders fail (docs/demos.md).
  * Example: build/demos/anisotropic --headless --set aniso=16 --out a.png */
 #include "gt_demo.h"
+#include "gt_draw.h"
 #include "patterns.h"
 
 #include <GL/gl.h>
@@ -70,12 +71,7 @@ static void draw(const gt_value *opt, int width, int height) {
     /* 1 is plain trilinear filtering: the square footprint of the slide. */
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY_EXT, (float)opt[ANISO].number);
     glEnable(GL_TEXTURE_2D);
-    glBegin(GL_QUADS);
-    for (int k = 0; k < 4; ++k) {
-        glTexCoord4dv(floor_quad[k].texcoord[0]);
-        glVertex4dv(floor_quad[k].position);
-    }
-    glEnd();
+    gt_draw_vertices(GL_QUADS, floor_quad, 4); /* glTexCoord4dv, glVertex4dv per corner */
     glDisable(GL_TEXTURE_2D);
 }
 

@@ -9,6 +9,7 @@
  *              nearest_mipmap_linear|linear_mipmap_linear   --set bias=-3..3 (step 0.25)
  * Example: build/demos/minification --headless --set filter=nearest --set bias=0 --out a.png */
 #include "gt_demo.h"
+#include "gt_draw.h"
 #include "patterns.h"
 
 #include <GL/gl.h>
@@ -84,12 +85,7 @@ static void draw(const gt_value *opt, int width, int height) {
     /* GL 1.4: the bias of the texture unit, added to lambda before the mag/min switch. */
     glTexEnvf(GL_TEXTURE_FILTER_CONTROL, GL_TEXTURE_LOD_BIAS, (float)opt[BIAS].number);
     glEnable(GL_TEXTURE_2D);
-    glBegin(GL_QUADS);
-    for (int k = 0; k < 4; ++k) {
-        glTexCoord4dv(floor_quad[k].texcoord[0]);
-        glVertex4dv(floor_quad[k].position);
-    }
-    glEnd();
+    gt_draw_vertices(GL_QUADS, floor_quad, 4); /* glTexCoord4dv, glVertex4dv per corner */
     glDisable(GL_TEXTURE_2D);
 }
 

@@ -11,6 +11,7 @@
  *              linear_mipmap_linear   --set texture=128x128|300x200
  * Example: build/demos/mip_levels --headless --set filter=linear_mipmap_linear --out a.png */
 #include "gt_demo.h"
+#include "gt_draw.h"
 #include "patterns.h"
 
 #include <GL/gl.h>
@@ -85,12 +86,7 @@ static void draw(const gt_value *opt, int width, int height) {
     gt_note_mip_chain("levels:", "level 0's", (long)sizes[k][0] * sizes[k][1]); /* overlay */
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, opt[FILTER].gl);
     glEnable(GL_TEXTURE_2D); /* GL's initial GL_MODULATE by white: the texel itself */
-    glBegin(GL_QUADS);
-    for (int c = 0; c < 4; ++c) {
-        glTexCoord4dv(floor_quad[c].texcoord[0]);
-        glVertex4dv(floor_quad[c].position);
-    }
-    glEnd();
+    gt_draw_vertices(GL_QUADS, floor_quad, 4); /* glTexCoord4dv, glVertex4dv per corner */
     glDisable(GL_TEXTURE_2D);
 }
 
