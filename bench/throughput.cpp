@@ -14,6 +14,8 @@
 //                                        --quick: a 64x64 frame, 2 frames, 1 round (for the
 //                                        test that the outputs are well formed)
 //   bench_throughput --reference-only    the reference alone (for a profiler)
+//   bench_throughput --filter NAME       one filter case only (nearest, linear, trilinear,
+//                                        aniso16), with any of the above
 //   bench_throughput --gl DRIVER         one driver's numbers as CSV lines (internal)
 #include "backend.hpp"
 #include "bench_args.hpp"
@@ -45,6 +47,7 @@ namespace {
 
 constexpr int kTexture = 256;
 int g_size = 512; // the frame's side; --quick makes it 64
+std::string g_filter; // --filter: the one case to run; empty: all
 
 struct FilterCase {
     const char *name;
@@ -122,6 +125,7 @@ int run_gl(const std::string &driver, int frames) {
     gt::gl_upload_levels(GL_TEXTURE_2D, *reference_texture());
     const gt::ref::ProjectiveMap map = ground_plane();
     for (const FilterCase &f : kCases) {
+        if (!g_filter.empty() && g_filter != f.name) continue;
         gt::gl_apply_sampler(GL_TEXTURE_2D, sampler(f));
         std::vector<double> times, cpu;
         for (int k = 0; k < frames + 3; ++k) {
@@ -151,6 +155,7 @@ std::vector<Row> run_reference(int frames) {
     const gt::ref::ProjectiveMap map = ground_plane();
     std::vector<Row> rows;
     for (const FilterCase &f : kCases) {
+        if (!g_filter.empty() && g_filter != f.name) continue;
         const gt::ref::Sampler smp = sampler(f);
         std::vector<double> ideal, bounds, bounds_cpu, ideal1, cpu1, cpu2;
         // The ideal on one thread and on the default count (one per CPU), frame by frame
@@ -195,7 +200,8 @@ std::vector<Row> run_reference(int frames) {
 
 std::vector<Row> run_driver(const char *self, const std::string &driver, int frames) {
     const std::string command = std::string("'") + self + "' --gl " + driver + " --frames " +
-                                std::to_string(frames) + " --size " + std::to_string(g_size);
+                                std::to_string(frames) + " --size " + std::to_string(g_size) +
+                                (g_filter.empty() ? "" : " --filter " + g_filter);
     std::vector<Row> rows;
     FILE *pipe = popen(command.c_str(), "r");
     if (!pipe) return rows;
@@ -243,12 +249,28 @@ int main(int argc, char **argv) try {
             out_dir = argv[++k];
         } else if (a == "--reference-only") {
             reference_only = true; // for profiling the reference
+        } else if (a == "--filter") {
+            if (k + 1 == argc) {
+                std::fprintf(stderr, "bench_throughput: --filter needs a name\n");
+                return 2;
+            }
+            g_filter = argv[++k];
+            bool known = false;
+            for (const FilterCase &f : kCases)
+                known = known || g_filter == f.name;
+            if (!known) {
+                std::fprintf(stderr,
+                             "bench_throughput: --filter %s: not a filter case (nearest, linear, "
+                             "trilinear, aniso16)\n",
+                             g_filter.c_str());
+                return 2;
+            }
         } else if (a == "--gl" && k + 1 < argc) {
             gl_driver = argv[++k];
         } else {
             std::fprintf(stderr,
                          "bench_throughput: unknown option %s (use --frames N, --rounds R, "
-                         "--reference-only, --out-dir DIR, --quick)\n",
+                         "--reference-only, --filter NAME, --out-dir DIR, --quick)\n",
                          a.c_str());
             return 2;
         }
