@@ -36,6 +36,13 @@ struct Ellipse {
     double m00, m01, m11, det;
 };
 
+// One EWA lookup: a level, the position in its texels, J in its texels.
+struct EwaJob {
+    const Level *level;
+    glm::dvec2 p;
+    glm::dmat2 J;
+};
+
 Ellipse ellipse_of(const glm::dmat2 &J, double scale, double add) {
     // M = scale^2 J J^T + add I; J's columns are d/dx and d/dy, its rows u and v.
     const double a = J[0][0], b = J[1][0], c = J[0][1], d = J[1][1];
@@ -131,22 +138,22 @@ glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Le
 }
 
 Color ewa_level_exact(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J) {
-    // M = J J^T + I: the footprint blurred by Heckbert's unit reconstruction filter.
+    // M = J J^T + I: the footprint blurred by Heckbert's unit reconstruction filter. The texels
+    // of the ellipse's bounding box (half-widths sqrt(m00), sqrt(m11)) that pass r^2 <= 1.
     const Ellipse e = ellipse_of(J, 1.0, 1.0);
-    const double extent_v = std::sqrt(e.m11);
+    const double extent_u = std::sqrt(e.m00), extent_v = std::sqrt(e.m11);
+    const int i_lo = first_index(p.x - extent_u), i_hi = last_index(p.x + extent_u);
     Color sum(0.0);
     double weights = 0;
     for (int j = first_index(p.y - extent_v); j <= last_index(p.y + extent_v); ++j) {
         const double dv = j + 0.5 - p.y;
-        double du_lo, du_hi;
-        chord(e, dv, du_lo, du_hi);
         // fetch(level, smp, 2, {i, j, 0}, false) with the row wrapped once: the same texel.
         const int row = wrap_index(smp.wrap_t, j, level.height, false);
         const Texel *texels = row == kBorderTexel
                                   ? nullptr
                                   : level.texels.data() + static_cast<size_t>(row) * level.width;
         const double v_term = e.m00 * dv * dv;
-        for (int i = first_index(p.x + du_lo); i <= last_index(p.x + du_hi); ++i) {
+        for (int i = i_lo; i <= i_hi; ++i) {
             const double du = i + 0.5 - p.x;
             const double r2 = (e.m11 * du * du - 2 * e.m01 * du * dv + v_term) / e.det;
             if (r2 > 1) continue;
@@ -157,8 +164,8 @@ Color ewa_level_exact(const Level &level, const Sampler &smp, glm::dvec2 p, cons
             weights += w;
         }
     }
-    // The texel nearest to p is within 1/sqrt(2) texel and M >= I, so r^2 <= 1/2 there:
-    // weights > 0 always.
+    // The texel nearest to p is within 1/sqrt(2) texel and M >= I, so r^2 <= 1/2 there (and
+    // it lies in the box, whose half-widths are at least 1): weights > 0 always.
     return sum / weights;
 }
 
@@ -167,175 +174,241 @@ namespace {
 // exp(x) for x in [-2, 0] on four lanes (ewa_level's weights), within kEwaExpError of e^x
 // (relative, anisotropic.hpp). x = k ln2 + r with k = round(x / ln2) in {-3 .. 0} and
 // |r| <= ln2 / 2 (Cody and Waite's split ln2 = C1 + C2: C1 = 22713/32768 has 15 significant
-// bits, so k C1 is exact and x - k C1 exact by Sterbenz; k C2 and the difference round once,
-// 2 u |r| in r, 2 u relative in e^r). e^r by Taylor's series to r^12: the remainder is below
-// r^13 / 13! e^|r| < 2.4e-16, 3.4e-16 relative to e^r >= 1/sqrt(2). Estrin's scheme passes
-// each term c_i r^i through at most 16 roundings (r^8 carries 7), so the sum is within
+// bits, so k C1 is exact and x - k C1 exact by Sterbenz, fused or not; k C2 and the
+// difference round once, fused, 2 u |r| in r, 2 u relative in e^r). e^r by Taylor's series
+// to r^12: the remainder is below r^13 / 13! e^|r| < 2.4e-16, 3.4e-16 relative to
+// e^r >= 1/sqrt(2). Estrin's scheme, fused (one rounding per multiply-add), passes each term
+// c_i r^i through at most 16 roundings (r^8 carries 7), so the sum is within
 // 16 u sum |c_i r^i| <= 16 u e^|r|, 3.6e-15 relative to e^r >= e^-|r| (u = 2^-53). 2^k is
 // exact.
 // In all below 6e-15 < 2^-47; ref_stress_tests measures it against std::exp.
-__attribute__((target("avx2"))) inline __m256d pair(double a, double b, __m256d r) { // a + b r
-    return _mm256_add_pd(_mm256_set1_pd(a), _mm256_mul_pd(_mm256_set1_pd(b), r));
+#define GT_EWA_TARGET __attribute__((target("avx2,fma")))
+GT_EWA_TARGET inline __m256d pair(double a, double b, __m256d r) { // a + b r, fused
+    return _mm256_fmadd_pd(_mm256_set1_pd(b), r, _mm256_set1_pd(a));
 }
 
-__attribute__((target("avx2"))) __m256d exp_ewa4(__m256d x) {
+GT_EWA_TARGET inline __m256d exp_ewa4(__m256d x) {
     const __m256d k = _mm256_round_pd(_mm256_mul_pd(x, _mm256_set1_pd(1.4426950408889634)),
                                       _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
     const __m256d c1 = _mm256_set1_pd(0.693145751953125),
                   c2 = _mm256_set1_pd(1.4286068203094173e-6);
-    const __m256d r = _mm256_sub_pd(_mm256_sub_pd(x, _mm256_mul_pd(k, c1)), _mm256_mul_pd(k, c2));
+    const __m256d r = _mm256_fnmadd_pd(k, c2, _mm256_fnmadd_pd(k, c1, x));
     // Estrin's scheme (short dependency chains): c0 + c1 r + ... + c12 r^12, c_i = 1 / i!.
     const __m256d r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2);
     const __m256d r8 = _mm256_mul_pd(r4, r4);
-    const __m256d s0 = _mm256_add_pd(pair(1, 1, r), _mm256_mul_pd(pair(1.0 / 2, 1.0 / 6, r), r2));
-    const __m256d s1 = _mm256_add_pd(pair(1.0 / 24, 1.0 / 120, r),
-                                     _mm256_mul_pd(pair(1.0 / 720, 1.0 / 5040, r), r2));
-    const __m256d s2 = _mm256_add_pd(pair(1.0 / 40320, 1.0 / 362880, r),
-                                     _mm256_mul_pd(pair(1.0 / 3628800, 1.0 / 39916800, r), r2));
-    const __m256d t0 = _mm256_add_pd(s0, _mm256_mul_pd(s1, r4));
-    const __m256d t1 = _mm256_add_pd(s2, _mm256_mul_pd(_mm256_set1_pd(1.0 / 479001600), r4));
-    const __m256d p = _mm256_add_pd(t0, _mm256_mul_pd(t1, r8));
-    // 2^k: k + 1023 in the exponent field (k >= -3 here).
+    const __m256d s0 = _mm256_fmadd_pd(pair(1.0 / 2, 1.0 / 6, r), r2, pair(1, 1, r));
+    const __m256d s1 =
+        _mm256_fmadd_pd(pair(1.0 / 720, 1.0 / 5040, r), r2, pair(1.0 / 24, 1.0 / 120, r));
+    const __m256d s2 = _mm256_fmadd_pd(pair(1.0 / 3628800, 1.0 / 39916800, r), r2,
+                                       pair(1.0 / 40320, 1.0 / 362880, r));
+    const __m256d t0 = _mm256_fmadd_pd(s1, r4, s0);
+    const __m256d t1 = _mm256_fmadd_pd(_mm256_set1_pd(1.0 / 479001600), r4, s2);
+    const __m256d p = _mm256_fmadd_pd(t1, r8, t0);
+    // 2^k: k + 1023 in the exponent field (k >= -3 for x in [-2, 0]; lanes outside it are
+    // masked off by the caller, whatever this makes of them).
     const __m256i biased =
         _mm256_add_epi64(_mm256_cvtepi32_epi64(_mm256_cvtpd_epi32(k)), _mm256_set1_epi64x(1023));
     return _mm256_mul_pd(p, _mm256_castsi256_pd(_mm256_slli_epi64(biased, 52)));
 }
 
-__attribute__((target("avx2"))) void exp_ewa4_store(const double *x, double *out) {
+GT_EWA_TARGET void exp_ewa4_store(const double *x, double *out) {
     _mm256_storeu_pd(out, exp_ewa4(_mm256_loadu_pd(x)));
 }
 
 // static_cast<int>(std::clamp(x, -kIndexLimit, kIndexLimit)) on four integral values.
-__attribute__((target("avx2"))) __m128i clamped_index4(__m256d x) {
+GT_EWA_TARGET inline __m128i clamped_index4(__m256d x) {
     const __m256d limit = _mm256_set1_pd(kIndexLimit);
     return _mm256_cvttpd_epi32(_mm256_min_pd(_mm256_max_pd(x, -limit), limit));
 }
 
-__attribute__((target("avx2"))) __m256d texel4d(std::uint32_t word) {
-    return _mm256_cvtepi32_pd(_mm_cvtepu8_epi32(_mm_cvtsi32_si128(static_cast<int>(word))));
+// ewa_level_avx2's state: the ellipse, the box, the sums.
+struct EwaRow {
+    const Texel *texels; // the row's texels (nullptr: the border)
+    __m256d dv, v_term;  // dv and m00 dv dv on every lane
+};
+struct EwaKernel {
+    const Level &level;
+    const Sampler &smp;
+    glm::dvec2 p;
+    Ellipse e;
+    int i_lo, i_end, j_first, j_last, groups, shift, row_shift;
+    bool direct;
+    __m256d m11, two_m01, det, px, det_ulp, minus_two_inv_det, half, end, fi0;
+    __m256d border_r, border_g, border_b, border_a;
+    __m256d sum_r, sum_g, sum_b, sum_a, weights;
+
+    GT_EWA_TARGET EwaKernel(const Level &lv, const Sampler &sampler, glm::dvec2 at,
+                            const glm::dmat2 &J)
+        : level(lv), smp(sampler), p(at), e(ellipse_of(J, 1.0, 1.0)) {
+        const double extent_u = std::sqrt(e.m00), extent_v = std::sqrt(e.m11);
+        i_lo = first_index(p.x - extent_u);
+        i_end = last_index(p.x + extent_u) + 1;
+        j_first = first_index(p.y - extent_v);
+        j_last = last_index(p.y + extent_v);
+        m11 = _mm256_set1_pd(e.m11);
+        two_m01 = _mm256_set1_pd(2 * e.m01);
+        det = _mm256_set1_pd(e.det);
+        px = _mm256_set1_pd(p.x);
+        det_ulp = _mm256_set1_pd(e.det * 0x1p-53);
+        // q * (-2 / det) is exactly -2 fl(q * (1 / det)): scaling by 2 is exact.
+        minus_two_inv_det = _mm256_set1_pd(-2 * (1 / e.det));
+        half = _mm256_set1_pd(0.5);
+        end = _mm256_set1_pd(i_end);
+        border_r = _mm256_set1_pd(smp.border.r);
+        border_g = _mm256_set1_pd(smp.border.g);
+        border_b = _mm256_set1_pd(smp.border.b);
+        border_a = _mm256_set1_pd(smp.border.a);
+        // Columns: i_lo + 4 g + k for group g and lane k. Under GL_REPEAT column i is i - shift
+        // (a multiple of the width) until the box crosses the seam; in the other modes the
+        // identity on [0, width). The groups read four texels at once where every lane's
+        // column is inside.
+        groups = (i_end - i_lo + 3) / 4;
+        shift = smp.wrap_s == GL_REPEAT && (i_lo < 0 || i_lo >= level.width)
+                    ? i_lo - positive_mod(i_lo, level.width)
+                    : 0;
+        direct = i_lo - shift >= 0 && i_lo - shift + 4 * groups <= level.width;
+        fi0 = _mm256_add_pd(_mm256_set1_pd(i_lo), _mm256_setr_pd(0, 1, 2, 3));
+        // Rows: wrap_index is the identity on [0, size) in every mode; under GL_REPEAT row j
+        // is j - row_shift until the box crosses the seam.
+        row_shift = smp.wrap_t == GL_REPEAT && (j_first < 0 || j_first >= level.height)
+                        ? j_first - positive_mod(j_first, level.height)
+                        : 0;
+        sum_r = sum_g = sum_b = sum_a = weights = _mm256_setzero_pd();
+    }
+
+    GT_EWA_TARGET EwaRow row_at(int j) const {
+        const double dv = j + 0.5 - p.y;
+        const int shifted = j - row_shift;
+        const int row = shifted >= 0 && shifted < level.height
+                            ? shifted
+                            : wrap_index(smp.wrap_t, j, level.height, false);
+        return EwaRow{row == kBorderTexel
+                          ? nullptr
+                          : level.texels.data() + static_cast<size_t>(row) * level.width,
+                      _mm256_set1_pd(dv), _mm256_set1_pd(e.m00 * dv * dv)};
+    }
+
+    // Columns i_lo + 4 g .. + 3 of a row.
+    GT_EWA_TARGET void group(const EwaRow &row, int g) {
+        const __m256d fi = _mm256_add_pd(fi0, _mm256_set1_pd(4 * g)); // i + k, exact
+        const __m256d du = _mm256_sub_pd(_mm256_add_pd(fi, half), px);
+        // q = m11 du du - 2 m01 du dv + v_term, as ewa_level_exact groups it; its r^2 is
+        // q / det.
+        const __m256d q =
+            _mm256_add_pd(_mm256_sub_pd(_mm256_mul_pd(_mm256_mul_pd(m11, du), du),
+                                        _mm256_mul_pd(_mm256_mul_pd(two_m01, du), row.dv)),
+                          row.v_term);
+        // ewa_level_exact skips a texel where fl(q / det) > 1, that is (round to nearest
+        // even) where q / det > 1 + 2^-53, that is where fl(q - det) > det 2^-53
+        // (ewa_outside): exact for q in [det / 2, 2 det] (Sterbenz; det >= 1 scales exactly),
+        // and right beyond it, where fl(q - det) is negative or at least det; NaN (degenerate
+        // footprints) reads the texel, as there. So the same texels, without a division.
+        const __m256d use =
+            _mm256_and_pd(_mm256_cmp_pd(fi, end, _CMP_LT_OQ),
+                          _mm256_cmp_pd(_mm256_sub_pd(q, det), det_ulp, _CMP_NGT_UQ));
+        // r^2 by the reciprocal: within 2 u of q / det, so e^(-2 r^2) within 4 u (r^2 <= 1),
+        // relative (anisotropic.hpp counts it). Lanes not used may hold anything: the mask
+        // zeroes them.
+        const __m256d w = _mm256_and_pd(use, exp_ewa4(_mm256_mul_pd(q, minus_two_inv_det)));
+        weights = _mm256_add_pd(weights, w);
+        const int i = i_lo + 4 * g;
+        __m128i words;
+        __m256d on_border = _mm256_setzero_pd();
+        if (row.texels && direct) {
+            words = _mm_loadu_si128(reinterpret_cast<const __m128i *>(row.texels + (i - shift)));
+        } else {
+            const int used = _mm256_movemask_pd(use);
+            alignas(16) std::uint32_t word[4] = {0, 0, 0, 0};
+            alignas(32) std::uint64_t border_lane[4] = {0, 0, 0, 0};
+            for (int k = 0; k < 4; ++k) {
+                const int column = !row.texels ? kBorderTexel
+                                   : i + k >= 0 && i + k < level.width
+                                       ? i + k
+                                       : wrap_index(smp.wrap_s, i + k, level.width, false);
+                if (column == kBorderTexel)
+                    border_lane[k] = ~std::uint64_t{0};
+                else if (used >> k & 1)
+                    std::memcpy(&word[k], row.texels + column, sizeof word[k]);
+            }
+            words = _mm_load_si128(reinterpret_cast<const __m128i *>(word));
+            on_border = _mm256_load_pd(reinterpret_cast<const double *>(border_lane));
+        }
+        // Texel bytes r, g, b, a (glm::u8vec4 in memory order) as doubles, exact; the border
+        // colour on its lanes. Unused lanes weigh 0 (their values are finite): they add nothing.
+        const __m128i low_byte = _mm_set1_epi32(0xff);
+        const __m256d r = _mm256_blendv_pd(_mm256_cvtepi32_pd(_mm_and_si128(words, low_byte)),
+                                           border_r, on_border);
+        const __m256d gr =
+            _mm256_blendv_pd(_mm256_cvtepi32_pd(_mm_and_si128(_mm_srli_epi32(words, 8), low_byte)),
+                             border_g, on_border);
+        const __m256d b =
+            _mm256_blendv_pd(_mm256_cvtepi32_pd(_mm_and_si128(_mm_srli_epi32(words, 16), low_byte)),
+                             border_b, on_border);
+        const __m256d a =
+            _mm256_blendv_pd(_mm256_cvtepi32_pd(_mm_srli_epi32(words, 24)), border_a, on_border);
+        sum_r = _mm256_fmadd_pd(w, r, sum_r);
+        sum_g = _mm256_fmadd_pd(w, gr, sum_g);
+        sum_b = _mm256_fmadd_pd(w, b, sum_b);
+        sum_a = _mm256_fmadd_pd(w, a, sum_a);
+    }
+
+    // Row j of the box: one or two groups (the usual boxes) without an inner loop's branches.
+    GT_EWA_TARGET void row(int j) {
+        const EwaRow r = row_at(j);
+        group(r, 0);
+        if (groups == 1) return;
+        group(r, 1);
+        for (int g = 2; g < groups; ++g)
+            group(r, g);
+    }
+
+    GT_EWA_TARGET Color finish() const {
+        // Each channel's lanes summed as (s0 + s1) + (s2 + s3), all four channels at once.
+        const __m256d rg = _mm256_hadd_pd(sum_r, sum_g), ba = _mm256_hadd_pd(sum_b, sum_a);
+        const __m256d channels = _mm256_add_pd(_mm256_permute2f128_pd(rg, ba, 0x20),
+                                               _mm256_permute2f128_pd(rg, ba, 0x31));
+        alignas(32) double wsum[4], s[4];
+        _mm256_store_pd(wsum, weights);
+        const double total = (wsum[0] + wsum[1]) + (wsum[2] + wsum[3]);
+        _mm256_store_pd(s, _mm256_div_pd(channels, _mm256_set1_pd(total)));
+        return Color(s[0], s[1], s[2], s[3]);
+    }
+};
+
+// ewa_level on AVX2 with FMA, four texels of a row at a time over the box's columns. The same
+// box, rows and r^2 numerator q as ewa_level_exact (the same operations in the same order,
+// none fused), so the same texels pass r^2 <= 1; the weights by exp_ewa4, and the sums fused
+// and in another order (four partial sums per channel): see ewa_level.
+GT_EWA_TARGET Color ewa_level_avx2(const Level &level, const Sampler &smp, glm::dvec2 p,
+                                   const glm::dmat2 &J) {
+    EwaKernel kernel(level, smp, p, J);
+    for (int j = kernel.j_first; j <= kernel.j_last; ++j)
+        kernel.row(j);
+    return kernel.finish();
 }
 
-// ewa_level on AVX2, four texels of a row at a time. The same rows, chords, texels and r^2
-// (the same operations in the same order, no FMA), so the same texels pass r^2 <= 1; the
-// weights by exp_ewa4 and the sums in another order (four partial sums): see ewa_level.
-__attribute__((target("avx2"))) Color ewa_level_avx2(const Level &level, const Sampler &smp,
-                                                     glm::dvec2 p, const glm::dmat2 &J) {
-    const Ellipse e = ellipse_of(J, 1.0, 1.0);
-    const double extent_v = std::sqrt(e.m11);
-    __m256d acc0 = _mm256_setzero_pd(), acc1 = acc0, acc2 = acc0, acc3 = acc0;
-    __m256d weights = _mm256_setzero_pd();
-    const __m256d m11 = _mm256_set1_pd(e.m11), two_m01 = _mm256_set1_pd(2 * e.m01);
-    const __m256d det = _mm256_set1_pd(e.det), px = _mm256_set1_pd(p.x);
-    const __m256d det_ulp = _mm256_set1_pd(e.det * 0x1p-53), inv_det = _mm256_set1_pd(1 / e.det);
-    const __m256d half = _mm256_set1_pd(0.5), zero = _mm256_setzero_pd();
-    const __m256d border = _mm256_loadu_pd(&smp.border[0]);
-    const __m128i lane = _mm_setr_epi32(0, 1, 2, 3);
-    const int j_first = first_index(p.y - extent_v), j_last = last_index(p.y + extent_v);
-    // Each row's column range, four rows at a time ahead of the rows' loop (so its branches
-    // resolve early): chord, first_index and last_index with the same operations in the same
-    // order, so the same ranges.
-    constexpr int kRows = 32;
-    alignas(16) int i_first[kRows + 3], i_after[kRows + 3];
-    const __m256d py = _mm256_set1_pd(p.y);
-    const bool repeat_s = smp.wrap_s == GL_REPEAT;
-    const __m256d m01 = _mm256_set1_pd(e.m01);
-    for (int j0 = j_first; j0 <= j_last; j0 += kRows) {
-        const int rows = std::min(kRows, j_last - j0 + 1);
-        for (int k = 0; k < rows; k += 4) {
-            const __m128i jj = _mm_add_epi32(_mm_set1_epi32(j0 + k), lane);
-            const __m256d dv = _mm256_sub_pd(_mm256_add_pd(_mm256_cvtepi32_pd(jj), half), py);
-            const __m256d root = _mm256_sqrt_pd(
-                _mm256_max_pd(_mm256_mul_pd(det, _mm256_sub_pd(m11, _mm256_mul_pd(dv, dv))), zero));
-            const __m256d m01_dv = _mm256_mul_pd(m01, dv);
-            const __m256d lo = _mm256_add_pd(px, _mm256_div_pd(_mm256_sub_pd(m01_dv, root), m11));
-            const __m256d hi = _mm256_add_pd(px, _mm256_div_pd(_mm256_add_pd(m01_dv, root), m11));
-            _mm_store_si128(reinterpret_cast<__m128i *>(i_first + k),
-                            clamped_index4(_mm256_ceil_pd(_mm256_sub_pd(lo, half))));
-            _mm_store_si128(reinterpret_cast<__m128i *>(i_after + k),
-                            _mm_add_epi32(clamped_index4(_mm256_floor_pd(_mm256_sub_pd(hi, half))),
-                                          _mm_set1_epi32(1)));
-        }
-        for (int n = 0; n < rows; ++n) {
-            const int j = j0 + n;
-            const double dv = j + 0.5 - p.y;
-            // wrap_index is the identity on [0, size) in every mode.
-            const int row =
-                j >= 0 && j < level.height ? j : wrap_index(smp.wrap_t, j, level.height, false);
-            const Texel *texels =
-                row == kBorderTexel ? nullptr
-                                    : level.texels.data() + static_cast<size_t>(row) * level.width;
-            const __m256d dv4 = _mm256_set1_pd(dv), v_term = _mm256_set1_pd(e.m00 * dv * dv);
-            const int i_end = i_after[n];
-            // Under GL_REPEAT column i is i - shift (a multiple of the width) until the row
-            // crosses the seam; in the other modes the identity on [0, width).
-            const int shift = repeat_s ? i_first[n] - positive_mod(i_first[n], level.width) : 0;
-            for (int i = i_first[n]; i < i_end; i += 4) {
-                const __m128i index = _mm_add_epi32(_mm_set1_epi32(i), lane);
-                const __m256d du =
-                    _mm256_sub_pd(_mm256_add_pd(_mm256_cvtepi32_pd(index), half), px);
-                // q = m11 du du - 2 m01 du dv + v_term, as ewa_level_exact groups it; its r^2
-                // is q / det.
-                const __m256d q =
-                    _mm256_add_pd(_mm256_sub_pd(_mm256_mul_pd(_mm256_mul_pd(m11, du), du),
-                                                _mm256_mul_pd(_mm256_mul_pd(two_m01, du), dv4)),
-                                  v_term);
-                // ewa_level_exact skips a texel where fl(q / det) > 1, that is (round to
-                // nearest even) where q / det > 1 + 2^-53, that is where fl(q - det) >
-                // det 2^-53 (ewa_outside): exact for q in [det / 2, 2 det] (Sterbenz; det >= 1
-                // scales exactly), and right beyond it, where fl(q - det) is negative or at
-                // least det; NaN (degenerate footprints) reads the texel, as there. So the
-                // same texels, without a division.
-                const __m256d in_row = _mm256_castsi256_pd(
-                    _mm256_cvtepi32_epi64(_mm_cmpgt_epi32(_mm_set1_epi32(i_end), index)));
-                const __m256d use = _mm256_and_pd(
-                    in_row, _mm256_cmp_pd(_mm256_sub_pd(q, det), det_ulp, _CMP_NGT_UQ));
-                const int used = _mm256_movemask_pd(use);
-                // r^2 by the reciprocal: within 2 u of q / det, so e^(-2 r^2) within 4 u
-                // (r^2 <= 1), relative (anisotropic.hpp counts it).
-                const __m256d x = _mm256_blendv_pd(
-                    zero, _mm256_mul_pd(_mm256_mul_pd(q, inv_det), _mm256_set1_pd(-2)), use);
-                const __m256d w = _mm256_and_pd(use, exp_ewa4(x)); // Heckbert's Gaussian, alpha = 2
-                weights = _mm256_add_pd(weights, w);
-                __m256d c[4];
-                const int column0 = i - shift;
-                if (texels && column0 >= 0 && column0 + 3 < level.width) { // one load of four
-                    std::uint32_t word[4];
-                    std::memcpy(word, texels + column0, sizeof word);
-                    for (int k = 0; k < 4; ++k)
-                        c[k] = texel4d(word[k]);
-                } else {
-                    for (int k = 0; k < 4; ++k) {
-                        const int column = !texels ? kBorderTexel
-                                           : i + k >= 0 && i + k < level.width
-                                               ? i + k
-                                               : wrap_index(smp.wrap_s, i + k, level.width, false);
-                        std::uint32_t word = 0;
-                        if (used >> k & 1 && column != kBorderTexel)
-                            std::memcpy(&word, texels + column, sizeof word);
-                        c[k] = column == kBorderTexel ? border : texel4d(word);
-                    }
-                }
-                // Unused lanes weigh 0 (and their texels are finite): they add nothing.
-                acc0 = _mm256_add_pd(acc0, _mm256_mul_pd(_mm256_permute4x64_pd(w, 0x00), c[0]));
-                acc1 = _mm256_add_pd(acc1, _mm256_mul_pd(_mm256_permute4x64_pd(w, 0x55), c[1]));
-                acc2 = _mm256_add_pd(acc2, _mm256_mul_pd(_mm256_permute4x64_pd(w, 0xaa), c[2]));
-                acc3 = _mm256_add_pd(acc3, _mm256_mul_pd(_mm256_permute4x64_pd(w, 0xff), c[3]));
-            }
-        }
+// Two of them at once, row by row in turn: the same results as one at a time (each kernel's
+// operations are the same), with two independent dependency chains for the CPU to overlap
+// (each lookup alone is mostly latency: a few rows of one or two groups).
+GT_EWA_TARGET void ewa_level_avx2_pair(const EwaJob *jobs, const Sampler &smp, Color *out) {
+    EwaKernel a(*jobs[0].level, smp, jobs[0].p, jobs[0].J);
+    EwaKernel b(*jobs[1].level, smp, jobs[1].p, jobs[1].J);
+    const int rows_a = a.j_last - a.j_first + 1, rows_b = b.j_last - b.j_first + 1;
+    const int rows = std::max(rows_a, rows_b);
+    for (int n = 0; n < rows; ++n) {
+        if (n < rows_a) a.row(a.j_first + n);
+        if (n < rows_b) b.row(b.j_first + n);
     }
-    const __m256d sum = _mm256_add_pd(_mm256_add_pd(acc0, acc1), _mm256_add_pd(acc2, acc3));
-    alignas(32) double s[4], wsum[4];
-    _mm256_store_pd(s, sum);
-    _mm256_store_pd(wsum, weights);
-    const double total = (wsum[0] + wsum[1]) + (wsum[2] + wsum[3]);
-    return Color(s[0], s[1], s[2], s[3]) / total;
+    out[0] = a.finish();
+    out[1] = b.finish();
 }
+#undef GT_EWA_TARGET
 } // namespace
 #endif
 
 bool ewa_exp4(const double *x, double *out) {
 #if GT_REF_AVX2_KERNELS
-    if (!cpu_has_avx2()) return false;
+    if (!cpu_has_avx2() || !cpu_has_fma()) return false;
     exp_ewa4_store(x, out);
     return true;
 #else
@@ -346,7 +419,7 @@ bool ewa_exp4(const double *x, double *out) {
 
 Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J) {
 #if GT_REF_AVX2_KERNELS
-    if (cpu_has_avx2()) return ewa_level_avx2(level, smp, p, J);
+    if (cpu_has_avx2() && cpu_has_fma()) return ewa_level_avx2(level, smp, p, J);
 #endif
     return ewa_level_exact(level, smp, p, J);
 }
@@ -361,17 +434,52 @@ Color sample_anisotropic(const Texture &tex, const Sampler &sampler, glm::dvec3 
 
 Color sample_anisotropic_bordered(const Texture &tex, const Sampler &smp, glm::dvec3 str,
                                   const TexelDerivatives &d) {
-    const LevelChoice c = choose_levels(tex, smp, anisotropic_lambda(d, smp));
+    Color c;
+    sample_anisotropic_bordered_n(tex, smp, &str, &d, 1, &c);
+    return c;
+}
+
+void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const glm::dvec3 *str,
+                                   const TexelDerivatives *d, int n, Color *out) {
     const Level &base = tex.level(smp.base_level);
-    // GL_CLAMP clamps the coordinate before it becomes a texel position (GL 2.1 3.8.8).
-    const glm::dvec2 st(wrap_coordinate(smp.wrap_s, str.x), wrap_coordinate(smp.wrap_t, str.y));
-    auto on_level = [&](int l) {
-        const Level &level = tex.level(l);
-        return ewa_level(level, smp, texel_position(level, st), level_jacobian(d, base, level));
-    };
-    const Color a = on_level(c.level_a);
-    if (c.weight_b == 0) return a;
-    return (1 - c.weight_b) * a + c.weight_b * on_level(c.level_b);
+    constexpr int kBatch = 32;
+    EwaJob jobs[2 * kBatch];
+    Color results[2 * kBatch];
+    double weight_b[kBatch];
+    for (int c0 = 0; c0 < n; c0 += kBatch) {
+        const int m = std::min(kBatch, n - c0);
+        int count = 0;
+        for (int k = 0; k < m; ++k) {
+            const TexelDerivatives &dk = d[c0 + k];
+            const LevelChoice c = choose_levels(tex, smp, anisotropic_lambda(dk, smp));
+            // GL_CLAMP clamps the coordinate before it becomes a texel position (GL 2.1 3.8.8).
+            const glm::dvec2 st(wrap_coordinate(smp.wrap_s, str[c0 + k].x),
+                                wrap_coordinate(smp.wrap_t, str[c0 + k].y));
+            auto job = [&](int l) {
+                const Level &level = tex.level(l);
+                jobs[count++] = {&level, texel_position(level, st),
+                                 level_jacobian(dk, base, level)};
+            };
+            job(c.level_a);
+            weight_b[k] = c.weight_b;
+            if (c.weight_b != 0) job(c.level_b);
+        }
+        // The lookups are independent: two at a time where the kernel takes pairs.
+        int done = 0;
+#if GT_REF_AVX2_KERNELS
+        if (cpu_has_avx2() && cpu_has_fma())
+            for (; done + 2 <= count; done += 2)
+                ewa_level_avx2_pair(jobs + done, smp, results + done);
+#endif
+        for (; done < count; ++done)
+            results[done] = ewa_level(*jobs[done].level, smp, jobs[done].p, jobs[done].J);
+        int next = 0;
+        for (int k = 0; k < m; ++k) {
+            const Color a = results[next++];
+            out[c0 + k] =
+                weight_b[k] == 0 ? a : (1 - weight_b[k]) * a + weight_b[k] * results[next++];
+        }
+    }
 }
 
 LodRange anisotropic_lambda_range(const TexelDerivatives *candidates, int count,

@@ -85,12 +85,19 @@ Color ProjectiveTexture::ideal(int x, int y) const {
 
 void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
     const double py = y + 0.5;
-    if (anisotropic_) { // EWA on the levels of lambda' (anisotropic.hpp)
-        for (int x = x0; x < x1; ++x) {
-            glm::dvec3 dx, dy;
-            map_.derivatives(x + 0.5, py, dx, dy);
-            out[x - x0] = sample_anisotropic_bordered(*tex_, bordered_, map_.at(x + 0.5, py),
-                                                      texel_derivatives(dx, dy, 2, base_size_));
+    if (anisotropic_) { // EWA on the levels of lambda' (anisotropic.hpp), a chunk at a time
+        constexpr int kChunk = 64;
+        glm::dvec3 str[kChunk];
+        TexelDerivatives d[kChunk];
+        for (int c0 = x0; c0 < x1; c0 += kChunk) {
+            const int n = std::min(kChunk, x1 - c0);
+            for (int k = 0; k < n; ++k) {
+                glm::dvec3 dx, dy;
+                map_.derivatives(c0 + k + 0.5, py, dx, dy);
+                str[k] = map_.at(c0 + k + 0.5, py);
+                d[k] = texel_derivatives(dx, dy, 2, base_size_);
+            }
+            sample_anisotropic_bordered_n(*tex_, bordered_, str, d, n, out + (c0 - x0));
         }
         return;
     }
