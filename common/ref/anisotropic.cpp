@@ -312,40 +312,44 @@ struct EwaKernel {
         const __m256d w = _mm256_and_pd(use, exp_ewa4(_mm256_mul_pd(q, minus_two_inv_det)));
         weights = _mm256_add_pd(weights, w);
         const int i = i_lo + 4 * g;
-        __m128i words;
-        __m256d on_border = _mm256_setzero_pd();
-        if (row.texels && direct) {
-            words = _mm_loadu_si128(reinterpret_cast<const __m128i *>(row.texels + (i - shift)));
-        } else {
-            const int used = _mm256_movemask_pd(use);
-            alignas(16) std::uint32_t word[4] = {0, 0, 0, 0};
-            alignas(32) std::uint64_t border_lane[4] = {0, 0, 0, 0};
-            for (int k = 0; k < 4; ++k) {
-                const int column = !row.texels ? kBorderTexel
-                                   : i + k >= 0 && i + k < level.width
-                                       ? i + k
-                                       : wrap_index(smp.wrap_s, i + k, level.width, false);
-                if (column == kBorderTexel)
-                    border_lane[k] = ~std::uint64_t{0};
-                else if (used >> k & 1)
-                    std::memcpy(&word[k], row.texels + column, sizeof word[k]);
-            }
-            words = _mm_load_si128(reinterpret_cast<const __m128i *>(word));
-            on_border = _mm256_load_pd(reinterpret_cast<const double *>(border_lane));
+        if (row.texels && direct) { // one load of four
+            accumulate(w,
+                       _mm_loadu_si128(reinterpret_cast<const __m128i *>(row.texels + (i - shift))),
+                       nullptr);
+            return;
         }
-        // Texel bytes r, g, b, a (glm::u8vec4 in memory order) as doubles, exact; the border
-        // colour on its lanes. Unused lanes weigh 0 (their values are finite): they add nothing.
+        const int used = _mm256_movemask_pd(use);
+        alignas(16) std::uint32_t word[4] = {0, 0, 0, 0};
+        alignas(32) std::uint64_t border_lane[4] = {0, 0, 0, 0};
+        for (int k = 0; k < 4; ++k) {
+            const int column = !row.texels ? kBorderTexel
+                               : i + k >= 0 && i + k < level.width
+                                   ? i + k
+                                   : wrap_index(smp.wrap_s, i + k, level.width, false);
+            if (column == kBorderTexel)
+                border_lane[k] = ~std::uint64_t{0};
+            else if (used >> k & 1)
+                std::memcpy(&word[k], row.texels + column, sizeof word[k]);
+        }
+        const __m256d on_border = _mm256_load_pd(reinterpret_cast<const double *>(border_lane));
+        accumulate(w, _mm_load_si128(reinterpret_cast<const __m128i *>(word)), &on_border);
+    }
+
+    // Texel bytes r, g, b, a (glm::u8vec4 in memory order) as doubles, exact, weighed by w; the
+    // border colour on the lanes of *on_border. Unused lanes weigh 0 (their values are finite):
+    // they add nothing.
+    GT_EWA_TARGET void accumulate(__m256d w, __m128i words, const __m256d *on_border) {
         const __m128i low_byte = _mm_set1_epi32(0xff);
-        const __m256d r = _mm256_blendv_pd(_mm256_cvtepi32_pd(_mm_and_si128(words, low_byte)),
-                                           border_r, on_border);
-        const __m256d gr =
-            _mm256_blendv_pd(_mm256_cvtepi32_pd(_mm_and_si128(_mm_srli_epi32(words, 8), low_byte)),
-                             border_g, on_border);
-        const __m256d b =
-            _mm256_blendv_pd(_mm256_cvtepi32_pd(_mm_and_si128(_mm_srli_epi32(words, 16), low_byte)),
-                             border_b, on_border);
-        const __m256d a =
-            _mm256_blendv_pd(_mm256_cvtepi32_pd(_mm_srli_epi32(words, 24)), border_a, on_border);
+        __m256d r = _mm256_cvtepi32_pd(_mm_and_si128(words, low_byte));
+        __m256d gr = _mm256_cvtepi32_pd(_mm_and_si128(_mm_srli_epi32(words, 8), low_byte));
+        __m256d b = _mm256_cvtepi32_pd(_mm_and_si128(_mm_srli_epi32(words, 16), low_byte));
+        __m256d a = _mm256_cvtepi32_pd(_mm_srli_epi32(words, 24));
+        if (on_border) {
+            r = _mm256_blendv_pd(r, border_r, *on_border);
+            gr = _mm256_blendv_pd(gr, border_g, *on_border);
+            b = _mm256_blendv_pd(b, border_b, *on_border);
+            a = _mm256_blendv_pd(a, border_a, *on_border);
+        }
         sum_r = _mm256_fmadd_pd(w, r, sum_r);
         sum_g = _mm256_fmadd_pd(w, gr, sum_g);
         sum_b = _mm256_fmadd_pd(w, b, sum_b);
@@ -435,11 +439,12 @@ Color sample_anisotropic(const Texture &tex, const Sampler &sampler, glm::dvec3 
 Color sample_anisotropic_bordered(const Texture &tex, const Sampler &smp, glm::dvec3 str,
                                   const TexelDerivatives &d) {
     Color c;
-    sample_anisotropic_bordered_n(tex, smp, &str, &d, 1, &c);
+    const glm::dvec2 st(str.x, str.y);
+    sample_anisotropic_bordered_n(tex, smp, &st, &d, 1, &c);
     return c;
 }
 
-void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const glm::dvec3 *str,
+void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const glm::dvec2 *str,
                                    const TexelDerivatives *d, int n, Color *out) {
     const Level &base = tex.level(smp.base_level);
     constexpr int kBatch = 32;

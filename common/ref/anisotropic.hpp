@@ -118,9 +118,9 @@ Color sample_anisotropic(const Texture &tex, const Sampler &smp, glm::dvec3 str,
 // look up many pixels with one sampler (the border's conversion is per sampler).
 Color sample_anisotropic_bordered(const Texture &tex, const Sampler &smp, glm::dvec3 str,
                                   const TexelDerivatives &d);
-// The same for n lookups (out[k] from str[k], d[k]), bit for bit: a row of pixels, whose
-// independent EWA lookups the kernel takes two at a time.
-void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const glm::dvec3 *str,
+// The same for n lookups (out[k] from (s, t) = str[k], d[k]), bit for bit: a row of pixels,
+// whose independent EWA lookups the kernel takes two at a time.
+void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const glm::dvec2 *str,
                                    const TexelDerivatives *d, int n, Color *out);
 
 // The range of lambda' (bias and clamps applied) over the candidates, as described above.

@@ -86,18 +86,27 @@ Color ProjectiveTexture::ideal(int x, int y) const {
 void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
     const double py = y + 0.5;
     if (anisotropic_) { // EWA on the levels of lambda' (anisotropic.hpp), a chunk at a time
+        // map_.at and map_.derivatives with the same expressions (so the same bits), sharing
+        // the homogeneous value and the quotient, s and t only (2D): this runs for every pixel
+        // of every render.
         constexpr int kChunk = 64;
-        glm::dvec3 str[kChunk];
+        glm::dvec2 st[kChunk];
         TexelDerivatives d[kChunk];
+        const double w = base_size_.x, h = base_size_.y;
         for (int c0 = x0; c0 < x1; c0 += kChunk) {
             const int n = std::min(kChunk, x1 - c0);
             for (int k = 0; k < n; ++k) {
-                glm::dvec3 dx, dy;
-                map_.derivatives(c0 + k + 0.5, py, dx, dy);
-                str[k] = map_.at(c0 + k + 0.5, py);
-                d[k] = texel_derivatives(dx, dy, 2, base_size_);
+                const double fx = c0 + k + 0.5;
+                const double hs = eval(map_.s, fx, py), ht = eval(map_.t, fx, py);
+                const double hq = eval(map_.q, fx, py);
+                const double s = hs / hq, t = ht / hq;
+                st[k] = {s, t};
+                d[k].dx = {(map_.s.x - s * map_.q.x) / hq * w, (map_.t.x - t * map_.q.x) / hq * h,
+                           0.0};
+                d[k].dy = {(map_.s.y - s * map_.q.y) / hq * w, (map_.t.y - t * map_.q.y) / hq * h,
+                           0.0};
             }
-            sample_anisotropic_bordered_n(*tex_, bordered_, str, d, n, out + (c0 - x0));
+            sample_anisotropic_bordered_n(*tex_, bordered_, st, d, n, out + (c0 - x0));
         }
         return;
     }
