@@ -176,13 +176,16 @@ namespace {
 // |r| <= ln2 / 2 (Cody and Waite's split ln2 = C1 + C2: C1 = 22713/32768 has 15 significant
 // bits, so k C1 is exact and x - k C1 exact by Sterbenz, fused or not; k C2 and the
 // difference round once, fused, 2 u |r| in r, 2 u relative in e^r). e^r by Taylor's series
-// to r^12: the remainder is below r^13 / 13! e^|r| < 2.4e-16, 3.4e-16 relative to
+// to r^8: the remainder is below |r|^9 / 9! e^|r| < 2.82e-10, 3.98e-10 relative to
 // e^r >= 1/sqrt(2). Estrin's scheme, fused (one rounding per multiply-add), passes each term
 // c_i r^i through at most 16 roundings (r^8 carries 7), so the sum is within
 // 16 u sum |c_i r^i| <= 16 u e^|r|, 3.6e-15 relative to e^r >= e^-|r| (u = 2^-53). 2^k is
 // exact.
-// In all below 6e-15 < 2^-47; ref_stress_tests measures it against std::exp.
+// In all below 3.99e-10 < 2^-31 (4.66e-10); ref_stress_tests measures it against std::exp.
+// (Degree 8, not more: the weights need far less than double precision, see kEwaIdealError,
+// and each degree costs a multiply-add on every four texels.)
 #define GT_EWA_TARGET __attribute__((target("avx2,fma")))
+#define GT_EWA_INLINE __attribute__((target("avx2,fma"), always_inline)) inline
 GT_EWA_TARGET inline __m256d pair(double a, double b, __m256d r) { // a + b r, fused
     return _mm256_fmadd_pd(_mm256_set1_pd(b), r, _mm256_set1_pd(a));
 }
@@ -193,17 +196,14 @@ GT_EWA_TARGET inline __m256d exp_ewa4(__m256d x) {
     const __m256d c1 = _mm256_set1_pd(0.693145751953125),
                   c2 = _mm256_set1_pd(1.4286068203094173e-6);
     const __m256d r = _mm256_fnmadd_pd(k, c2, _mm256_fnmadd_pd(k, c1, x));
-    // Estrin's scheme (short dependency chains): c0 + c1 r + ... + c12 r^12, c_i = 1 / i!.
+    // Estrin's scheme (short dependency chains): c0 + c1 r + ... + c8 r^8, c_i = 1 / i!.
     const __m256d r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2);
     const __m256d r8 = _mm256_mul_pd(r4, r4);
     const __m256d s0 = _mm256_fmadd_pd(pair(1.0 / 2, 1.0 / 6, r), r2, pair(1, 1, r));
     const __m256d s1 =
         _mm256_fmadd_pd(pair(1.0 / 720, 1.0 / 5040, r), r2, pair(1.0 / 24, 1.0 / 120, r));
-    const __m256d s2 = _mm256_fmadd_pd(pair(1.0 / 3628800, 1.0 / 39916800, r), r2,
-                                       pair(1.0 / 40320, 1.0 / 362880, r));
     const __m256d t0 = _mm256_fmadd_pd(s1, r4, s0);
-    const __m256d t1 = _mm256_fmadd_pd(_mm256_set1_pd(1.0 / 479001600), r4, s2);
-    const __m256d p = _mm256_fmadd_pd(t1, r8, t0);
+    const __m256d p = _mm256_fmadd_pd(_mm256_set1_pd(1.0 / 40320), r8, t0);
     // 2^k: k + 1023 in the exponent field (k >= -3 for x in [-2, 0]; lanes outside it are
     // masked off by the caller, whatever this makes of them).
     const __m256i biased =
@@ -276,7 +276,7 @@ struct EwaKernel {
         sum_r = sum_g = sum_b = sum_a = weights = _mm256_setzero_pd();
     }
 
-    GT_EWA_TARGET EwaRow row_at(int j) const {
+    GT_EWA_INLINE EwaRow row_at(int j) const {
         const double dv = j + 0.5 - p.y;
         const int shifted = j - row_shift;
         const int row = shifted >= 0 && shifted < level.height
@@ -289,7 +289,7 @@ struct EwaKernel {
     }
 
     // Columns i_lo + 4 g .. + 3 of a row.
-    GT_EWA_TARGET void group(const EwaRow &row, int g) {
+    GT_EWA_INLINE void group(const EwaRow &row, int g) {
         const __m256d fi = _mm256_add_pd(fi0, _mm256_set1_pd(4 * g)); // i + k, exact
         const __m256d du = _mm256_sub_pd(_mm256_add_pd(fi, half), px);
         // q = m11 du du - 2 m01 du dv + v_term, as ewa_level_exact groups it; its r^2 is
@@ -338,7 +338,7 @@ struct EwaKernel {
     // Texel bytes r, g, b, a (glm::u8vec4 in memory order) as doubles, exact, weighed by w; the
     // border colour on the lanes of *on_border. Unused lanes weigh 0 (their values are finite):
     // they add nothing.
-    GT_EWA_TARGET void accumulate(__m256d w, __m128i words, const __m256d *on_border) {
+    GT_EWA_INLINE void accumulate(__m256d w, __m128i words, const __m256d *on_border) {
         const __m128i low_byte = _mm_set1_epi32(0xff);
         __m256d r = _mm256_cvtepi32_pd(_mm_and_si128(words, low_byte));
         __m256d gr = _mm256_cvtepi32_pd(_mm_and_si128(_mm_srli_epi32(words, 8), low_byte));
@@ -357,7 +357,7 @@ struct EwaKernel {
     }
 
     // Row j of the box: one or two groups (the usual boxes) without an inner loop's branches.
-    GT_EWA_TARGET void row(int j) {
+    GT_EWA_INLINE void row(int j) {
         const EwaRow r = row_at(j);
         group(r, 0);
         if (groups == 1) return;
@@ -407,6 +407,7 @@ GT_EWA_TARGET void ewa_level_avx2_pair(const EwaJob *jobs, const Sampler &smp, C
     out[1] = b.finish();
 }
 #undef GT_EWA_TARGET
+#undef GT_EWA_INLINE
 } // namespace
 #endif
 
@@ -447,6 +448,15 @@ Color sample_anisotropic_bordered(const Texture &tex, const Sampler &smp, glm::d
 void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const glm::dvec2 *str,
                                    const TexelDerivatives *d, int n, Color *out) {
     const Level &base = tex.level(smp.base_level);
+    // level_jacobian's scale factors per level, computed once (the same quotients).
+    constexpr int kScaled = 16;
+    glm::dvec2 scale[kScaled];
+    for (int l = 0; l < std::min(kScaled, tex.level_count()); ++l)
+        scale[l] = {static_cast<double>(tex.level(l).width) / base.width,
+                    static_cast<double>(tex.level(l).height) / base.height};
+    auto jacobian = [](const TexelDerivatives &dk, glm::dvec2 s) { // level_jacobian's products
+        return glm::dmat2(dk.dx.x * s.x, dk.dx.y * s.y, dk.dy.x * s.x, dk.dy.y * s.y);
+    };
     constexpr int kBatch = 32;
     EwaJob jobs[2 * kBatch];
     Color results[2 * kBatch];
@@ -463,7 +473,8 @@ void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const
             auto job = [&](int l) {
                 const Level &level = tex.level(l);
                 jobs[count++] = {&level, texel_position(level, st),
-                                 level_jacobian(dk, base, level)};
+                                 l < kScaled ? jacobian(dk, scale[l])
+                                             : level_jacobian(dk, base, level)};
             };
             job(c.level_a);
             weight_b[k] = c.weight_b;

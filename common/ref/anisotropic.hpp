@@ -73,27 +73,31 @@ glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Le
 
 // Heckbert's EWA on one level around texel-space position p (texel (i, j) has its center at
 // (i + 1/2, j + 1/2)); J in that level's texels. smp.border must already be a texel
-// (border_as_texel). ewa_level_exact is the definition, one texel at a time with std::exp.
-// ewa_level is the ideal: where the CPU has AVX2, four texels at a time with a polynomial exp
-// (anisotropic.cpp), else ewa_level_exact.
+// (border_as_texel). ewa_level_exact is the definition: the texels of the ellipse's bounding
+// box (p +- (sqrt(m00), sqrt(m11)), M below) whose r^2 <= 1, one at a time with std::exp.
+// ewa_level is the ideal: where the CPU has AVX2 and FMA, four texels at a time with a
+// polynomial exp, two lookups interleaved by sample_anisotropic_bordered_n (anisotropic.cpp),
+// else ewa_level_exact.
 // Why the fast one is sound (both arguments hold):
-// - It is a convex combination of the same texels. Its rows, column ranges and r^2's
-//   numerator q take the same operations in the same order (no FMA), and its test
+// - It is a convex combination of the same texels. Its box (rows and columns) and r^2's
+//   numerator q take the same operations in the same order (none fused), and its test
 //   fl(q - det) > det 2^-53 is exactly ewa_level_exact's fl(q / det) > 1 (anisotropic.cpp),
 //   so it reads exactly the texels that ewa_level_exact reads. Its weights are
-//   e^(-2 r^2) (1 + a), |a| <= kEwaExpError + 4 u < 2^-46 (the polynomial, and r^2 by the
-//   reciprocal of det: 2 u), all positive, normalized. Those texels lie inside the footprint hull
-//   of the criterion (M = J J^T + I lies within distance 1 of J * disc), so its value lies in the
-//   hull, and a byte within 0.5 of it lies in the bounds, which add kLinearArithmetic +
+//   e^(-2 r^2) (1 + a), |a| <= kEwaExpError + 4 u (the polynomial, and r^2 by the reciprocal
+//   of det: 2 u), all positive, normalized. Those texels have r^2 <= 1 + 2^-52, so they lie
+//   inside the footprint hull of the criterion (M = J J^T + I lies within distance 1 of
+//   J * disc, and the hull's reach R has kappa and kSubTexel to spare), so its value lies in
+//   the hull, and a byte within 0.5 of it lies in the bounds, which add kLinearArithmetic +
 //   kMipLerpArithmetic + kFramebufferRounding beyond the hull.
 // - It is within kEwaIdealError of ewa_level_exact. With n texels, each sum (of weights, and
-//   of weighted texels, all terms >= 0) is within b = 2^-46 + (n + 3) u (u = 2^-53:
-//   the product, at most n additions, and the partial sums' 3) of its exact value relative to
-//   the exact weights, so the quotient is within (2 b / (1 - b) + u) * 255 of the exactly
-//   weighted average. ewa_level_exact is within the same with glibc's exp (< 1 ulp). For
-//   n <= 2^20 texels on a level: 2 * 255 * (2 * (2^-46 + 2^-33) + 2^-53) < 2^-22. The error
-//   grows by that per 2^20 texels and stays far below the 0.5 of latitude at any n that fits
-//   in memory. ref_stress_tests checks both.
+//   of weighted texels, all terms >= 0; fused or not) is within b = kEwaExpError + 4 u +
+//   (n + 3) u (u = 2^-53: the product, at most n additions, and the partial sums' 3) of its
+//   exact value relative to the exact weights, so the quotient is within
+//   (2 b / (1 - b) + u) * 255 of the exactly weighted average. ewa_level_exact is within the
+//   same with glibc's exp (< 1 ulp) for kEwaExpError. For n <= 2^20 texels on a level:
+//   255 * (2 * (2^-31 + 2^-33) + 2^-53) + 255 * (2 * (2^-52 + 2^-33) + 2^-53) < 3.6e-7 < 2^-21.
+//   The error grows by 255 * 2^-32 per 2^20 texels and stays far below the 0.5 of latitude at
+//   any n that fits in memory. ref_stress_tests checks both.
 Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
 Color ewa_level_exact(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
 // The kernel's cutoff: texel skipped where fl(q - det) > det 2^-53, for r^2 = q / det with
@@ -103,10 +107,10 @@ inline bool ewa_outside(double q, double det) {
 }
 // The kernel's exp, relative to e^x on [-2, 0] (derived in anisotropic.cpp), and its distance
 // from ewa_level_exact in 8-bit units for up to 2^20 texels on a level (derived above).
-constexpr double kEwaExpError = 1.0 / (1LL << 47);
-constexpr double kEwaIdealError = 1.0 / (1 << 22);
+constexpr double kEwaExpError = 1.0 / (1LL << 31);
+constexpr double kEwaIdealError = 1.0 / (1 << 21);
 // The kernel's exp on four values in [-2, 0] (for ref_stress_tests); false where the CPU has no
-// AVX2 (out untouched).
+// AVX2 and FMA (out untouched).
 bool ewa_exp4(const double *x, double *out);
 
 // The ideal: N <= 1 sample_lod at lambda_from_rho(rho_exact); otherwise EWA on the levels
