@@ -6,12 +6,16 @@
 #include "ref/fast_sampler.hpp"
 #include "ref/gl_tokens.hpp"
 #include "ref/precision.hpp"
+#include "ref/projective.hpp"
 #include "ref/sampling.hpp"
 #include "ref/texgen.hpp"
+#include "ref/wrap.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <limits>
 #include <random>
 #include <vector>
@@ -264,6 +268,15 @@ TEST(Stress, AnisotropicIdealLiesInsideItsBounds) {
                             d[k].dy = d[0].dy * jitter(rng);
                         }
                         const Color ideal = sample_anisotropic(*tex, smp, str, d[0]);
+                        // The row path (a batch of lookups, two kernels interleaved) gives
+                        // the same bits, so the check below holds for it too.
+                        const glm::dvec2 st(str.x, str.y);
+                        Color batch[3];
+                        const glm::dvec2 sts[3] = {{0.37, 0.61}, st, {-1.3, 2.2}};
+                        const TexelDerivatives ds[3] = {d[4], d[0], d[1]};
+                        sample_anisotropic_bordered_n(*tex, with_texel_border(*tex, smp), sts, ds,
+                                                      3, batch);
+                        ASSERT_EQ(0, std::memcmp(&batch[1], &ideal, sizeof ideal));
                         const ColorRange r = sample_anisotropic_range(*tex, smp, str, d, 5);
                         for (int c = 0; c < 4; ++c) {
                             ASSERT_LE(r.lo[c], ideal[c] - 0.5)
@@ -275,6 +288,112 @@ TEST(Stress, AnisotropicIdealLiesInsideItsBounds) {
                 }
     }
     EXPECT_EQ(cases, 3L * 5 * 5 * 3 * 60);
+}
+
+TEST(Stress, AnisotropicIdealOfARowIsThePixelsComposedStepsBitForBit) {
+    // ProjectiveTexture::ideal_row's anisotropic branch computes s, t and the derivatives with
+    // map.at's and map.derivatives' expressions and takes a row's lookups in batches, two EWA
+    // kernels interleaved (sample_anisotropic_bordered_n): the result is sample_anisotropic of
+    // the composed public steps, pixel by pixel, the same bits. Random planes, textures (NPOT
+    // too), wraps, mipmapped min filters and degrees.
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const int mins[] = {GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+                        GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR};
+    long pixels = 0;
+    for (int k = 0; k < 40; ++k) {
+        const int w = k % 4 == 3 ? 5 + static_cast<int>(rng() % 40) : 1 << (rng() % 7);
+        const int h = k % 4 == 3 ? 3 + static_cast<int>(rng() % 40) : 1 << (rng() % 7);
+        const auto tex = gt::random_tiles::random_mip_texture(rng, GL_RGBA, w, h);
+        Sampler smp;
+        smp.min_filter = mins[rng() % 5];
+        smp.mag_filter = rng() % 2 ? GL_LINEAR : GL_NEAREST;
+        smp.wrap_s = kWraps[rng() % 5];
+        smp.wrap_t = kWraps[rng() % 5];
+        smp.border = Color(255 * unit(rng), 255 * unit(rng), 255 * unit(rng), 255 * unit(rng));
+        smp.max_anisotropy = k % 3 == 0 ? 2 : k % 3 == 1 ? 4 : 16;
+        ProjectiveMap map;
+        map.s = {(unit(rng) - 0.5) / 4, (unit(rng) - 0.5) / 8, 4 * unit(rng) - 2};
+        map.t = {(unit(rng) - 0.5) / 8, (unit(rng) - 0.5) / 4, 4 * unit(rng) - 2};
+        map.q = {0, unit(rng) / 16, 1};
+        const ProjectiveTexture model(tex, smp, map);
+        Color row[70];
+        for (int y = 0; y < 12; ++y) {
+            model.ideal_row(y, 3, 73, row); // more than one of its 64-pixel chunks
+            for (int x = 3; x < 73; ++x, ++pixels) {
+                glm::dvec3 dx, dy;
+                map.derivatives(x + 0.5, y + 0.5, dx, dy);
+                const Color want = sample_anisotropic(*tex, smp, map.at(x + 0.5, y + 0.5),
+                                                      texel_derivatives(dx, dy, 2, {w, h, 1}));
+                ASSERT_EQ(0, std::memcmp(&row[x - 3], &want, sizeof want))
+                    << "case " << k << " pixel (" << x << ", " << y << ")";
+            }
+        }
+    }
+    EXPECT_EQ(pixels, 40L * 12 * 70);
+}
+
+TEST(Stress, AnisotropicIdealWithinItsDerivedErrorOfTheDefinition) {
+    // The whole ideal (sample_anisotropic: lambda', the levels, the kernel's EWA on each, the
+    // blend) against the same steps with ewa_level_exact, the definition: each level's value is
+    // within kEwaIdealError (anisotropic.hpp), so the blend (1 - w) a + w b is too, plus both
+    // sides' roundings of it (3 each, of values <= 255: 6 * 255 * 2^-53 < 1e-12). Random
+    // footprints up to 16:1 at random angles, on every wrap pair and degree.
+    std::mt19937 rng(22);
+    std::uniform_real_distribution<double> coord(-3, 3), scale(0.01, 3);
+    double worst = 0;
+    long cases = 0;
+    for (int size : {8, 37, 64}) {
+        const auto tex = gt::random_tiles::random_mip_texture(rng, GL_RGBA, size, size);
+        for (int wrap_s : kWraps)
+            for (int wrap_t : kWraps)
+                for (double degree : {2.0, 16.0}) {
+                    Sampler smp;
+                    smp.wrap_s = wrap_s;
+                    smp.wrap_t = wrap_t;
+                    smp.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+                    smp.mag_filter = GL_LINEAR;
+                    smp.max_anisotropy = degree;
+                    smp.border = Color(rng() & 255, rng() & 255, rng() & 255, rng() & 255);
+                    const Sampler bordered = with_texel_border(*tex, smp);
+                    for (int n = 0; n < 40; ++n, ++cases) {
+                        const glm::dvec3 str(coord(rng), coord(rng), 0);
+                        const double major = scale(rng) * size, minor = major / (1 + rng() % 16);
+                        const double angle = unit_angle(rng);
+                        TexelDerivatives d;
+                        d.dx = {major * std::cos(angle), major * std::sin(angle), 0};
+                        d.dy = {-minor * std::sin(angle), minor * std::cos(angle), 0};
+                        const Color got = sample_anisotropic(*tex, smp, str, d);
+                        const LevelChoice c =
+                            choose_levels(*tex, bordered, anisotropic_lambda(d, bordered));
+                        const glm::dvec2 st(wrap_coordinate(smp.wrap_s, str.x),
+                                            wrap_coordinate(smp.wrap_t, str.y));
+                        auto exact = [&](int l) {
+                            const Level &level = tex->level(l);
+                            return ewa_level_exact(level, bordered,
+                                                   {st.x * level.width, st.y * level.height},
+                                                   level_jacobian(d, tex->level(0), level));
+                        };
+                        Color want = exact(c.level_a);
+                        if (c.weight_b != 0)
+                            want = (1 - c.weight_b) * want + c.weight_b * exact(c.level_b);
+                        for (int ch = 0; ch < 4; ++ch) {
+                            worst = std::max(worst, std::abs(got[ch] - want[ch]));
+                            ASSERT_NEAR(got[ch], want[ch], kEwaIdealError + 1e-12)
+                                << "size " << size << " wrap 0x" << std::hex << wrap_s << " 0x"
+                                << wrap_t;
+                        }
+                    }
+                }
+    }
+    EXPECT_EQ(cases, 3L * 5 * 5 * 2 * 40);
+    // The kernel is not the definition (a polynomial exp, other sums): some difference shows.
+    const double probe[4] = {-1, -1, -1, -1};
+    double value[4];
+    if (ewa_exp4(probe, value)) {
+        EXPECT_GT(worst, 0.0);
+    }
+    std::printf("worst |ideal - definition| %.3g (derived bound %.3g)\n", worst, kEwaIdealError);
 }
 
 TEST(Stress, FastIdealOfManyPointsEqualsOnePointAtATime) {

@@ -84,11 +84,13 @@ glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Le
 //   fl(q - det) > det 2^-53 is exactly ewa_level_exact's fl(q / det) > 1 (anisotropic.cpp),
 //   so it reads exactly the texels that ewa_level_exact reads. Its weights are
 //   e^(-2 r^2) (1 + a), |a| <= kEwaExpError + 4 u (the polynomial, and r^2 by the reciprocal
-//   of det: 2 u), all positive, normalized. Those texels have r^2 <= 1 + 2^-52, so they lie
-//   inside the footprint hull of the criterion (M = J J^T + I lies within distance 1 of
-//   J * disc, and the hull's reach R has kappa and kSubTexel to spare), so its value lies in
-//   the hull, and a byte within 0.5 of it lies in the bounds, which add kLinearArithmetic +
-//   kMipLerpArithmetic + kFramebufferRounding beyond the hull.
+//   of det: 2 u), all positive, normalized. Those texels have computed r^2 <= 1 + 2^-53, exact
+//   r^2 <= 1 + 40 u min(m00, m11) <= kappa^2 (10 roundings of terms at most 4 min(m00, m11)
+//   det on the box; any box under 10^11 texels), so they lie inside the footprint hull of the
+//   criterion (M = J J^T + I lies within distance 1 of J * disc, R >= kappa), so its value
+//   lies in the hull, and a byte within 0.5 of it lies in the bounds, which add
+//   kLinearArithmetic + kMipLerpArithmetic + kFramebufferRounding beyond the hull
+//   (docs/reference.md derives each step).
 // - It is within kEwaIdealError of ewa_level_exact. With n texels, each sum (of weights, and
 //   of weighted texels, all terms >= 0; fused or not) is within b = kEwaExpError + 4 u +
 //   (n + 3) u (u = 2^-53: the product, at most n additions, and the partial sums' 3) of its
@@ -96,7 +98,7 @@ glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Le
 //   (2 b / (1 - b) + u) * 255 of the exactly weighted average. ewa_level_exact is within the
 //   same with glibc's exp (< 1 ulp) for kEwaExpError. For n <= 2^20 texels on a level:
 //   255 * (2 * (2^-31 + 2^-33) + 2^-53) + 255 * (2 * (2^-52 + 2^-33) + 2^-53) < 3.6e-7 < 2^-21.
-//   The error grows by 255 * 2^-32 per 2^20 texels and stays far below the 0.5 of latitude at
+//   The error grows by 255 * 2^-31 per 2^20 texels and stays far below the 0.5 of latitude at
 //   any n that fits in memory. ref_stress_tests checks both.
 Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
 Color ewa_level_exact(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
