@@ -65,7 +65,9 @@ void chord(const Ellipse &e, double dv, double &du_lo, double &du_hi) {
 // The largest u offset of the ellipse within v offsets [dv_lo, dv_hi] (which meet it): at the
 // rightmost point (sqrt(m00), m01 / sqrt(m00)) if the slab holds it, else (u on the chord is
 // concave in dv) at the slab's end nearest to it.
-double max_u_in_slab(const Ellipse &e, double dv_lo, double dv_hi) {
+// Inlined into footprint_hull as it was while ewa_level_exact also called chord (the bounds take
+// it twice per row and ellipse).
+[[gnu::always_inline]] inline double max_u_in_slab(const Ellipse &e, double dv_lo, double dv_hi) {
     const double dv_star = e.m01 / std::sqrt(e.m00);
     if (dv_star >= dv_lo && dv_star <= dv_hi) return std::sqrt(e.m00);
     double lo, hi;
@@ -437,25 +439,55 @@ Color sample_anisotropic(const Texture &tex, const Sampler &sampler, glm::dvec3 
     return sample_anisotropic_bordered(tex, with_texel_border(tex, sampler), str, d);
 }
 
+namespace {
+// Two lookups: the AVX2 kernels interleaved where the CPU has them, the same values as one at
+// a time.
+void ewa_levels_pair(const EwaJob *jobs, const Sampler &smp, Color *out) {
+#if GT_REF_AVX2_KERNELS
+    if (cpu_has_avx2() && cpu_has_fma()) return ewa_level_avx2_pair(jobs, smp, out);
+#endif
+    for (int k = 0; k < 2; ++k)
+        out[k] = ewa_level(*jobs[k].level, smp, jobs[k].p, jobs[k].J);
+}
+} // namespace
+
 Color sample_anisotropic_bordered(const Texture &tex, const Sampler &smp, glm::dvec3 str,
                                   const TexelDerivatives &d) {
-    Color c;
-    const glm::dvec2 st(str.x, str.y);
-    sample_anisotropic_bordered_n(tex, smp, &st, &d, 1, &c);
-    return c;
+    // sample_anisotropic_bordered_n's steps for one pixel, without its batch (scenes look up
+    // one pixel at a time).
+    const LevelChoice c = choose_levels(tex, smp, anisotropic_lambda(d, smp));
+    const Level &base = tex.level(smp.base_level);
+    // GL_CLAMP clamps the coordinate before it becomes a texel position (GL 2.1 3.8.8).
+    const glm::dvec2 st(wrap_coordinate(smp.wrap_s, str.x), wrap_coordinate(smp.wrap_t, str.y));
+    auto job = [&](int l) {
+        const Level &level = tex.level(l);
+        return EwaJob{&level, texel_position(level, st), level_jacobian(d, base, level)};
+    };
+    const EwaJob a = job(c.level_a);
+    if (c.weight_b == 0) return ewa_level(*a.level, smp, a.p, a.J);
+    const EwaJob jobs[2] = {a, job(c.level_b)};
+    Color r[2];
+    ewa_levels_pair(jobs, smp, r);
+    return (1 - c.weight_b) * r[0] + c.weight_b * r[1];
 }
 
 void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const glm::dvec2 *str,
                                    const TexelDerivatives *d, int n, Color *out) {
     const Level &base = tex.level(smp.base_level);
-    // level_jacobian's scale factors per level, computed once (the same quotients).
+    // level_jacobian's scale factors per level, each computed once when first needed (the
+    // same quotients, so the same products).
     constexpr int kScaled = 16;
     glm::dvec2 scale[kScaled];
-    for (int l = 0; l < std::min(kScaled, tex.level_count()); ++l)
-        scale[l] = {static_cast<double>(tex.level(l).width) / base.width,
-                    static_cast<double>(tex.level(l).height) / base.height};
-    auto jacobian = [](const TexelDerivatives &dk, glm::dvec2 s) { // level_jacobian's products
-        return glm::dmat2(dk.dx.x * s.x, dk.dx.y * s.y, dk.dy.x * s.x, dk.dy.y * s.y);
+    unsigned scaled = 0;
+    auto jacobian = [&](const TexelDerivatives &dk, int l) {
+        if (l >= kScaled) return level_jacobian(dk, base, tex.level(l));
+        if (!(scaled >> l & 1)) {
+            scale[l] = {static_cast<double>(tex.level(l).width) / base.width,
+                        static_cast<double>(tex.level(l).height) / base.height};
+            scaled |= 1u << l;
+        }
+        const glm::dvec2 f = scale[l]; // level_jacobian's products
+        return glm::dmat2(dk.dx.x * f.x, dk.dx.y * f.y, dk.dy.x * f.x, dk.dy.y * f.y);
     };
     constexpr int kBatch = 32;
     EwaJob jobs[2 * kBatch];
@@ -472,9 +504,7 @@ void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const
                                 wrap_coordinate(smp.wrap_t, str[c0 + k].y));
             auto job = [&](int l) {
                 const Level &level = tex.level(l);
-                jobs[count++] = {&level, texel_position(level, st),
-                                 l < kScaled ? jacobian(dk, scale[l])
-                                             : level_jacobian(dk, base, level)};
+                jobs[count++] = {&level, texel_position(level, st), jacobian(dk, l)};
             };
             job(c.level_a);
             weight_b[k] = c.weight_b;
@@ -482,12 +512,9 @@ void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const
         }
         // The lookups are independent: two at a time where the kernel takes pairs.
         int done = 0;
-#if GT_REF_AVX2_KERNELS
-        if (cpu_has_avx2() && cpu_has_fma())
-            for (; done + 2 <= count; done += 2)
-                ewa_level_avx2_pair(jobs + done, smp, results + done);
-#endif
-        for (; done < count; ++done)
+        for (; done + 2 <= count; done += 2)
+            ewa_levels_pair(jobs + done, smp, results + done);
+        if (done < count)
             results[done] = ewa_level(*jobs[done].level, smp, jobs[done].p, jobs[done].J);
         int next = 0;
         for (int k = 0; k < m; ++k) {
