@@ -124,9 +124,14 @@ double anisotropic_samples(const Footprint &f, double max_anisotropy) {
 double anisotropic_lambda(const TexelDerivatives &d, const Sampler &smp) {
     // footprint(d)'s Px and Py, without the axes (which only the criterion reads): the ideal
     // takes this per pixel.
+    // hypot(x, +-0) is |x| (C11 F.10.4.3, glibc follows it), the same bits without the call:
+    // one derivative is axis-aligned wherever a plane's s or t does not vary along x or y.
+    auto length = [](double x, double y) {
+        return y == 0 ? std::abs(x) : x == 0 ? std::abs(y) : std::hypot(x, y);
+    };
     Footprint f;
-    f.px = std::hypot(d.dx.x, d.dx.y);
-    f.py = std::hypot(d.dy.x, d.dy.y);
+    f.px = length(d.dx.x, d.dx.y);
+    f.py = length(d.dy.x, d.dy.y);
     f.p_max = std::max(f.px, f.py);
     f.p_min = std::min(f.px, f.py);
     return lambda_from_rho(f.p_max / anisotropic_samples(f, smp.max_anisotropy), smp);
