@@ -226,7 +226,7 @@ gtest_discover_tests(env_patterns_tests TEST_PREFIX unit. PROPERTIES LABELS unit
 # missing file.
 add_test(NAME unit.shader_errors.displacement_vertex_fetch COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/displacement_shader_error_test.sh
-  $<TARGET_FILE:displacement> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors-displacement)
+  $<TARGET_FILE:displacement> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors-displacement-vertex-fetch)
 set_tests_properties(unit.shader_errors.displacement_vertex_fetch PROPERTIES LABELS unit)
 # --- How tight the bounds are (docs/reference.md) ---------------------------------------------
 # unit: the coordinate latitude against llvmpipe's modelled setup and interpolation.
