@@ -1,6 +1,7 @@
 #include "projective.hpp"
 
 #include "anisotropic.hpp"
+#include "cpu.hpp"
 #include "filter.hpp"
 #include "gl_tokens.hpp"
 #include "precision.hpp"
@@ -17,6 +18,55 @@ namespace {
 double eval(const glm::dvec3 &plane, double x, double y) {
     return plane.x * x + plane.y * y + plane.z;
 }
+
+// How many pixels of a row the 2D ideal takes at once (into arrays on the stack).
+constexpr int kRowChunk = 64;
+
+// The 2D ideal's (s, t) at pixels c0 .. c0 + n - 1 of the row at py, and where lod says,
+// rho^2 (GL's rho = max(|dx|, |dy|) in texels, squared): map.at and map.derivatives inlined.
+// Compiled twice, for baseline x86-64 and for AVX2 (no FMA: the same roundings, so the same
+// bits; the AVX2 clone takes four pixels per instruction where baseline takes two).
+__attribute__((always_inline)) inline void
+row_coordinates_body(const ProjectiveMap &map, glm::ivec3 size, double py, int c0, int n, bool lod,
+                     double *s, double *t, double *rho2) {
+    const double w = size.x, h = size.y;
+    double inv_q[kRowChunk];
+    for (int k = 0; k < n; ++k) {
+        const double fx = c0 + k + 0.5;
+        const double S = map.s.x * fx + map.s.y * py + map.s.z;
+        const double T = map.t.x * fx + map.t.y * py + map.t.z;
+        inv_q[k] = 1 / (map.q.x * fx + map.q.y * py + map.q.z);
+        s[k] = S * inv_q[k];
+        t[k] = T * inv_q[k];
+    }
+    if (!lod) return;
+    for (int k = 0; k < n; ++k) {
+        const double ux = (map.s.x - s[k] * map.q.x) * inv_q[k] * w;
+        const double uy = (map.s.y - s[k] * map.q.y) * inv_q[k] * w;
+        const double vx = (map.t.x - t[k] * map.q.x) * inv_q[k] * h;
+        const double vy = (map.t.y - t[k] * map.q.y) * inv_q[k] * h;
+        rho2[k] = std::max(ux * ux + vx * vx, uy * uy + vy * vy);
+    }
+}
+
+void row_coordinates(const ProjectiveMap &map, glm::ivec3 size, double py, int c0, int n, bool lod,
+                     double *s, double *t, double *rho2) {
+    row_coordinates_body(map, size, py, c0, n, lod, s, t, rho2);
+}
+
+#if GT_REF_AVX2_KERNELS
+__attribute__((target("avx2"))) void row_coordinates_avx2(const ProjectiveMap &map,
+                                                          glm::ivec3 size, double py, int c0,
+                                                          int n, bool lod, double *s, double *t,
+                                                          double *rho2) {
+    row_coordinates_body(map, size, py, c0, n, lod, s, t, rho2);
+}
+#else
+void row_coordinates_avx2(const ProjectiveMap &map, glm::ivec3 size, double py, int c0, int n,
+                          bool lod, double *s, double *t, double *rho2) {
+    row_coordinates_body(map, size, py, c0, n, lod, s, t, rho2);
+}
+#endif
 } // namespace
 
 glm::dvec4 ProjectiveMap::homogeneous(double x, double y) const {
@@ -107,33 +157,18 @@ void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
     // map_.at and map_.derivatives along the row, inlined, in chunks the fast sampler takes at
     // once: this runs for every pixel of every render. The planes are evaluated afresh per
     // pixel (no running sums: exact).
-    const double w = base_size_.x, h = base_size_.y;
     const bool lod = fast_.needs_lambda();
-    constexpr int kChunk = 64;
-    double s[kChunk], t[kChunk], inv_q[kChunk], lambda[kChunk];
-    for (int c0 = x0; c0 < x1; c0 += kChunk) {
-        const int n = std::min(kChunk, x1 - c0);
-        for (int k = 0; k < n; ++k) {
-            const double fx = c0 + k + 0.5;
-            const double S = map_.s.x * fx + map_.s.y * py + map_.s.z;
-            const double T = map_.t.x * fx + map_.t.y * py + map_.t.z;
-            inv_q[k] = 1 / (map_.q.x * fx + map_.q.y * py + map_.q.z);
-            s[k] = S * inv_q[k];
-            t[k] = T * inv_q[k];
-        }
-        if (!lod) {
+    double s[kRowChunk], t[kRowChunk], lambda[kRowChunk];
+    for (int c0 = x0; c0 < x1; c0 += kRowChunk) {
+        const int n = std::min(kRowChunk, x1 - c0);
+        if (cpu_has_avx2())
+            row_coordinates_avx2(map_, base_size_, py, c0, n, lod, s, t, lambda);
+        else
+            row_coordinates(map_, base_size_, py, c0, n, lod, s, t, lambda);
+        if (!lod)
             std::fill(lambda, lambda + n, 0.0);
-        } else {
-            for (int k = 0; k < n; ++k) {
-                const double ux = (map_.s.x - s[k] * map_.q.x) * inv_q[k] * w;
-                const double uy = (map_.s.y - s[k] * map_.q.y) * inv_q[k] * w;
-                const double vx = (map_.t.x - t[k] * map_.q.x) * inv_q[k] * h;
-                const double vy = (map_.t.y - t[k] * map_.q.y) * inv_q[k] * h;
-                // GL's rho = max(|dx|, |dy|) in texels, taken squared.
-                lambda[k] = std::max(ux * ux + vx * vx, uy * uy + vy * vy);
-            }
+        else
             lambda_from_rho_squared_n(lambda, n, smp_, lambda);
-        }
         fast_.sample_n(s, t, lambda, n, out + (c0 - x0));
     }
 }
