@@ -223,6 +223,8 @@ bool FastTexture2D::level_linear4(int level, const double *s, const double *t,
 // Eight points on one level, AVX2, channels in separate registers: level_linear4's math with
 // the same roundings in the same order (floor by roundpd instead of truncation: equal in
 // floor_to_int's range), so its results are bit-identical. The texel words come by gathers.
+// It comes in two halves, gather8 and filter8, so that sample8 issues both levels' gathers
+// before it waits for either (a gather's latency is most of a level's time).
 struct FastTexture2D::Linear8 {
     __m256 channel[4]; // R, G, B, A of points 0..7
 };
@@ -258,12 +260,17 @@ __attribute__((target("avx2"))) bool texel_position8(const double *s, int size, 
 }
 } // namespace
 
-__attribute__((target("avx2"))) bool
-FastTexture2D::level_linear8(int level, const double *s, const double *t, Linear8 &out) const {
+struct FastTexture2D::Gathered8 {
+    __m256i word[4]; // texels (i, j), (i + 1, j), (i, j + 1), (i + 1, j + 1) of points 0..7
+    __m256 a, b;     // the fractions along s and t
+};
+
+__attribute__((target("avx2"), always_inline)) inline bool
+FastTexture2D::gather8(int level, const double *s, const double *t, Gathered8 &out) const {
     const FastLevel &l = levels_[static_cast<size_t>(level)];
     __m256i i0, j0;
-    __m256 a, b;
-    if (!texel_position8(s, l.width, i0, a) || !texel_position8(t, l.height, j0, b)) return false;
+    if (!texel_position8(s, l.width, i0, out.a) || !texel_position8(t, l.height, j0, out.b))
+        return false;
     const __m256i one = _mm256_set1_epi32(1), width = _mm256_set1_epi32(l.width);
     const __m256i ia = wrap8(smp_.wrap_s, i0, l.width);
     const __m256i ib = wrap8(smp_.wrap_s, _mm256_add_epi32(i0, one), l.width);
@@ -271,18 +278,34 @@ FastTexture2D::level_linear8(int level, const double *s, const double *t, Linear
     const __m256i rb =
         _mm256_mullo_epi32(wrap8(smp_.wrap_t, _mm256_add_epi32(j0, one), l.height), width);
     const int *texels = reinterpret_cast<const int *>(l.texels);
-    const __m256i word[4] = {_mm256_i32gather_epi32(texels, _mm256_add_epi32(ra, ia), 4),
-                             _mm256_i32gather_epi32(texels, _mm256_add_epi32(ra, ib), 4),
-                             _mm256_i32gather_epi32(texels, _mm256_add_epi32(rb, ia), 4),
-                             _mm256_i32gather_epi32(texels, _mm256_add_epi32(rb, ib), 4)};
-    const __m256i byte = _mm256_set1_epi32(255);
+    out.word[0] = _mm256_i32gather_epi32(texels, _mm256_add_epi32(ra, ia), 4);
+    out.word[1] = _mm256_i32gather_epi32(texels, _mm256_add_epi32(ra, ib), 4);
+    out.word[2] = _mm256_i32gather_epi32(texels, _mm256_add_epi32(rb, ia), 4);
+    out.word[3] = _mm256_i32gather_epi32(texels, _mm256_add_epi32(rb, ib), 4);
+    return true;
+}
+
+namespace {
+// Byte c of each 32-bit texel word as an integer in [0, 255], converted: one shuffle, where a
+// shift and a mask took two (the same integers, so the same floats).
+__attribute__((target("avx2"), always_inline)) inline __m256 channel8(__m256i word, int c) {
+    const __m256i pick = _mm256_setr_epi8(
+        static_cast<char>(c), -1, -1, -1, static_cast<char>(4 + c), -1, -1, -1,
+        static_cast<char>(8 + c), -1, -1, -1, static_cast<char>(12 + c), -1, -1, -1,
+        static_cast<char>(c), -1, -1, -1, static_cast<char>(4 + c), -1, -1, -1,
+        static_cast<char>(8 + c), -1, -1, -1, static_cast<char>(12 + c), -1, -1, -1);
+    return _mm256_cvtepi32_ps(_mm256_shuffle_epi8(word, pick));
+}
+} // namespace
+
+__attribute__((target("avx2"), always_inline)) inline void
+FastTexture2D::filter8(const Gathered8 &g, Linear8 &out) const {
     for (int c = 0; c < 4; ++c) {
         __m256 v[4];
         for (int k = 0; k < 4; ++k)
-            v[k] = _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(word[k], 8 * c), byte));
-        out.channel[c] = lerp8(lerp8(v[0], v[1], a), lerp8(v[2], v[3], a), b);
+            v[k] = channel8(g.word[k], c);
+        out.channel[c] = lerp8(lerp8(v[0], v[1], g.a), lerp8(v[2], v[3], g.a), g.b);
     }
-    return true;
 }
 
 __attribute__((target("avx2"))) bool FastTexture2D::pick8(const double *lambda, int &a,
@@ -315,13 +338,18 @@ __attribute__((target("avx2"))) inline bool FastTexture2D::sample8(const double 
                                                                    int a, int b,
                                                                    const float *weights,
                                                                    Color *out) const {
+    Gathered8 ga, gb;
     Linear8 va, vb;
-    if (!level_linear8(a, s, t, va)) return false;
+    if (!gather8(a, s, t, ga)) return false;
     if (b != a) {
-        if (!level_linear8(b, s, t, vb)) return false;
+        if (!gather8(b, s, t, gb)) return false;
+        filter8(ga, va);
+        filter8(gb, vb);
         const __m256 w = _mm256_loadu_ps(weights);
         for (int c = 0; c < 4; ++c)
             va.channel[c] = lerp8(va.channel[c], vb.channel[c], w);
+    } else {
+        filter8(ga, va);
     }
     for (int half = 0; half < 2; ++half) { // channel registers to Colors
         __m128 p[4];

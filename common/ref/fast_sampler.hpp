@@ -78,13 +78,16 @@ class FastTexture2D {
     // or false as level_linear4.
     bool sample4(const double *s, const double *t, const LevelPick *lv, Color *out) const;
 #if GT_REF_AVX2_KERNELS
-    struct Linear8; // eight points' channels, one AVX register each
+    struct Linear8;   // eight points' channels, one AVX register each
+    struct Gathered8; // eight points' texel words on one level, and their fractions
     bool sample8(const double *s, const double *t, const LevelPick *lv, Color *out) const;
     // Levels a and b (b == a: one), blended by w per point.
     bool sample8(const double *s, const double *t, int a, int b, const float *w, Color *out) const;
     // Eight lambdas that pick the same two levels (a, a + 1): a and the weights; else false.
     bool pick8(const double *lambda, int &a, float *w) const;
-    bool level_linear8(int level, const double *s, const double *t, Linear8 &out) const;
+    // Eight points on one level: gather8 reads their texels, filter8 lerps them.
+    bool gather8(int level, const double *s, const double *t, Gathered8 &out) const;
+    void filter8(const Gathered8 &g, Linear8 &out) const;
 #endif
 
     const Texture &tex_;
