@@ -100,6 +100,15 @@ double cpu_seconds() {
     return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
 }
 
+// cpu_seconds() once the reference's worker threads have gone back to sleep: a thread's CPU
+// time reaches the process's clock when it is switched out or at a timer tick, so a worker
+// that has just finished a frame may not be counted yet. They sleep within microseconds of
+// the frame's end; 2 ms covers that with a wide margin (the sleep itself costs no CPU time).
+double cpu_seconds_settled() {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return cpu_seconds();
+}
+
 double median(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
@@ -168,14 +177,14 @@ std::vector<Row> run_reference(int frames) {
             double c0 = cpu_seconds();
             gt::ref::expect_projective(e1, tex, smp, map, 0, 0, g_size, g_size);
             ideal1.push_back(seconds_since(t0));
-            cpu1.push_back(cpu_seconds() - c0);
+            cpu1.push_back(cpu_seconds_settled() - c0);
             gt::ref::set_ideal_threads(0);
             gt::ref::Expectation e(g_size, g_size);
             t0 = std::chrono::steady_clock::now();
             c0 = cpu_seconds();
             gt::ref::expect_projective(e, tex, smp, map, 0, 0, g_size, g_size);
             ideal.push_back(seconds_since(t0));
-            cpu2.push_back(cpu_seconds() - c0);
+            cpu2.push_back(cpu_seconds_settled() - c0);
             if (k > 0) continue; // the bounds are slow and stable: once is enough
             t0 = std::chrono::steady_clock::now();
             c0 = cpu_seconds();

@@ -3,17 +3,15 @@
 #include "filter.hpp"
 #include "gl_tokens.hpp"
 #include "precision.hpp"
+#include "row_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <exception>
-#include <mutex>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <thread>
 
 namespace gt::ref {
@@ -149,44 +147,20 @@ void Expectation::set_model(int x0, int y0, int w, int h, std::shared_ptr<const 
         throw std::length_error("reference: too many pixel models in one image");
     const Source src{Kind::model, static_cast<std::uint32_t>(models_.size())};
     models_.push_back(model);
-    auto rows = [&](int first, int step) {
-        for (int y = y0 + first; y < y0 + h; y += step) {
-            model->ideal_row(y, x0, x0 + w, &ideal_[index(x0, y)]);
-            for (int x = x0; x < x0 + w; ++x)
-                source_[index(x, y)] = src;
-        }
-    };
-    // Threads pay off from about a 128x128 region; each writes its own rows.
+    // Threads pay off from about a 128x128 region; each row is written by one of them, as one
+    // thread computes it.
     const int chosen = g_ideal_threads;
     const int threads =
         static_cast<long>(w) * h < 16384 ? 1
         : chosen > 0
             ? chosen
             : static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
-    std::vector<std::thread> pool;
-    std::exception_ptr failure;
-    std::mutex failure_lock;
-    auto run = [&](int first) {
-        try {
-            rows(first, threads);
-        } catch (...) {
-            const std::lock_guard<std::mutex> lock(failure_lock);
-            failure = std::current_exception();
-        }
-    };
-    int started = 1;
-    try {
-        for (; started < threads; ++started)
-            pool.emplace_back(run, started);
-    } catch (const std::system_error &) {
-        // No more threads: this one does the rows of those that did not start.
-    }
-    for (int first = started; first < threads; ++first)
-        run(first);
-    run(0);
-    for (auto &th : pool)
-        th.join();
-    if (failure) std::rethrow_exception(failure);
+    run_rows(h, threads, [&](int row) {
+        const int y = y0 + row;
+        model->ideal_row(y, x0, x0 + w, &ideal_[index(x0, y)]);
+        std::fill(source_.begin() + static_cast<std::ptrdiff_t>(index(x0, y)),
+                  source_.begin() + static_cast<std::ptrdiff_t>(index(x0 + w, y)), src);
+    });
 }
 
 std::string Expectation::describe(int x, int y) const {
