@@ -11,7 +11,7 @@ target_compile_options(ref_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(ref_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
 
 # unit: one executable per part of the reference, so each builds and runs on its own.
-foreach(part mipmap texgen cube_map texenv raster lod anisotropic llvmpipe_profile)
+foreach(part mipmap texgen cube_map texenv raster lod anisotropic llvmpipe_profile row_pool)
   add_executable(ref_${part}_tests ref_${part}_test.cpp)
   target_link_libraries(ref_${part}_tests PRIVATE gltexlab_ref GTest::gtest_main)
   target_compile_options(ref_${part}_tests PRIVATE ${GLTEXLAB_WARNINGS})

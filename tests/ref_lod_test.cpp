@@ -13,7 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 #include <random>
@@ -145,6 +147,56 @@ TEST(Lod, LambdaFourAtATimeEqualsOneAtATime) {
         for (int k = 0; k < kCount; ++k)
             ASSERT_EQ(lambda[k], lambda_from_rho_squared(rho2[k], smp)) << "rho^2 " << rho2[k];
     }
+}
+
+TEST(Lod, FastLambdaWithinItsDerivedError) {
+    // lambda_from_rho_squared_fast_n takes log2 of the mantissa in float: within
+    // kFastLambdaError (2^-22, derived in lod_simd.cpp) of the exact lambda (long double log2),
+    // through bias and clamps, on rho^2 over float's whole normal range and both sides of the
+    // split at sqrt 2; out of that range (and for zero, infinity, NaN) it is
+    // lambda_from_rho_squared bit for bit. A coefficient of its series set to zero, or the
+    // split left out, moves it past the bound.
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> exponent(-125, 127), mantissa(1, 2), bias(-3, 3);
+    double worst = 0;
+    long fast_lanes = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        Sampler smp;
+        smp.lod_bias = trial % 3 ? 0.0 : bias(rng);
+        if (trial % 4 == 1) {
+            smp.min_lod = bias(rng);
+            smp.max_lod = smp.min_lod + std::abs(bias(rng));
+        }
+        constexpr int kCount = 19; // two groups of eight and three left over
+        double rho2[kCount], lambda[kCount];
+        for (int k = 0; k < kCount; ++k) {
+            const double m = trial % 7 == 0 ? 1.4142135623730951 * (1 + (mantissa(rng) - 1.5) * 1e-6)
+                                            : mantissa(rng);
+            rho2[k] = std::ldexp(m, static_cast<int>(exponent(rng)));
+        }
+        if (trial % 50 == 0) rho2[trial % 16] = trial % 100 ? 0.0 : HUGE_VAL;
+        if (trial % 50 == 25) rho2[trial % 16] = std::ldexp(1.0, trial % 2 ? -140 : 130);
+        lambda_from_rho_squared_fast_n(rho2, kCount, smp, lambda);
+        for (int k = 0; k < kCount; ++k) {
+            const float f = static_cast<float>(rho2[k]);
+            if (!(std::isnormal(f) && std::isfinite(f))) { // out of float's range: exact
+                const double exact = lambda_from_rho_squared(rho2[k], smp);
+                ASSERT_TRUE(lambda[k] == exact || (std::isnan(lambda[k]) && std::isnan(exact)))
+                    << "rho^2 " << rho2[k];
+                continue;
+            }
+            const long double exact = std::clamp(
+                0.5L * std::log2(static_cast<long double>(rho2[k])) +
+                    std::clamp(smp.lod_bias, -smp.max_lod_bias, smp.max_lod_bias),
+                static_cast<long double>(smp.min_lod), static_cast<long double>(smp.max_lod));
+            worst = std::max(worst, static_cast<double>(std::abs(lambda[k] - exact)));
+            ++fast_lanes;
+        }
+    }
+    EXPECT_GT(fast_lanes, 300000);
+    EXPECT_LE(worst, kFastLambdaError);
+    std::printf("fast lambda: worst error %.3g (bound %.3g) over %ld lambdas\n", worst,
+                kFastLambdaError, fast_lanes);
 }
 
 TEST(Lod, RangeSpansTheRhoBoundsAndLog2Precision) {

@@ -6,12 +6,14 @@
 #include "ref/fast_sampler.hpp"
 #include "ref/gl_tokens.hpp"
 #include "ref/precision.hpp"
+#include "ref/projective.hpp"
 #include "ref/sampling.hpp"
 #include "ref/texgen.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <vector>
@@ -134,6 +136,68 @@ TEST(Stress, FastIdealEqualsTheGenericSampler) {
                 }
     }
     EXPECT_EQ(cases, 4L * 5 * 6 * 2 * 200);
+}
+
+TEST(Stress, ProjectiveIdealWithinItsDerivedErrorOfSampleLod) {
+    // ProjectiveTexture's 2D ideal against sample_lod at the exact (s, t) and the exact lambda,
+    // pixel by pixel: within kProjectiveIdealError (projective.hpp), which covers the fast
+    // sampler's float lerps and, for filters continuous in lambda, lambda from log2 in float.
+    // Planes from magnified to lambda 8, all six min filters, both mag filters, four wraps.
+    std::mt19937 rng(17);
+    const Texture tex =
+        *gt::random_tiles::random_mip_texture(rng, GL_RGBA, 64, 64); // REPEAT needs 2^n
+    const auto shared = std::make_shared<const Texture>(tex);
+    const int min_filters[] = {GL_NEAREST,
+                               GL_LINEAR,
+                               GL_NEAREST_MIPMAP_NEAREST,
+                               GL_LINEAR_MIPMAP_NEAREST,
+                               GL_NEAREST_MIPMAP_LINEAR,
+                               GL_LINEAR_MIPMAP_LINEAR};
+    const int wraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_CLAMP_TO_BORDER};
+    constexpr int kSize = 48;
+    std::uniform_real_distribution<double> unit(-1, 1);
+    long pixels = 0, fast_lambda = 0;
+    double worst = 0;
+    for (int trial = 0; trial < 24; ++trial) {
+        ProjectiveMap map; // Q from 1 to about 1 + 6 across the window: lambda climbs with it
+        const double spread = std::exp2(trial % 8 - 3);
+        map.q = {unit(rng) * 2.0 / kSize, (3 + unit(rng)) / kSize, 1};
+        map.s = {spread * (1 + unit(rng) * 0.3) / kSize, spread * unit(rng) * 0.2 / kSize, unit(rng)};
+        map.t = {spread * unit(rng) * 0.2 / kSize, spread * (3 + unit(rng)) / kSize, unit(rng)};
+        for (int min_filter : min_filters)
+            for (int mag_filter : kFilters) {
+                Sampler smp;
+                smp.min_filter = min_filter;
+                smp.mag_filter = mag_filter;
+                smp.wrap_s = wraps[trial % 4];
+                smp.wrap_t = wraps[(trial / 4) % 4];
+                smp.lod_bias = trial % 3 == 0 ? unit(rng) : 0.0;
+                smp.border = Color(rng() & 255, rng() & 255, rng() & 255, rng() & 255);
+                const ProjectiveTexture model(shared, smp, map);
+                fast_lambda += FastTexture2D(tex, smp).continuous_in_lambda();
+                for (int y = 0; y < kSize; ++y) {
+                    Color row[kSize];
+                    model.ideal_row(y, 0, kSize, row);
+                    for (int x = 0; x < kSize; ++x, ++pixels) {
+                        glm::dvec3 dx, dy;
+                        map.derivatives(x + 0.5, y + 0.5, dx, dy);
+                        const double lambda = lambda_from_rho(
+                            rho_exact(texel_derivatives(dx, dy, 2, {64, 64, 1})), smp);
+                        const Color want =
+                            sample_lod(tex, smp, 0, map.at(x + 0.5, y + 0.5), lambda);
+                        for (int c = 0; c < 4; ++c) {
+                            worst = std::max(worst, std::abs(row[x][c] - want[c]));
+                            ASSERT_NEAR(row[x][c], want[c], kProjectiveIdealError)
+                                << "pixel (" << x << ", " << y << ") min 0x" << std::hex
+                                << min_filter << " mag 0x" << mag_filter;
+                        }
+                    }
+                }
+            }
+    }
+    EXPECT_EQ(pixels, 24L * 6 * 2 * kSize * kSize);
+    EXPECT_EQ(fast_lambda, 24L * 2); // LINEAR_MIPMAP_LINEAR + LINEAR, NEAREST_MIPMAP_LINEAR + NEAREST
+    std::printf("projective ideal: worst %.3g of %.3g\n", worst, kProjectiveIdealError);
 }
 
 TEST(Stress, EwaKernelExpWithinItsDerivedError) {

@@ -47,6 +47,17 @@ class FastTexture2D {
     void sample_n(const double *s, const double *t, const double *lambda, int n, Color *out) const;
     // False when every lambda gives the same result (one filter on one level): no log2 then.
     bool needs_lambda() const { return needs_lambda_; }
+    // Whether sample's result is a continuous function of lambda, moving by at most 255 e for
+    // a change e of lambda: a lerp between two levels (a LINEAR mip filter) whose filter on
+    // each level is also the magnification filter. Then the magnification switch is at 0
+    // (magnification_switch), where the lerp's weight is 0; the levels' lerp weight is
+    // base + lambda - d, continuous across each level d (weight 1 on d, 0 on d + 1 beyond it,
+    // the same level), and constant past the last level and both LOD clamps. The slope is the
+    // difference of two levels' values, at most 255. Not so with a NEAREST mip filter (a jump
+    // at each level's edge) or a magnification filter that differs from the levels'.
+    bool continuous_in_lambda() const {
+        return between_levels_ && level_filter_ == smp_.mag_filter;
+    }
     // Whether sample_n's kernel applies to this texture and sampler, and how many points it
     // takes at once: 8 where the CPU has AVX2, else 4. Tests set 4 to check the portable one.
     bool kernel_applies() const { return kernel_applies_; }

@@ -89,6 +89,17 @@ inline double lambda_from_rho_squared(double rho2, const Sampler &smp) {
 // where the CPU has AVX2.
 void lambda_from_rho_squared_n(const double *rho2, int n, const Sampler &smp, double *lambda);
 
+// How far lambda_from_rho_squared_fast_n's lambdas may lie from lambda_from_rho_squared's
+// (derived in lod_simd.cpp).
+constexpr double kFastLambdaError = 1.0 / 4194304; // 2^-22
+// lambda_from_rho_squared for k < n within kFastLambdaError: eight at a time with log2 of the
+// mantissa in float where the CPU has AVX2 (twice as fast as the double series), exactly where
+// not or where a rho^2 is out of float's normal range. For an ideal that is continuous in
+// lambda (FastTexture2D::continuous_in_lambda), where an error e in lambda moves the colour by
+// at most 255 e.
+void lambda_from_rho_squared_fast_n(const double *rho2, int n, const Sampler &smp,
+                                    double *lambda);
+
 struct LodRange {
     double lo, hi;
 };

@@ -167,6 +167,8 @@ void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
             row_coordinates(map_, base_size_, py, c0, n, lod, s, t, lambda);
         if (!lod)
             std::fill(lambda, lambda + n, 0.0);
+        else if (fast_.continuous_in_lambda()) // log2 in float: kProjectiveIdealError
+            lambda_from_rho_squared_fast_n(lambda, n, smp_, lambda);
         else
             lambda_from_rho_squared_n(lambda, n, smp_, lambda);
         fast_.sample_n(s, t, lambda, n, out + (c0 - x0));

@@ -32,6 +32,11 @@ struct ProjectiveMap {
 int derivative_candidates(const ProjectiveMap &map, int px, int py, int dims, glm::ivec3 base_size,
                           TexelDerivatives out[5]);
 
+// How far ProjectiveTexture's ideal of a 2D texture may lie from sample_lod at the exact
+// lambda, in 8-bit units: the fast sampler's error, and where its result is continuous in
+// lambda (lambda then comes from log2 in float), 255 kFastLambdaError more (fast_sampler.hpp).
+constexpr double kProjectiveIdealError = kFastIdealError + 255 * kFastLambdaError;
+
 // A texture seen through a projective map, GL_REPLACE: the ideal from the exact derivatives,
 // the bounds from every derivative candidate, the LOD latitude and the coordinate error.
 class ProjectiveTexture : public PixelModel {
