@@ -351,14 +351,37 @@ __attribute__((target("avx2"))) inline bool FastTexture2D::sample8(const double 
     } else {
         filter8(ga, va);
     }
+    store8(va, out);
+    return true;
+}
+
+__attribute__((target("avx2"), always_inline)) inline void
+FastTexture2D::store8(const Linear8 &v, Color *out) const {
     for (int half = 0; half < 2; ++half) { // channel registers to Colors
         __m128 p[4];
         for (int c = 0; c < 4; ++c)
-            p[c] = half ? _mm256_extractf128_ps(va.channel[c], 1)
-                        : _mm256_castps256_ps128(va.channel[c]);
+            p[c] = half ? _mm256_extractf128_ps(v.channel[c], 1)
+                        : _mm256_castps256_ps128(v.channel[c]);
         _MM_TRANSPOSE4_PS(p[0], p[1], p[2], p[3]);
         for (int k = 0; k < 4; ++k)
             _mm256_storeu_pd(&out[4 * half + k][0], _mm256_cvtps_pd(p[k]));
+    }
+}
+
+__attribute__((target("avx2"))) bool FastTexture2D::trilinear16(const double *s, const double *t,
+                                                                const int *a, const float *w,
+                                                                Color *out) const {
+    Gathered8 g[4];
+    for (int k = 0; k < 4; ++k)
+        if (!gather8(a[k / 2] + k % 2, s + 8 * (k / 2), t + 8 * (k / 2), g[k])) return false;
+    for (int h = 0; h < 2; ++h) {
+        Linear8 va, vb;
+        filter8(g[2 * h], va);
+        filter8(g[2 * h + 1], vb);
+        const __m256 weight = _mm256_loadu_ps(w + 8 * h);
+        for (int c = 0; c < 4; ++c)
+            va.channel[c] = lerp8(va.channel[c], vb.channel[c], weight);
+        store8(va, out + 8 * h);
     }
     return true;
 }
@@ -402,6 +425,16 @@ void FastTexture2D::sample_n(const double *s, const double *t, const double *lam
     }
     if (kernel_applies_) {
         const int group = kernel_width_;
+#if GT_REF_AVX2_KERNELS
+        if (group == 8 && between_levels_)
+            for (; k + 16 <= n; k += 16) {
+                int a[2];
+                float w[16];
+                if (!pick8(lambda + k, a[0], w) || !pick8(lambda + k + 8, a[1], w + 8) ||
+                    !trilinear16(s + k, t + k, a, w, out + k))
+                    break; // the groups of 8 below take it
+            }
+#endif
         for (; k + group <= n; k += group) {
 #if GT_REF_AVX2_KERNELS
             int a;

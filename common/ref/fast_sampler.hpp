@@ -99,6 +99,11 @@ class FastTexture2D {
     // Eight points on one level: gather8 reads their texels, filter8 lerps them.
     bool gather8(int level, const double *s, const double *t, Gathered8 &out) const;
     void filter8(const Gathered8 &g, Linear8 &out) const;
+    void store8(const Linear8 &v, Color *out) const;
+    // Two groups of 8 between two levels each (a[0], a[0] + 1 and a[1], a[1] + 1), all four
+    // levels' gathers issued first.
+    bool trilinear16(const double *s, const double *t, const int *a, const float *w,
+                     Color *out) const;
 #endif
 
     const Texture &tex_;
