@@ -42,7 +42,7 @@ void Expectation::set_color(int x, int y, const Color &c, const std::string &sou
     if (!source.empty()) {
         auto it = std::find(labels_.rbegin(), labels_.rend(), source);
         if (it == labels_.rend()) {
-            if (labels_.size() == UINT32_MAX)
+            if (labels_.size() >= Source::kIndexLimit)
                 throw std::length_error("reference: too many colour sources in one image");
             labels_.push_back(source);
             label = static_cast<std::uint32_t>(labels_.size() - 1);
@@ -143,7 +143,7 @@ void Expectation::set_model(int x0, int y0, int w, int h, std::shared_ptr<const 
     if (w <= 0 || h <= 0) return;
     check(x0, y0);
     check(x0 + w - 1, y0 + h - 1);
-    if (models_.size() == UINT32_MAX)
+    if (models_.size() >= Source::kIndexLimit)
         throw std::length_error("reference: too many pixel models in one image");
     const Source src{Kind::model, static_cast<std::uint32_t>(models_.size())};
     models_.push_back(model);
@@ -166,14 +166,14 @@ void Expectation::set_model(int x0, int y0, int w, int h, std::shared_ptr<const 
 std::string Expectation::describe(int x, int y) const {
     check(x, y);
     const Source &src = source_[index(x, y)];
-    switch (src.kind) {
+    switch (src.kind()) {
     case Kind::color: {
-        const std::string &label = labels_[src.model];
+        const std::string &label = labels_[src.model()];
         return (label.empty() ? std::string("plain colour") : label) + " " +
                describe_color(ideal_[index(x, y)]);
     }
     case Kind::model:
-        return models_[src.model]->describe(x, y);
+        return models_[src.model()]->describe(x, y);
     default:
         return "nothing (the reference does not describe this pixel)";
     }
@@ -182,9 +182,9 @@ std::string Expectation::describe(int x, int y) const {
 void Expectation::byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) const {
     const Source &src = source_[index(x, y)];
     ColorRange r;
-    if (src.kind == Kind::model) {
-        r = models_[src.model]->bounds(x, y);
-    } else if (src.kind == Kind::color) {
+    if (src.kind() == Kind::model) {
+        r = models_[src.model()]->bounds(x, y);
+    } else if (src.kind() == Kind::color) {
         // A float colour: the framebuffer's rounding of the float GL computes for it.
         const Color &c = ideal_[index(x, y)];
         for (int k = 0; k < 4; ++k) {

@@ -78,7 +78,7 @@ class Expectation {
     // several threads for large regions), their bounds only when byte_bounds asks.
     void set_model(int x0, int y0, int w, int h, std::shared_ptr<const PixelModel> model);
 
-    bool is_set(int x, int y) const { return source_[index(x, y)].kind != Kind::unset; }
+    bool is_set(int x, int y) const { return source_[index(x, y)].kind() != Kind::unset; }
     const Color &ideal(int x, int y) const { return ideal_[index(x, y)]; }
     // The bytes a conforming implementation may write at (x, y), per channel, inclusive.
     void byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) const;
@@ -88,9 +88,17 @@ class Expectation {
 
   private:
     enum class Kind : std::uint8_t { unset, color, model };
+    // Kind and index in one 32-bit word (the kind in the top two bits): half the memory of a
+    // struct, and every verification fills one per pixel.
     struct Source {
-        Kind kind = Kind::unset;
-        std::uint32_t model = 0; // index into models_, or for a colour into labels_
+        std::uint32_t bits = 0; // Kind::unset
+
+        static constexpr std::uint32_t kIndexLimit = (1u << 30) - 1; // indices below it
+        Source() = default;
+        Source(Kind k, std::uint32_t index)
+            : bits(static_cast<std::uint32_t>(k) << 30 | index) {}
+        Kind kind() const { return static_cast<Kind>(bits >> 30); }
+        std::uint32_t model() const { return bits & kIndexLimit; } // a model's or a label's
     };
     size_t index(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
     void check(int x, int y) const;
