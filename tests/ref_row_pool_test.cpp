@@ -1,10 +1,19 @@
 // run_rows (row_pool.hpp): every row exactly once on any thread count, exceptions passed back,
-// and calls from several threads at once (one finds the workers busy and works alone).
+// and calls from several threads at once (one finds the workers busy and works alone); an
+// Expectation's ideal does not depend on how many threads computed it.
+#include "ref/expectation.hpp"
+#include "ref/gl_tokens.hpp"
+#include "ref/mipmap.hpp"
+#include "ref/projective.hpp"
 #include "ref/row_pool.hpp"
 
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+#include <random>
 #include <stdexcept>
 #include <thread>
 #include <vector>
@@ -57,4 +66,37 @@ TEST(RowPool, CallsFromSeveralThreadsAtOnceEachDoTheirRows) {
     for (auto &t : callers)
         t.join();
     EXPECT_EQ(total.load(), 4L * 20 * 16 * 8);
+}
+
+TEST(RowPool, TheIdealIsTheSameOnAnyThreadCount) {
+    // A 256 x 256 trilinear plane (set_model shares regions from 128 x 128 among threads):
+    // the same bits on 1, 2 and 8 threads, and on 8 again (the workers reused).
+    std::mt19937 rng(5);
+    std::vector<std::uint8_t> texels(64 * 64 * 4);
+    for (auto &b : texels)
+        b = static_cast<std::uint8_t>(rng() & 255);
+    const auto tex = std::make_shared<const gt::ref::Texture>(
+        gt::ref::glu_build_mipmaps(GL_TEXTURE_2D, GL_RGBA, 64, 64, 1, texels.data()));
+    gt::ref::Sampler smp;
+    smp.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+    gt::ref::ProjectiveMap map;
+    map.q = {0, 3.0 / 256, 1};
+    map.s = {8.0 / 256, 0, -4};
+    map.t = {0, 24.0 / 256, 0};
+    std::vector<gt::ref::Color> first;
+    for (int threads : {1, 2, 8, 8}) {
+        gt::ref::set_ideal_threads(threads);
+        gt::ref::Expectation e(256, 256);
+        gt::ref::expect_projective(e, tex, smp, map, 0, 0, 256, 256);
+        std::vector<gt::ref::Color> ideal;
+        for (int y = 0; y < 256; ++y)
+            for (int x = 0; x < 256; ++x)
+                ideal.push_back(e.ideal(x, y));
+        if (first.empty())
+            first = ideal;
+        else
+            EXPECT_EQ(std::memcmp(first.data(), ideal.data(), ideal.size() * sizeof ideal[0]), 0)
+                << threads << " threads";
+    }
+    gt::ref::set_ideal_threads(0);
 }
