@@ -3,17 +3,15 @@
 #include "filter.hpp"
 #include "gl_tokens.hpp"
 #include "precision.hpp"
+#include "row_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <exception>
-#include <mutex>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <thread>
 
 namespace gt::ref {
@@ -44,7 +42,7 @@ void Expectation::set_color(int x, int y, const Color &c, const std::string &sou
     if (!source.empty()) {
         auto it = std::find(labels_.rbegin(), labels_.rend(), source);
         if (it == labels_.rend()) {
-            if (labels_.size() == UINT32_MAX)
+            if (labels_.size() >= Source::kIndexLimit)
                 throw std::length_error("reference: too many colour sources in one image");
             labels_.push_back(source);
             label = static_cast<std::uint32_t>(labels_.size() - 1);
@@ -145,61 +143,37 @@ void Expectation::set_model(int x0, int y0, int w, int h, std::shared_ptr<const 
     if (w <= 0 || h <= 0) return;
     check(x0, y0);
     check(x0 + w - 1, y0 + h - 1);
-    if (models_.size() == UINT32_MAX)
+    if (models_.size() >= Source::kIndexLimit)
         throw std::length_error("reference: too many pixel models in one image");
     const Source src{Kind::model, static_cast<std::uint32_t>(models_.size())};
     models_.push_back(model);
-    auto rows = [&](int first, int step) {
-        for (int y = y0 + first; y < y0 + h; y += step) {
-            model->ideal_row(y, x0, x0 + w, &ideal_[index(x0, y)]);
-            for (int x = x0; x < x0 + w; ++x)
-                source_[index(x, y)] = src;
-        }
-    };
-    // Threads pay off from about a 128x128 region; each writes its own rows.
+    // Threads pay off from about a 128x128 region; each row is written by one of them, as one
+    // thread computes it.
     const int chosen = g_ideal_threads;
     const int threads =
         static_cast<long>(w) * h < 16384 ? 1
         : chosen > 0
             ? chosen
             : static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
-    std::vector<std::thread> pool;
-    std::exception_ptr failure;
-    std::mutex failure_lock;
-    auto run = [&](int first) {
-        try {
-            rows(first, threads);
-        } catch (...) {
-            const std::lock_guard<std::mutex> lock(failure_lock);
-            failure = std::current_exception();
-        }
-    };
-    int started = 1;
-    try {
-        for (; started < threads; ++started)
-            pool.emplace_back(run, started);
-    } catch (const std::system_error &) {
-        // No more threads: this one does the rows of those that did not start.
-    }
-    for (int first = started; first < threads; ++first)
-        run(first);
-    run(0);
-    for (auto &th : pool)
-        th.join();
-    if (failure) std::rethrow_exception(failure);
+    run_rows(h, threads, [&](int row) {
+        const int y = y0 + row;
+        model->ideal_row(y, x0, x0 + w, &ideal_[index(x0, y)]);
+        std::fill(source_.begin() + static_cast<std::ptrdiff_t>(index(x0, y)),
+                  source_.begin() + static_cast<std::ptrdiff_t>(index(x0 + w, y)), src);
+    });
 }
 
 std::string Expectation::describe(int x, int y) const {
     check(x, y);
     const Source &src = source_[index(x, y)];
-    switch (src.kind) {
+    switch (src.kind()) {
     case Kind::color: {
-        const std::string &label = labels_[src.model];
+        const std::string &label = labels_[src.model()];
         return (label.empty() ? std::string("plain colour") : label) + " " +
                describe_color(ideal_[index(x, y)]);
     }
     case Kind::model:
-        return models_[src.model]->describe(x, y);
+        return models_[src.model()]->describe(x, y);
     default:
         return "nothing (the reference does not describe this pixel)";
     }
@@ -208,9 +182,9 @@ std::string Expectation::describe(int x, int y) const {
 void Expectation::byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) const {
     const Source &src = source_[index(x, y)];
     ColorRange r;
-    if (src.kind == Kind::model) {
-        r = models_[src.model]->bounds(x, y);
-    } else if (src.kind == Kind::color) {
+    if (src.kind() == Kind::model) {
+        r = models_[src.model()]->bounds(x, y);
+    } else if (src.kind() == Kind::color) {
         // A float colour: the framebuffer's rounding of the float GL computes for it.
         const Color &c = ideal_[index(x, y)];
         for (int k = 0; k < 4; ++k) {
