@@ -1,6 +1,9 @@
 // NEAREST, LINEAR (the slide's bilinear formula), the magnification switch, and the
 // conforming interval, against values computed by hand.
+#include "ref/cpu.hpp"
+#include "ref/filter.hpp"
 #include "ref/gl_tokens.hpp"
+#include "ref/mipmap.hpp"
 #include "ref/precision.hpp"
 #include "ref/sampling.hpp"
 #include "ref/screen_quad.hpp"
@@ -11,6 +14,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <vector>
 
 using namespace gt::ref;
 
@@ -198,4 +202,102 @@ TEST(SamplingRange, OneCellShortcutEqualsTheCandidateSearchBitForBit) {
     // Both paths ran often.
     EXPECT_GT(shortcut, 5000);
     EXPECT_GT(searched, 5000);
+}
+
+// sample_lod_range and sample_lod_range_unrounded take a fused path for 2D textures where the
+// CPU has AVX2 (filter.cpp); it must give the generic level-by-level path's range bit for bit.
+// Random mipmapped 2D textures (1x1 to 40x40, every base format), every min and mag filter and
+// wrap mode, a fractional border colour, BASE/MAX_LEVEL, lambda ranges across the switch
+// points, integers and the last level, coordinates anywhere (snapped near texel edges and
+// centres), coordinate errors from 0 to many texels.
+TEST(SamplingRange, Fused2DPathEqualsTheGenericPathBitForBit) {
+    std::mt19937 rng(20261216);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const int wraps[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE,
+                         GL_CLAMP_TO_BORDER};
+    const int mins[] = {GL_NEAREST,
+                        GL_LINEAR,
+                        GL_NEAREST_MIPMAP_NEAREST,
+                        GL_LINEAR_MIPMAP_NEAREST,
+                        GL_NEAREST_MIPMAP_LINEAR,
+                        GL_LINEAR_MIPMAP_LINEAR};
+    const int formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA};
+    long blended = 0, one_cell = 0;
+    for (int k = 0; k < 40000; ++k) {
+        const int w = 1 + static_cast<int>(rng() % 40), h = 1 + static_cast<int>(rng() % 40);
+        const int format = formats[rng() % 5];
+        const int comps = format == GL_RGBA              ? 4
+                          : format == GL_RGB             ? 3
+                          : format == GL_LUMINANCE_ALPHA ? 2
+                                                         : 1;
+        std::vector<std::uint8_t> bytes(static_cast<size_t>(w) * h * comps);
+        for (auto &b : bytes)
+            b = static_cast<std::uint8_t>(rng() & 255);
+        const Texture tex = glu_build_mipmaps(GL_TEXTURE_2D, format, w, h, 1, bytes.data());
+        Sampler smp;
+        smp.wrap_s = wraps[rng() % 5];
+        smp.wrap_t = wraps[rng() % 5];
+        smp.min_filter = mins[rng() % 6];
+        smp.mag_filter = rng() % 2 ? GL_LINEAR : GL_NEAREST;
+        smp.border = Color(255 * unit(rng), 255 * unit(rng), 255 * unit(rng), 255 * unit(rng));
+        if (rng() % 4 == 0) {
+            smp.base_level = static_cast<int>(rng() % tex.level_count());
+            smp.max_level = smp.base_level + static_cast<int>(rng() % 4);
+        }
+        const Level &base = tex.level(smp.base_level);
+        glm::dvec3 str(0.0), error(0.0);
+        for (int a = 0; a < 2; ++a) {
+            const double n = a == 0 ? base.width : base.height;
+            switch (rng() % 3) {
+            case 0:
+                str[a] = -1.5 + 4 * unit(rng);
+                break;
+            case 1: // near a texel edge or centre of the base level
+                str[a] = (std::floor(-2 * n + 5 * n * unit(rng)) + 0.5 * (rng() % 2) +
+                          0.02 * (unit(rng) - 0.5)) /
+                         n;
+                break;
+            default: // on one
+                str[a] = (std::floor(-2 * n + 5 * n * unit(rng)) + 0.5 * (rng() % 2)) / n;
+            }
+            const int e = static_cast<int>(rng() % 4);
+            error[a] = e == 0   ? 0.0
+                       : e == 3 ? 6 * unit(rng) / n
+                                : std::pow(10.0, -8 + 6 * unit(rng));
+        }
+        double lambda_lo, lambda_hi;
+        switch (rng() % 4) {
+        case 0: // around the switch points
+            lambda_lo = -0.3 + 0.9 * unit(rng);
+            lambda_hi = lambda_lo + 0.6 * unit(rng);
+            break;
+        case 1: // on integers and halves
+            lambda_lo = 0.5 * static_cast<int>(rng() % 14) - 1;
+            lambda_hi = lambda_lo + 0.5 * static_cast<int>(rng() % 4);
+            break;
+        default:
+            lambda_lo = -2 + 12 * unit(rng);
+            lambda_hi = lambda_lo + 2 * unit(rng) * unit(rng);
+        }
+        const ColorRange fused =
+            sample_lod_range_unrounded(tex, smp, 0, str, lambda_lo, lambda_hi, error);
+        const ColorRange generic =
+            sample_lod_range_unrounded_generic(tex, smp, 0, str, lambda_lo, lambda_hi, error);
+        ASSERT_EQ(0, std::memcmp(&fused, &generic, sizeof fused))
+            << "case " << k << ": " << w << "x" << h << ", min " << smp.min_filter << ", mag "
+            << smp.mag_filter << ", wrap " << smp.wrap_s << " " << smp.wrap_t << ", str (" << str.x
+            << ", " << str.y << "), lambda [" << lambda_lo << ", " << lambda_hi << "]";
+        const ColorRange rounded = sample_lod_range(tex, smp, 0, str, lambda_lo, lambda_hi, error);
+        const ColorRange generic_rounded = widened(generic, kFramebufferRounding);
+        ASSERT_EQ(0, std::memcmp(&rounded, &generic_rounded, sizeof rounded)) << "case " << k;
+        blended += linear_between_levels(smp.min_filter) && lambda_hi > 0;
+        const double u = str.x * base.width - 0.5, d = kSubTexel + error.x * base.width;
+        one_cell += std::ceil(u - d) > u + d;
+    }
+    // The fused path exists only with AVX2; where it does, the blend between levels and the
+    // one-cell shortcut both ran often.
+    if (cpu_has_avx2()) {
+        EXPECT_GT(blended, 5000);
+        EXPECT_GT(one_cell, 5000);
+    }
 }

@@ -1,9 +1,12 @@
 #include "filter.hpp"
 
+#include "cpu.hpp"
 #include "gl_tokens.hpp"
+#include "one_cell_avx2.hpp"
 #include "precision.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -201,9 +204,9 @@ Color sample_lod(const Texture &tex, const Sampler &sampler, int face, glm::dvec
     return (1 - c.weight_b) * a + c.weight_b * b;
 }
 
-ColorRange sample_lod_range_unrounded(const Texture &tex, const Sampler &sampler, int face,
-                                      glm::dvec3 str, double lambda_lo, double lambda_hi,
-                                      glm::dvec3 coord_error) {
+ColorRange sample_lod_range_unrounded_generic(const Texture &tex, const Sampler &sampler, int face,
+                                              glm::dvec3 str, double lambda_lo, double lambda_hi,
+                                              glm::dvec3 coord_error) {
     Sampler scratch;
     const Sampler &smp = texel_border_sampler(tex, sampler, scratch);
     const int dims = tex.dimensions(), base = smp.base_level;
@@ -268,11 +271,192 @@ ColorRange sample_lod_range_unrounded(const Texture &tex, const Sampler &sampler
     return r;
 }
 
-ColorRange sample_lod_range(const Texture &tex, const Sampler &smp, int face, glm::dvec3 str,
+#if GT_REF_AVX2_KERNELS
+namespace {
+// The fused 2D path: sample_lod_range_unrounded_generic's steps for a 2D texture with each
+// level's range, the cache, the blend between levels and the widenings in AVX2 registers (four
+// channels a register), without the calls, copies and store-forwarding stalls of the generic
+// per-level path. The same operations on the same values in the same order, no FMA: the same
+// bits (ref_sampling_tests compares the two with memcmp).
+struct Range4 {
+    __m256d lo, hi;
+};
+
+// glm::min(x, y) is (y < x) ? y : x per component and glm::max(x, y) is (x < y) ? y : x;
+// _mm256_min_pd(a, b) is (a < b) ? a : b and _mm256_max_pd(a, b) is (a > b) ? a : b. So
+// min_pd(y, x) and max_pd(y, x) are glm's, ties of +0 and -0 and NaN included.
+__attribute__((target("avx2"))) inline __m256d glm_min(__m256d x, __m256d y) {
+    return _mm256_min_pd(y, x);
+}
+__attribute__((target("avx2"))) inline __m256d glm_max(__m256d x, __m256d y) {
+    return _mm256_max_pd(y, x);
+}
+__attribute__((target("avx2"))) inline void include4(Range4 &r, const Range4 &add) {
+    r.lo = glm_min(r.lo, add.lo);
+    r.hi = glm_max(r.hi, add.hi);
+}
+__attribute__((target("avx2"))) inline Range4 widened4(const Range4 &r, double slack) {
+    const __m256d s = _mm256_set1_pd(slack);
+    return {_mm256_sub_pd(r.lo, s), _mm256_add_pd(r.hi, s)};
+}
+
+// Whether the filter may read the border colour on some axis of a 2D texture (sampling.cpp's
+// reads_border: those levels take filter_level_range, which weighs the border's interval).
+bool reads_border_2d(const Sampler &smp, bool linear) {
+    for (int wrap : {smp.wrap_s, smp.wrap_t})
+        if (wrap == GL_CLAMP_TO_BORDER || (wrap == GL_CLAMP && linear)) return true;
+    return false;
+}
+
+struct Lookup2D {
+    const Texture &tex;
+    const Sampler &smp; // its border already the texel's (texel_border_sampler)
+    int face;
+    glm::dvec3 str, coord_error;
+    bool border[2] = {}; // reads_border_2d for NEAREST (0) and LINEAR (1)
+    // Each (level, filter) once, as the generic path's cache: levels come in increasing order,
+    // so the last one per filter is all that is read again. A copy of a computed value: the
+    // same bits.
+    int cached_level[2] = {INT_MIN, INT_MIN};
+    Range4 cached[2] = {};
+
+    // filter_level_range(level, smp, 2, filter, str, coord_error) in registers: its box
+    // (texel_space<2> less 1/2 for LINEAR, plus or minus kSubTexel and the coordinate error)
+    // with the same expressions; where the box holds no texel edge, the one-cell shortcut
+    // (NEAREST: one texel; LINEAR: one_cell_linear_2d, as filter_level_range_d takes it),
+    // else, and where the border is read, filter_level_range itself.
+    // lo and hi written as whole registers: a range copied as a struct goes in 16-byte halves,
+    // and the 32-byte loads that read it back then stall (store forwarding).
+    __attribute__((target("avx2"), noinline)) void
+    level_range_uncached(int level, int filter, __m256d &lo_out, __m256d &hi_out) const {
+        const Level &l = tex.level(level, face);
+        const bool linear = filter == GL_LINEAR;
+        if (!border[linear]) {
+            const double half = linear ? 0.5 : 0.0;
+            const double u = wrap_coordinate(smp.wrap_s, str.x) * l.width - half;
+            const double v = wrap_coordinate(smp.wrap_t, str.y) * l.height - half;
+            const double du = kSubTexel + coord_error.x * l.width;
+            const double dv = kSubTexel + coord_error.y * l.height;
+            const double lo[2] = {u - du, v - dv}, hi[2] = {u + du, v + dv};
+            if (std::ceil(lo[0]) > hi[0] && std::ceil(lo[1]) > hi[1]) {
+                const glm::ivec3 i0(floor_to_int(lo[0]), floor_to_int(lo[1]), floor_to_int(0.0));
+                if (linear) {
+                    detail::one_cell_linear_2d(l, smp, i0, lo, hi, lo_out, hi_out);
+                } else {
+                    const Color t = fetch(l, smp, 2, i0, false);
+                    lo_out = hi_out = _mm256_setr_pd(t.r, t.g, t.b, t.a);
+                }
+                return;
+            }
+        }
+        const ColorRange r = filter_level_range(l, smp, 2, filter, str, coord_error);
+        lo_out = _mm256_loadu_pd(&r.lo[0]);
+        hi_out = _mm256_loadu_pd(&r.hi[0]);
+    }
+    __attribute__((target("avx2"), always_inline)) inline Range4 level_range(int level,
+                                                                             int filter) {
+        const int f = filter == GL_LINEAR;
+        if (cached_level[f] != level) {
+            level_range_uncached(level, filter, cached[f].lo, cached[f].hi);
+            cached_level[f] = level;
+        }
+        Range4 r;
+        r.lo = cached[f].lo;
+        r.hi = cached[f].hi;
+        return r;
+    }
+};
+
+__attribute__((target("avx2"))) inline ColorRange finished(const Range4 &r, bool rounded) {
+    ColorRange out;
+    const Range4 w = rounded ? widened4(r, kFramebufferRounding) : r;
+    detail::store_range(out, w.lo, w.hi);
+    return out;
+}
+
+// sample_lod_range_unrounded_generic's body after its undefined-lookup test, for dims 2;
+// rounded: widened by kFramebufferRounding, as sample_lod_range widens it.
+__attribute__((target("avx2"))) ColorRange
+sample_lod_range_2d(const Texture &tex, const Sampler &smp, int face, glm::dvec3 str,
+                    double lambda_lo, double lambda_hi, glm::dvec3 coord_error, bool rounded) {
+    Lookup2D k{tex, smp, face, str, coord_error};
+    k.border[0] = reads_border_2d(smp, false);
+    k.border[1] = reads_border_2d(smp, true);
+    const int base = smp.base_level;
+    const double c = magnification_switch(smp);
+    Range4 r{_mm256_set1_pd(HUGE_VAL), _mm256_set1_pd(-HUGE_VAL)};
+    if (lambda_lo <= c)
+        include4(r,
+                 widened4(k.level_range(base, smp.mag_filter), filter_arithmetic(smp.mag_filter)));
+    const double min_switch = 0.0;
+    if (lambda_hi <= min_switch) return finished(r, rounded);
+    const double lo = std::max(lambda_lo, min_switch);
+    const int filter = level_filter(smp.min_filter);
+    const double arithmetic = filter_arithmetic(filter);
+    if (!is_mipmapped(smp.min_filter)) {
+        include4(r, widened4(k.level_range(base, filter), arithmetic));
+        return finished(r, rounded);
+    }
+    const int q = last_mip_level(tex, smp);
+    const double x_lo = base + lo, x_hi = base + lambda_hi;
+    if (!linear_between_levels(smp.min_filter)) {
+        const int d_lo = nearest_level(x_lo, base, q, false);
+        const int d_hi = nearest_level(x_hi, base, q, true);
+        for (int d = d_lo; d <= d_hi; ++d)
+            include4(r, widened4(k.level_range(d, filter), arithmetic));
+        return finished(r, rounded);
+    }
+    const double slack = arithmetic + kMipLerpArithmetic;
+    for (int d = static_cast<int>(std::floor(x_lo)); d <= static_cast<int>(std::floor(x_hi)); ++d) {
+        if (d >= q) {
+            include4(r, widened4(k.level_range(q, filter), arithmetic));
+            break;
+        }
+        const double tau0 = std::clamp(x_lo - d, 0.0, 1.0), tau1 = std::clamp(x_hi - d, 0.0, 1.0);
+        const Range4 a = k.level_range(d, filter), b = k.level_range(d + 1, filter);
+        const __m256d s0 = _mm256_set1_pd(1 - tau0), t0 = _mm256_set1_pd(tau0);
+        const __m256d s1 = _mm256_set1_pd(1 - tau1), t1 = _mm256_set1_pd(tau1);
+        const Range4 seg{glm_min(_mm256_add_pd(_mm256_mul_pd(s0, a.lo), _mm256_mul_pd(t0, b.lo)),
+                                 _mm256_add_pd(_mm256_mul_pd(s1, a.lo), _mm256_mul_pd(t1, b.lo))),
+                         glm_max(_mm256_add_pd(_mm256_mul_pd(s0, a.hi), _mm256_mul_pd(t0, b.hi)),
+                                 _mm256_add_pd(_mm256_mul_pd(s1, a.hi), _mm256_mul_pd(t1, b.hi)))};
+        include4(r, widened4(seg, slack));
+    }
+    return finished(r, rounded);
+}
+} // namespace
+#endif
+
+ColorRange sample_lod_range_unrounded(const Texture &tex, const Sampler &sampler, int face,
+                                      glm::dvec3 str, double lambda_lo, double lambda_hi,
+                                      glm::dvec3 coord_error) {
+#if GT_REF_AVX2_KERNELS
+    if (tex.dimensions() == 2 && cpu_has_avx2()) {
+        Sampler scratch;
+        const Sampler &smp = texel_border_sampler(tex, sampler, scratch);
+        if (!undefined_lookup(str, 2, lambda_lo, lambda_hi))
+            return sample_lod_range_2d(tex, smp, face, str, lambda_lo, lambda_hi, coord_error,
+                                       false);
+    }
+#endif
+    return sample_lod_range_unrounded_generic(tex, sampler, face, str, lambda_lo, lambda_hi,
+                                              coord_error);
+}
+
+ColorRange sample_lod_range(const Texture &tex, const Sampler &sampler, int face, glm::dvec3 str,
                             double lambda_lo, double lambda_hi, glm::dvec3 coord_error) {
-    return widened(
-        sample_lod_range_unrounded(tex, smp, face, str, lambda_lo, lambda_hi, coord_error),
-        kFramebufferRounding);
+#if GT_REF_AVX2_KERNELS
+    if (tex.dimensions() == 2 && cpu_has_avx2()) {
+        Sampler scratch;
+        const Sampler &smp = texel_border_sampler(tex, sampler, scratch);
+        if (!undefined_lookup(str, 2, lambda_lo, lambda_hi))
+            return sample_lod_range_2d(tex, smp, face, str, lambda_lo, lambda_hi, coord_error,
+                                       true);
+    }
+#endif
+    return widened(sample_lod_range_unrounded_generic(tex, sampler, face, str, lambda_lo, lambda_hi,
+                                                      coord_error),
+                   kFramebufferRounding);
 }
 
 } // namespace gt::ref

@@ -60,4 +60,12 @@ ColorRange sample_lod_range_unrounded(const Texture &tex, const Sampler &smp, in
                                       glm::dvec3 str, double lambda_lo, double lambda_hi,
                                       glm::dvec3 coord_error = glm::dvec3(0.0));
 
+// The same by the generic path, level by level through filter_level_range, for every
+// dimension: the oracle that ref_sampling_tests compares the fused 2D path (which
+// sample_lod_range and sample_lod_range_unrounded take for 2D textures where the CPU has
+// AVX2) with, bit for bit.
+ColorRange sample_lod_range_unrounded_generic(const Texture &tex, const Sampler &smp, int face,
+                                              glm::dvec3 str, double lambda_lo, double lambda_hi,
+                                              glm::dvec3 coord_error = glm::dvec3(0.0));
+
 } // namespace gt::ref

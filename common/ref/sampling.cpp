@@ -2,6 +2,7 @@
 
 #include "cpu.hpp"
 #include "gl_tokens.hpp"
+#include "one_cell_avx2.hpp"
 #include "precision.hpp"
 #include "wrap.hpp"
 
@@ -10,10 +11,6 @@
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
-
-#if GT_REF_AVX2_KERNELS
-#include <immintrin.h>
-#endif
 
 namespace gt::ref {
 
@@ -250,22 +247,9 @@ ColorRange filter_level_range_search(const Level &level, const Sampler &smp, boo
 struct Corners2 {
     double w[4][4]; // w[corner of the cell][corner of the box]
 };
-// Per box side (0: lo, 1: hi) and axis, the cell corner weights 1 - f and f.
-inline void side_weights(const double lo[2], const double hi[2], glm::ivec3 i0, double wx[2][2],
-                         double wy[2][2]) {
-    for (int side = 0; side < 2; ++side) {
-        const double fx = (side ? hi[0] : lo[0]) - static_cast<double>(i0.x);
-        const double fy = (side ? hi[1] : lo[1]) - static_cast<double>(i0.y);
-        wx[side][0] = 1 - fx;
-        wx[side][1] = fx;
-        wy[side][0] = 1 - fy;
-        wy[side][1] = fy;
-    }
-}
-
 void corner_weights(const double lo[2], const double hi[2], glm::ivec3 i0, Corners2 &k) {
     double wx[2][2], wy[2][2]; // [box side][0: 1 - f, 1: f]
-    side_weights(lo, hi, i0, wx, wy);
+    detail::side_weights(lo, hi, i0, wx, wy);
     for (int corner = 0; corner < 4; ++corner)
         for (int box = 0; box < 4; ++box)
             k.w[corner][box] = wx[box & 1][corner & 1] * wy[box >> 1][corner >> 1];
@@ -289,49 +273,14 @@ ColorRange one_cell_linear_2d_scalar(const LinearCell<2> &cell, const Corners2 &
 }
 
 #if GT_REF_AVX2_KERNELS
-// The same cell, weights and sums with the four channels in one register (no FMA: the same
-// roundings): fetch_cell's texels (fetch's wrap and border, converted exactly to double), the
-// weight (1 - f or f on x) * (1 - f or f on y) of each cell corner at each box corner, and
-// ((((0 + W0 c0) + W1 c1) + W2 c2) + W3 c3). The texels are loaded here, not from a
-// LinearCell: a vector load of what was just stored in halves stalls.
+// The same cell, weights and sums with the four channels in one register (one_cell_avx2.hpp).
 __attribute__((target("avx2"))) ColorRange
 one_cell_linear_2d_avx2(const Level &level, const Sampler &smp, glm::ivec3 i0, const double lo[2],
                         const double hi[2]) {
-    __m256d texel[4];
-    for (int corner = 0; corner < 4; ++corner) {
-        const int i = wrap_index(smp.wrap_s, i0.x + (corner & 1), level.width, true);
-        const int j = wrap_index(smp.wrap_t, i0.y + (corner >> 1), level.height, true);
-        if (i == kBorderTexel || j == kBorderTexel) {
-            texel[corner] = _mm256_setr_pd(smp.border.r, smp.border.g, smp.border.b, smp.border.a);
-        } else {
-            std::uint32_t bytes;
-            std::memcpy(&bytes, &level.at(i, j), sizeof bytes);
-            texel[corner] =
-                _mm256_cvtepi32_pd(_mm_cvtepu8_epi32(_mm_cvtsi32_si128(static_cast<int>(bytes))));
-        }
-    }
-    double wx[2][2], wy[2][2]; // [box side][cell corner bit]
-    side_weights(lo, hi, i0, wx, wy);
-    __m256d value[4];
-    for (int box = 0; box < 4; ++box) {
-        const double *x = wx[box & 1], *y = wy[box >> 1];
-        __m256d sum = _mm256_add_pd(_mm256_setzero_pd(),
-                                    _mm256_mul_pd(_mm256_set1_pd(x[0] * y[0]), texel[0]));
-        sum = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_set1_pd(x[1] * y[0]), texel[1]));
-        sum = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_set1_pd(x[0] * y[1]), texel[2]));
-        value[box] = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_set1_pd(x[1] * y[1]), texel[3]));
-    }
-    const __m256d least =
-        _mm256_min_pd(_mm256_min_pd(value[0], value[1]), _mm256_min_pd(value[2], value[3]));
-    const __m256d most =
-        _mm256_max_pd(_mm256_max_pd(value[0], value[1]), _mm256_max_pd(value[2], value[3]));
-    // Stored in halves: the callers read a Color as two 128-bit halves, and a half of a
-    // 256-bit store does not always forward to such a load.
+    __m256d least, most;
+    detail::one_cell_linear_2d(level, smp, i0, lo, hi, least, most);
     ColorRange r;
-    _mm_storeu_pd(&r.lo[0], _mm256_castpd256_pd128(least));
-    _mm_storeu_pd(&r.lo[2], _mm256_extractf128_pd(least, 1));
-    _mm_storeu_pd(&r.hi[0], _mm256_castpd256_pd128(most));
-    _mm_storeu_pd(&r.hi[2], _mm256_extractf128_pd(most, 1));
+    detail::store_range(r, least, most);
     return r;
 }
 #endif
