@@ -442,8 +442,9 @@ TEST(Lod, QuadCandidatesAreTheTexelDerivativesOfTheDifferences) {
 }
 
 // ProjectiveTexture::bounds computes the pixel centre's quotient once for its position,
-// derivatives and coordinate error; the result is the composition of the public steps, the
-// same bits, for random planes, textures and every min filter (and anisotropy).
+// derivatives and coordinate error, and for 2D textures only s and t of them, then the fused 2D
+// lookup range; the result is the composition of the public steps with the generic lookup
+// range, the same bits, for random planes, textures and every min filter (and anisotropy).
 TEST(Lod, ProjectiveBoundsAreTheComposedStepsBitForBit) {
     std::mt19937 rng(99);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -472,7 +473,8 @@ TEST(Lod, ProjectiveBoundsAreTheComposedStepsBitForBit) {
         ProjectiveMap map;
         map.s = {(unit(rng) - 0.5) / 8, (unit(rng) - 0.5) / 8, 4 * unit(rng) - 2};
         map.t = {(unit(rng) - 0.5) / 8, (unit(rng) - 0.5) / 8, 4 * unit(rng) - 2};
-        map.q = {0, unit(rng) / 32, 1};
+        map.r = {(unit(rng) - 0.5) / 8, (unit(rng) - 0.5) / 8, 4 * unit(rng) - 2};
+        map.q = {k % 2 ? (unit(rng) - 0.5) / 64 : 0.0, unit(rng) / 32, 1};
         const ProjectiveTexture model(tex, smp, map);
         for (int y = 0; y < 24; ++y)
             for (int x = 0; x < 24; ++x) {
@@ -484,8 +486,13 @@ TEST(Lod, ProjectiveBoundsAreTheComposedStepsBitForBit) {
                 if (smp.max_anisotropy > 1) {
                     want = sample_anisotropic_range(*tex, smp, str, d, n, error);
                 } else {
+                    // The generic path (the fused 2D lookup range's oracle), from the full
+                    // (s, t, r) and its error: bounds() leaves out r, which a 2D lookup
+                    // never reads.
                     const LodRange lod = lambda_range(d, n, smp);
-                    want = sample_lod_range(*tex, smp, 0, str, lod.lo, lod.hi, error);
+                    want = widened(sample_lod_range_unrounded_generic(*tex, smp, 0, str, lod.lo,
+                                                                      lod.hi, error),
+                                   kFramebufferRounding);
                 }
                 const ColorRange got = model.bounds(x, y);
                 ASSERT_EQ(0, std::memcmp(&got, &want, sizeof got))

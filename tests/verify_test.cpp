@@ -2,6 +2,7 @@
 // float colours' latitude (ties only, a step off rejected), failure messages that name what
 // the worst pixel's value came from, and PNG round trips that replace files atomically.
 #include "image.hpp"
+#include "ref/expectation.hpp"
 #include "ref/gl_tokens.hpp"
 #include "ref/precision.hpp"
 #include "ref/scene.hpp"
@@ -9,10 +10,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <random>
 #include <set>
+#include <vector>
 
 using namespace gt;
 
@@ -121,8 +126,7 @@ TEST(FloatColor, LatitudeIsHalfAFloatUlp) {
     for (int i = 0; i <= 1000000; ++i) {
         const float x = static_cast<float>(i * 1e-6);
         const double v = static_cast<double>(x) * 255.0;
-        ASSERT_LE(std::abs(static_cast<double>(x * 255.0f) - v), ref::float_color_latitude(v))
-            << x;
+        ASSERT_LE(std::abs(static_cast<double>(x * 255.0f) - v), ref::float_color_latitude(v)) << x;
     }
 }
 
@@ -285,4 +289,65 @@ TEST(ImageFiles, UnwritablePathNamesTheFile) {
     } catch (const std::runtime_error &e) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent-dir/x.png"), std::string::npos);
     }
+}
+
+// Expectation::byte_bounds rounds a model's range to bytes (ceil of lo, floor of hi, clamped
+// to [0, 255]), four channels at once where the CPU has AVX2: it must give the scalar
+// formula's bytes for every value, on 200000 random ranges with integers, halves, values a few
+// ulps from an integer, signed zeros, values far outside [0, 255] and infinities (NaN takes
+// the scalar formula itself).
+TEST(ByteBounds, VectorRoundingEqualsTheScalarFormula) {
+    struct Ranges : ref::PixelModel {
+        std::vector<ref::ColorRange> r;
+        ref::Color ideal(int, int) const override { return ref::Color(0.0); }
+        ref::ColorRange bounds(int x, int y) const override { return r[y * 64 + x]; }
+    };
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    auto value = [&]() {
+        switch (rng() % 8) {
+        case 0:
+            return std::floor(-3 + 262 * unit(rng));
+        case 1:
+            return std::floor(-3 + 262 * unit(rng)) + 0.5;
+        case 2:
+            return std::nextafter(std::floor(262 * unit(rng)), (rng() % 2) ? 1e9 : -1e9);
+        case 3:
+            return (rng() % 2) ? 0.0 : -0.0;
+        case 4:
+            return (unit(rng) - 0.5) * 1e12;
+        case 5:
+            return (rng() % 2) ? HUGE_VAL : -HUGE_VAL;
+        default:
+            return -10 + 275 * unit(rng);
+        }
+    };
+    long checked = 0;
+    for (int round = 0; round < 50; ++round) {
+        auto model = std::make_shared<Ranges>();
+        model->r.resize(64 * 64);
+        for (auto &c : model->r)
+            for (int k = 0; k < 4; ++k) {
+                c.lo[k] = value();
+                c.hi[k] = value();
+            }
+        ref::Expectation e(64, 64);
+        e.set_model(0, 0, 64, 64, model);
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x) {
+                glm::u8vec4 lo, hi;
+                e.byte_bounds(x, y, lo, hi);
+                const ref::ColorRange &c = model->r[y * 64 + x];
+                for (int k = 0; k < 4; ++k) {
+                    ASSERT_EQ(lo[k],
+                              static_cast<std::uint8_t>(std::clamp(std::ceil(c.lo[k]), 0.0, 255.0)))
+                        << c.lo[k];
+                    ASSERT_EQ(hi[k], static_cast<std::uint8_t>(
+                                         std::clamp(std::floor(c.hi[k]), 0.0, 255.0)))
+                        << c.hi[k];
+                }
+                ++checked;
+            }
+    }
+    EXPECT_EQ(checked, 50 * 64 * 64);
 }

@@ -1,5 +1,6 @@
 #include "expectation.hpp"
 
+#include "cpu.hpp"
 #include "filter.hpp"
 #include "gl_tokens.hpp"
 #include "precision.hpp"
@@ -9,12 +10,17 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <mutex>
 #include <stdexcept>
 #include <string>
 #include <system_error>
 #include <thread>
+
+#if GT_REF_AVX2_KERNELS
+#include <immintrin.h>
+#endif
 
 namespace gt::ref {
 
@@ -205,6 +211,32 @@ std::string Expectation::describe(int x, int y) const {
     }
 }
 
+namespace {
+#if GT_REF_AVX2_KERNELS
+// byte_bounds' rounding, four channels at once: ceil (floor), then clamp(v, 0, 255) as
+// max(v, 0) then min(v, 255) (equal for every v but NaN, up to the sign of a zero, which the
+// conversion drops), converted exactly (integers in [0, 255]). A NaN takes the scalar loop.
+// The halves are loaded as they are stored (128 bits each), for store forwarding.
+__attribute__((target("avx2"))) bool round_bytes_avx2(const ColorRange &r, glm::u8vec4 &lo,
+                                                      glm::u8vec4 &hi) {
+    const __m256d l = _mm256_set_m128d(_mm_loadu_pd(&r.lo[2]), _mm_loadu_pd(&r.lo[0]));
+    const __m256d h = _mm256_set_m128d(_mm_loadu_pd(&r.hi[2]), _mm_loadu_pd(&r.hi[0]));
+    if (_mm256_movemask_pd(_mm256_cmp_pd(l, h, _CMP_UNORD_Q)) != 0) return false;
+    const __m256d zero = _mm256_setzero_pd(), top = _mm256_set1_pd(255.0);
+    const __m256d cl = _mm256_min_pd(
+        _mm256_max_pd(_mm256_round_pd(l, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC), zero), top);
+    const __m256d fh = _mm256_min_pd(
+        _mm256_max_pd(_mm256_round_pd(h, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC), zero), top);
+    const __m128i both = _mm_packus_epi32(_mm256_cvttpd_epi32(cl), _mm256_cvttpd_epi32(fh));
+    const std::uint64_t bytes =
+        static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_packus_epi16(both, _mm_setzero_si128())));
+    std::memcpy(&lo, &bytes, 4);
+    std::memcpy(&hi, reinterpret_cast<const unsigned char *>(&bytes) + 4, 4);
+    return true;
+}
+#endif
+} // namespace
+
 void Expectation::byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) const {
     const Source &src = source_[index(x, y)];
     ColorRange r;
@@ -223,6 +255,9 @@ void Expectation::byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) co
         hi = glm::u8vec4(0);
         return;
     }
+#if GT_REF_AVX2_KERNELS
+    if (cpu_has_avx2() && round_bytes_avx2(r, lo, hi)) return;
+#endif
     for (int c = 0; c < 4; ++c) {
         lo[c] = static_cast<std::uint8_t>(std::clamp(std::ceil(r.lo[c]), 0.0, 255.0));
         hi[c] = static_cast<std::uint8_t>(std::clamp(std::floor(r.hi[c]), 0.0, 255.0));

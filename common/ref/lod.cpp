@@ -56,16 +56,6 @@ double rho_exact(const TexelDerivatives &d) {
     return std::max(glm::length(d.dx), glm::length(d.dy));
 }
 
-double rho_lower(const TexelDerivatives &d) {
-    const glm::dvec3 m = glm::max(glm::abs(d.dx), glm::abs(d.dy));
-    return std::max({m.x, m.y, m.z});
-}
-
-double rho_upper(const TexelDerivatives &d) {
-    const glm::dvec3 m = glm::max(glm::abs(d.dx), glm::abs(d.dy));
-    return m.x + m.y + m.z;
-}
-
 double lod_area(const TexelDerivatives &d) {
     // |dx x dy| is the parallelogram's area for 2D footprints (w = 0) and in general.
     const double area = glm::length(glm::cross(d.dx, d.dy));

@@ -39,8 +39,19 @@ glm::dvec3 quotient_error(glm::dvec3 n_over_q, glm::dvec3 dn, double dq, double 
 double rho_exact(const TexelDerivatives &d);
 // The bounds any conforming approximation f of rho obeys (GL 4.6 8.14.1): with
 // m_u = max(|du/dx|, |du/dy|) and likewise m_v, m_w, max(m_u, m_v, m_w) <= f <= m_u + m_v + m_w.
-double rho_lower(const TexelDerivatives &d);
-double rho_upper(const TexelDerivatives &d);
+// Inline: lambda_range takes both for each of a pixel's 5 candidates.
+inline double rho_lower(const TexelDerivatives &d) {
+    const glm::dvec3 m = glm::max(glm::abs(d.dx), glm::abs(d.dy));
+    // std::max({m.x, m.y, m.z}) (the first of the greatest: max_element's (r < next) ? next :
+    // r), written out so that it compiles to maxsd instead of branches.
+    double r = m.x;
+    r = r < m.y ? m.y : r;
+    return r < m.z ? m.z : r;
+}
+inline double rho_upper(const TexelDerivatives &d) {
+    const glm::dvec3 m = glm::max(glm::abs(d.dx), glm::abs(d.dy));
+    return m.x + m.y + m.z;
+}
 
 // The slide's formula: A = area of the pixel's footprint in texel space (the parallelogram
 // spanned by the x and y derivatives), b = sqrt(A), d = log2 b.

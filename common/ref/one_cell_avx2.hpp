@@ -42,10 +42,15 @@ namespace gt::ref::detail {
 __attribute__((target("avx2"))) inline void
 one_cell_linear_2d(const Level &level, const Sampler &smp, glm::ivec3 i0, const double lo[2],
                    const double hi[2], __m256d &least, __m256d &most) {
+    // fetch's wrapped indices, each column and row once (corner c reads column c & 1, row
+    // c >> 1), then the texel at both or the border where either is kBorderTexel.
+    const int column[2] = {wrap_index(smp.wrap_s, i0.x, level.width, true),
+                           wrap_index(smp.wrap_s, i0.x + 1, level.width, true)};
+    const int row[2] = {wrap_index(smp.wrap_t, i0.y, level.height, true),
+                        wrap_index(smp.wrap_t, i0.y + 1, level.height, true)};
     __m256d texel[4];
     for (int corner = 0; corner < 4; ++corner) {
-        const int i = wrap_index(smp.wrap_s, i0.x + (corner & 1), level.width, true);
-        const int j = wrap_index(smp.wrap_t, i0.y + (corner >> 1), level.height, true);
+        const int i = column[corner & 1], j = row[corner >> 1];
         if (i == kBorderTexel || j == kBorderTexel) {
             texel[corner] = _mm256_setr_pd(smp.border.r, smp.border.g, smp.border.b, smp.border.a);
         } else {

@@ -138,7 +138,58 @@ void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
     }
 }
 
+ColorRange ProjectiveTexture::bounds_2d(int x, int y) const {
+    // The steps of bounds() below with the same expressions, for the s and t axes only: a 2D
+    // texture's lookup reads neither r nor its error (the filters take dims axes, and
+    // derivative candidates leave the third at 0), so leaving out R / Q, its derivatives and
+    // its error (8 of the 24 divisions) changes no bit. ref_lod_tests checks it against the
+    // composed public steps.
+    const double px = x + 0.5, py = y + 0.5;
+    const double S = eval(map_.s, px, py), T = eval(map_.t, px, py), Q = eval(map_.q, px, py);
+    const double vs = S / Q, vt = T / Q;
+    const double x0 = (x & ~1) + 0.5, y0 = (y & ~1) + 0.5;
+    double qs[4], qt[4]; // map_.at at the quad's centres (x0, y0), (x0 + 1, y0), (x0, y0 + 1), ...
+    for (int k = 0; k < 4; ++k) {
+        const double cx = x0 + (k & 1), cy = y0 + (k >> 1);
+        const double cq = eval(map_.q, cx, cy);
+        qs[k] = eval(map_.s, cx, cy) / cq;
+        qt[k] = eval(map_.t, cx, cy) / cq;
+    }
+    // quad_derivative_candidates: the exact derivatives (the quotient rule, as
+    // ProjectiveMap::derivatives), then rows (x) and columns (y) of the quad, in texels.
+    const double w = base_size_.x, h = base_size_.y;
+    TexelDerivatives d[5];
+    d[0].dx.x = (map_.s.x - vs * map_.q.x) / Q * w;
+    d[0].dx.y = (map_.t.x - vt * map_.q.x) / Q * h;
+    d[0].dy.x = (map_.s.y - vs * map_.q.y) / Q * w;
+    d[0].dy.y = (map_.t.y - vt * map_.q.y) / Q * h;
+    const double row_s[2] = {qs[1] - qs[0], qs[3] - qs[2]},
+                 row_t[2] = {qt[1] - qt[0], qt[3] - qt[2]};
+    const double col_s[2] = {qs[2] - qs[0], qs[3] - qs[1]},
+                 col_t[2] = {qt[2] - qt[0], qt[3] - qt[1]};
+    for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c) {
+            TexelDerivatives &e = d[1 + 2 * r + c];
+            e.dx.x = row_s[r] * w;
+            e.dx.y = row_t[r] * h;
+            e.dy.x = col_s[c] * w;
+            e.dy.y = col_t[c] * h;
+        }
+    // coordinate_error_at and quotient_error, s and t.
+    auto magnitude = [&](const glm::dvec3 &p) {
+        return std::abs(p.x * px) + std::abs(p.y * py) + std::abs(p.z);
+    };
+    const double dq = kPlaneEvaluation * magnitude(map_.q);
+    const double es = (kPlaneEvaluation * magnitude(map_.s) + std::abs(vs) * dq) / std::abs(Q) +
+                      std::abs(vs) * kDivision;
+    const double et = (kPlaneEvaluation * magnitude(map_.t) + std::abs(vt) * dq) / std::abs(Q) +
+                      std::abs(vt) * kDivision;
+    const LodRange lod = lambda_range(d, 5, smp_);
+    return sample_lod_range(*tex_, smp_, 0, {vs, vt, 0.0}, lod.lo, lod.hi, {es, et, 0.0});
+}
+
 ColorRange ProjectiveTexture::bounds(int x, int y) const {
+    if (!anisotropic_ && dims_ == 2) return bounds_2d(x, y);
     // map_.at, map_.derivatives and map_.coordinate_error at the pixel's centre share the
     // homogeneous value h and the quotient v = h / h.w: computed once here with the same
     // expressions as those three (so the same bits), where each would compute them again.

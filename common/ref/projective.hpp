@@ -44,6 +44,8 @@ class ProjectiveTexture : public PixelModel {
     std::string describe(int x, int y) const override;
 
   private:
+    ColorRange bounds_2d(int x, int y) const; // bounds() of a 2D texture without anisotropy
+
     std::shared_ptr<const Texture> tex_;
     Sampler smp_;
     Sampler bordered_; // smp_ through with_texel_border, for the anisotropic ideal
