@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <stdexcept>
 #include <string>
@@ -78,9 +79,9 @@ const Sampler &texel_border_sampler(const Texture &tex, const Sampler &smp, Samp
 int last_mip_level(const Texture &tex, const Sampler &smp) {
     const glm::ivec3 size = level_size(tex.level(smp.base_level));
     const int largest = std::max({size.x, size.y, size.z});
-    int p = smp.base_level;
-    for (int s = largest; s > 1; s /= 2)
-        ++p; // floor(log2(largest))
+    // floor(log2(largest)) for largest >= 2 (the halvings down to 1), else 0.
+    const int p =
+        smp.base_level + (largest > 1 ? 31 - __builtin_clz(static_cast<unsigned>(largest)) : 0);
     return std::min(p, smp.max_level);
 }
 
@@ -308,6 +309,49 @@ bool reads_border_2d(const Sampler &smp, bool linear) {
     return false;
 }
 
+// wrap_index(mode, i, size, true) for the modes that never give the border (GL_REPEAT,
+// GL_MIRRORED_REPEAT, GL_CLAMP_TO_EDGE): GL_REPEAT on a power of two inline, as positive_mod
+// takes it, the others through wrap_index.
+inline int wrap_unbordered(int mode, int i, int size) {
+    if (mode == GL_REPEAT && (size & (size - 1)) == 0) return i & (size - 1);
+    return wrap_index(mode, i, size, true);
+}
+
+// detail::one_cell_linear_2d where the wrap modes cannot give the border (no GL_CLAMP or
+// GL_CLAMP_TO_BORDER on either axis: Lookup2D's border[1] is false), with the same texels,
+// weights and sums, without the border tests, each wrapped row's offset taken once, and without
+// the sum's leading 0 +: every term W c is >= +0 (texels are bytes; the box lies in one cell,
+// so f = lo - i0 and hi - i0 are in [0, 1], as are 1 - f, and so their products), and 0 + x is
+// x for every such x (it differs only for x = -0). The same bits.
+__attribute__((target("avx2"))) inline void
+one_cell_linear_2d_unbordered(const Level &level, const Sampler &smp, glm::ivec3 i0,
+                              const double lo[2], const double hi[2], __m256d &least,
+                              __m256d &most) {
+    const int i[2] = {wrap_unbordered(smp.wrap_s, i0.x, level.width),
+                      wrap_unbordered(smp.wrap_s, i0.x + 1, level.width)};
+    const Texel *rows[2] = {&level.at(0, wrap_unbordered(smp.wrap_t, i0.y, level.height)),
+                            &level.at(0, wrap_unbordered(smp.wrap_t, i0.y + 1, level.height))};
+    __m256d texel[4];
+    for (int corner = 0; corner < 4; ++corner) {
+        std::uint32_t bytes;
+        std::memcpy(&bytes, rows[corner >> 1] + i[corner & 1], sizeof bytes);
+        texel[corner] =
+            _mm256_cvtepi32_pd(_mm_cvtepu8_epi32(_mm_cvtsi32_si128(static_cast<int>(bytes))));
+    }
+    double wx[2][2], wy[2][2]; // [box side][cell corner bit]
+    detail::side_weights(lo, hi, i0, wx, wy);
+    __m256d value[4];
+    for (int box = 0; box < 4; ++box) {
+        const double *x = wx[box & 1], *y = wy[box >> 1];
+        __m256d sum = _mm256_mul_pd(_mm256_set1_pd(x[0] * y[0]), texel[0]);
+        sum = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_set1_pd(x[1] * y[0]), texel[1]));
+        sum = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_set1_pd(x[0] * y[1]), texel[2]));
+        value[box] = _mm256_add_pd(sum, _mm256_mul_pd(_mm256_set1_pd(x[1] * y[1]), texel[3]));
+    }
+    least = _mm256_min_pd(_mm256_min_pd(value[0], value[1]), _mm256_min_pd(value[2], value[3]));
+    most = _mm256_max_pd(_mm256_max_pd(value[0], value[1]), _mm256_max_pd(value[2], value[3]));
+}
+
 struct Lookup2D {
     const Texture &tex;
     const Sampler &smp; // its border already the texel's (texel_border_sampler)
@@ -341,7 +385,7 @@ struct Lookup2D {
             if (std::ceil(lo[0]) > hi[0] && std::ceil(lo[1]) > hi[1]) {
                 const glm::ivec3 i0(floor_to_int(lo[0]), floor_to_int(lo[1]), floor_to_int(0.0));
                 if (linear) {
-                    detail::one_cell_linear_2d(l, smp, i0, lo, hi, lo_out, hi_out);
+                    one_cell_linear_2d_unbordered(l, smp, i0, lo, hi, lo_out, hi_out);
                 } else {
                     const Color t = fetch(l, smp, 2, i0, false);
                     lo_out = hi_out = _mm256_setr_pd(t.r, t.g, t.b, t.a);

@@ -76,24 +76,58 @@ LodRange lambda_range(const TexelDerivatives *candidates, int count, const Sampl
     // the same value, bit for bit. Below 2^-1000 the factor is not representable in every
     // case (subnormals): every candidate's log2 is taken. NaN is skipped by std::min/max as
     // before (neither comparison holds).
+    // A candidate whose bound equals one whose log2 was already taken has the same log2 (log2
+    // is a function of the value; +0 and -0 both give -inf) and std::min/max of a value with
+    // itself changes nothing: it is skipped too. The quad's candidates share their rows and
+    // columns, so such ties are the common case (2 of a pixel's 4 log2 on a plane).
     constexpr double kDecides = 1.0 / (1 << 20);
     double least = HUGE_VAL, greatest = -HUGE_VAL;
     double lower[8], upper[8];
     const bool few = count <= 8;
     for (int k = 0; k < count && few; ++k) {
-        lower[k] = rho_lower(candidates[k]);
-        upper[k] = rho_upper(candidates[k]);
+        // rho_lower and rho_upper, their common m computed once.
+        const TexelDerivatives &d = candidates[k];
+        const glm::dvec3 m = glm::max(glm::abs(d.dx), glm::abs(d.dy));
+        double r = m.x;
+        r = r < m.y ? m.y : r;
+        lower[k] = r < m.z ? m.z : r;
+        upper[k] = m.x + m.y + m.z;
         least = std::min(least, lower[k]);
         greatest = std::max(greatest, upper[k]);
     }
     const bool tiny = !(least >= 0x1p-1000);
     const double lower_cut = least * (1 + kDecides), upper_cut = greatest * (1 - kDecides);
     double lo = HUGE_VAL, hi = -HUGE_VAL;
-    for (int k = 0; k < count; ++k) {
-        const double a = few ? lower[k] : rho_lower(candidates[k]);
-        const double b = few ? upper[k] : rho_upper(candidates[k]);
-        if (!few || tiny || a <= lower_cut) lo = std::min(lo, std::log2(a));
-        if (!few || !(greatest >= 0x1p-1000) || b >= upper_cut) hi = std::max(hi, std::log2(b));
+    if (!few) {
+        for (int k = 0; k < count; ++k) {
+            lo = std::min(lo, std::log2(rho_lower(candidates[k])));
+            hi = std::max(hi, std::log2(rho_upper(candidates[k])));
+        }
+    } else {
+        const bool tiny_upper = !(greatest >= 0x1p-1000);
+        double taken_lo[8], taken_hi[8];
+        int n_lo = 0, n_hi = 0;
+        for (int k = 0; k < count; ++k) {
+            const double a = lower[k], b = upper[k];
+            if (tiny || a <= lower_cut) {
+                bool seen = false;
+                for (int j = 0; j < n_lo; ++j)
+                    seen = seen || taken_lo[j] == a;
+                if (!seen) {
+                    lo = std::min(lo, std::log2(a));
+                    taken_lo[n_lo++] = a;
+                }
+            }
+            if (tiny_upper || b >= upper_cut) {
+                bool seen = false;
+                for (int j = 0; j < n_hi; ++j)
+                    seen = seen || taken_hi[j] == b;
+                if (!seen) {
+                    hi = std::max(hi, std::log2(b));
+                    taken_hi[n_hi++] = b;
+                }
+            }
+        }
     }
     // bias_and_clamp is monotone, so the ends map to the ends.
     return {bias_and_clamp(lo - kLodPrecision, smp) - kMipWeightPrecision,
