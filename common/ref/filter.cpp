@@ -353,16 +353,20 @@ one_cell_linear_2d_unbordered(const Level &level, const Sampler &smp, glm::ivec3
 }
 
 struct Lookup2D {
+    Lookup2D(const Texture &t, const Sampler &s, int f, glm::dvec3 st, glm::dvec3 e)
+        : tex(t), smp(s), face(f), str(st),
+          coord_error(e), border{reads_border_2d(s, false), reads_border_2d(s, true)} {}
+
     const Texture &tex;
     const Sampler &smp; // its border already the texel's (texel_border_sampler)
     int face;
     glm::dvec3 str, coord_error;
-    bool border[2] = {}; // reads_border_2d for NEAREST (0) and LINEAR (1)
+    bool border[2]; // reads_border_2d for NEAREST (0) and LINEAR (1)
     // Each (level, filter) once, as the generic path's cache: levels come in increasing order,
     // so the last one per filter is all that is read again. A copy of a computed value: the
-    // same bits.
+    // same bits. cached[f] is written before it is read (cached_level[f] says when).
     int cached_level[2] = {INT_MIN, INT_MIN};
-    Range4 cached[2] = {};
+    Range4 cached[2];
 
     // filter_level_range(level, smp, 2, filter, str, coord_error) in registers: its box
     // (texel_space<2> less 1/2 for LINEAR, plus or minus kSubTexel and the coordinate error)
@@ -428,9 +432,7 @@ __attribute__((target("avx2"))) inline ColorRange finished(const Range4 &r, bool
 __attribute__((target("avx2"))) ColorRange
 sample_lod_range_2d(const Texture &tex, const Sampler &smp, int face, glm::dvec3 str,
                     double lambda_lo, double lambda_hi, glm::dvec3 coord_error, bool rounded) {
-    Lookup2D k{tex, smp, face, str, coord_error};
-    k.border[0] = reads_border_2d(smp, false);
-    k.border[1] = reads_border_2d(smp, true);
+    Lookup2D k(tex, smp, face, str, coord_error);
     const int base = smp.base_level;
     const double c = magnification_switch(smp);
     Range4 r{_mm256_set1_pd(HUGE_VAL), _mm256_set1_pd(-HUGE_VAL)};
@@ -489,6 +491,17 @@ ColorRange sample_lod_range_unrounded(const Texture &tex, const Sampler &sampler
 #endif
     return sample_lod_range_unrounded_generic(tex, sampler, face, str, lambda_lo, lambda_hi,
                                               coord_error);
+}
+
+ColorRange sample_lod_range_2d_bordered(const Texture &tex, const Sampler &bordered, int face,
+                                        glm::dvec3 str, double lambda_lo, double lambda_hi,
+                                        glm::dvec3 coord_error) {
+#if GT_REF_AVX2_KERNELS
+    if (cpu_has_avx2() && !undefined_lookup(str, 2, lambda_lo, lambda_hi))
+        return sample_lod_range_2d(tex, bordered, face, str, lambda_lo, lambda_hi, coord_error,
+                                   true);
+#endif
+    return sample_lod_range(tex, bordered, face, str, lambda_lo, lambda_hi, coord_error);
 }
 
 ColorRange sample_lod_range(const Texture &tex, const Sampler &sampler, int face, glm::dvec3 str,

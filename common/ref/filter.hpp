@@ -54,6 +54,13 @@ ColorRange sample_lod_range(const Texture &tex, const Sampler &smp, int face, gl
                             double lambda_lo, double lambda_hi,
                             glm::dvec3 coord_error = glm::dvec3(0.0));
 
+// sample_lod_range for a 2D texture, given the sampler with_texel_border(tex, smp) instead of
+// smp (for a caller that prepares it once: ProjectiveTexture): the same bits as
+// sample_lod_range(tex, smp, ...) (with_texel_border is idempotent).
+ColorRange sample_lod_range_2d_bordered(const Texture &tex, const Sampler &bordered, int face,
+                                        glm::dvec3 str, double lambda_lo, double lambda_hi,
+                                        glm::dvec3 coord_error);
+
 // The same without the framebuffer's final rounding, for callers that combine the result
 // further (texture environment) before it becomes a byte.
 ColorRange sample_lod_range_unrounded(const Texture &tex, const Sampler &smp, int face,

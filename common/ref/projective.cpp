@@ -185,7 +185,8 @@ ColorRange ProjectiveTexture::bounds_2d(int x, int y) const {
     const double et = (kPlaneEvaluation * magnitude(map_.t) + std::abs(vt) * dq) / std::abs(Q) +
                       std::abs(vt) * kDivision;
     const LodRange lod = lambda_range(d, 5, smp_);
-    return sample_lod_range(*tex_, smp_, 0, {vs, vt, 0.0}, lod.lo, lod.hi, {es, et, 0.0});
+    return sample_lod_range_2d_bordered(*tex_, bordered_, 0, {vs, vt, 0.0}, lod.lo, lod.hi,
+                                        {es, et, 0.0});
 }
 
 ColorRange ProjectiveTexture::bounds(int x, int y) const {
