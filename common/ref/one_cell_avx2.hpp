@@ -1,7 +1,7 @@
-// The one-cell LINEAR kernel in 2D, shared by filter_level_range (sampling.cpp) and the fused
-// 2D lookup range (filter.cpp): its weights, and (where GT_REF_AVX2_KERNELS) the kernel with
-// the four channels in one AVX2 register, to be called only where cpu_has_avx2(). Internal to
-// common/ref.
+// The one-cell LINEAR kernel in 2D (filter_level_range's shortcut, sampling.cpp) and the parts
+// the fused 2D lookup range (filter.cpp) shares with it: the weights, and (where
+// GT_REF_AVX2_KERNELS) the kernel with the four channels in one AVX2 register, to be called
+// only where cpu_has_avx2(), and the store of a range in halves. Internal to common/ref.
 #pragma once
 
 #include "cpu.hpp"
