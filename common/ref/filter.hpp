@@ -54,10 +54,25 @@ ColorRange sample_lod_range(const Texture &tex, const Sampler &smp, int face, gl
                             double lambda_lo, double lambda_hi,
                             glm::dvec3 coord_error = glm::dvec3(0.0));
 
+// sample_lod_range for a 2D texture, given the sampler with_texel_border(tex, smp) instead of
+// smp (for a caller that prepares it once: ProjectiveTexture): the same bits as
+// sample_lod_range(tex, smp, ...) (with_texel_border is idempotent).
+ColorRange sample_lod_range_2d_bordered(const Texture &tex, const Sampler &bordered, int face,
+                                        glm::dvec3 str, double lambda_lo, double lambda_hi,
+                                        glm::dvec3 coord_error);
+
 // The same without the framebuffer's final rounding, for callers that combine the result
 // further (texture environment) before it becomes a byte.
 ColorRange sample_lod_range_unrounded(const Texture &tex, const Sampler &smp, int face,
                                       glm::dvec3 str, double lambda_lo, double lambda_hi,
                                       glm::dvec3 coord_error = glm::dvec3(0.0));
+
+// The same by the generic path, level by level through filter_level_range, for every
+// dimension: the oracle that ref_sampling_tests compares the fused 2D path (which
+// sample_lod_range and sample_lod_range_unrounded take for 2D textures where the CPU has
+// AVX2) with, bit for bit.
+ColorRange sample_lod_range_unrounded_generic(const Texture &tex, const Sampler &smp, int face,
+                                              glm::dvec3 str, double lambda_lo, double lambda_hi,
+                                              glm::dvec3 coord_error = glm::dvec3(0.0));
 
 } // namespace gt::ref
