@@ -11,7 +11,7 @@ target_compile_options(ref_tests PRIVATE ${GLTEXLAB_WARNINGS})
 gtest_discover_tests(ref_tests TEST_PREFIX unit. PROPERTIES LABELS unit)
 
 # unit: one executable per part of the reference, so each builds and runs on its own.
-foreach(part mipmap texgen cube_map texenv raster lod anisotropic llvmpipe_profile)
+foreach(part mipmap texgen cube_map texenv raster lod anisotropic llvmpipe_profile row_pool)
   add_executable(ref_${part}_tests ref_${part}_test.cpp)
   target_link_libraries(ref_${part}_tests PRIVATE gltexlab_ref GTest::gtest_main)
   target_compile_options(ref_${part}_tests PRIVATE ${GLTEXLAB_WARNINGS})
@@ -226,7 +226,7 @@ gtest_discover_tests(env_patterns_tests TEST_PREFIX unit. PROPERTIES LABELS unit
 # missing file.
 add_test(NAME unit.shader_errors.displacement_vertex_fetch COMMAND bash
   ${CMAKE_CURRENT_SOURCE_DIR}/displacement_shader_error_test.sh
-  $<TARGET_FILE:displacement> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors-displacement)
+  $<TARGET_FILE:displacement> ${PROJECT_SOURCE_DIR}/shaders ${out}/shader-errors-displacement-vertex-fetch)
 set_tests_properties(unit.shader_errors.displacement_vertex_fetch PROPERTIES LABELS unit)
 # --- How tight the bounds are (docs/reference.md) ---------------------------------------------
 # unit: the coordinate latitude against llvmpipe's modelled setup and interpolation.

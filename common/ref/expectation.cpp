@@ -1,20 +1,24 @@
 #include "expectation.hpp"
 
+#include "cpu.hpp"
 #include "filter.hpp"
 #include "gl_tokens.hpp"
 #include "precision.hpp"
+#include "row_pool.hpp"
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <exception>
-#include <mutex>
+#include <cstring>
 #include <stdexcept>
 #include <string>
-#include <system_error>
 #include <thread>
+
+#if GT_REF_AVX2_KERNELS
+#include <immintrin.h>
+#endif
 
 namespace gt::ref {
 
@@ -44,7 +48,7 @@ void Expectation::set_color(int x, int y, const Color &c, const std::string &sou
     if (!source.empty()) {
         auto it = std::find(labels_.rbegin(), labels_.rend(), source);
         if (it == labels_.rend()) {
-            if (labels_.size() == UINT32_MAX)
+            if (labels_.size() >= Source::kIndexLimit)
                 throw std::length_error("reference: too many colour sources in one image");
             labels_.push_back(source);
             label = static_cast<std::uint32_t>(labels_.size() - 1);
@@ -145,72 +149,74 @@ void Expectation::set_model(int x0, int y0, int w, int h, std::shared_ptr<const 
     if (w <= 0 || h <= 0) return;
     check(x0, y0);
     check(x0 + w - 1, y0 + h - 1);
-    if (models_.size() == UINT32_MAX)
+    if (models_.size() >= Source::kIndexLimit)
         throw std::length_error("reference: too many pixel models in one image");
     const Source src{Kind::model, static_cast<std::uint32_t>(models_.size())};
     models_.push_back(model);
-    auto rows = [&](int first, int step) {
-        for (int y = y0 + first; y < y0 + h; y += step) {
-            model->ideal_row(y, x0, x0 + w, &ideal_[index(x0, y)]);
-            for (int x = x0; x < x0 + w; ++x)
-                source_[index(x, y)] = src;
-        }
-    };
-    // Threads pay off from about a 128x128 region; each writes its own rows.
+    // Threads pay off from about a 128x128 region; each row is written by one of them, as one
+    // thread computes it.
     const int chosen = g_ideal_threads;
     const int threads =
         static_cast<long>(w) * h < 16384 ? 1
         : chosen > 0
             ? chosen
             : static_cast<int>(std::max(1u, std::min(8u, std::thread::hardware_concurrency())));
-    std::vector<std::thread> pool;
-    std::exception_ptr failure;
-    std::mutex failure_lock;
-    auto run = [&](int first) {
-        try {
-            rows(first, threads);
-        } catch (...) {
-            const std::lock_guard<std::mutex> lock(failure_lock);
-            failure = std::current_exception();
-        }
-    };
-    int started = 1;
-    try {
-        for (; started < threads; ++started)
-            pool.emplace_back(run, started);
-    } catch (const std::system_error &) {
-        // No more threads: this one does the rows of those that did not start.
-    }
-    for (int first = started; first < threads; ++first)
-        run(first);
-    run(0);
-    for (auto &th : pool)
-        th.join();
-    if (failure) std::rethrow_exception(failure);
+    run_rows(h, threads, [&](int row) {
+        const int y = y0 + row;
+        model->ideal_row(y, x0, x0 + w, &ideal_[index(x0, y)]);
+        std::fill(source_.begin() + static_cast<std::ptrdiff_t>(index(x0, y)),
+                  source_.begin() + static_cast<std::ptrdiff_t>(index(x0 + w, y)), src);
+    });
 }
 
 std::string Expectation::describe(int x, int y) const {
     check(x, y);
     const Source &src = source_[index(x, y)];
-    switch (src.kind) {
+    switch (src.kind()) {
     case Kind::color: {
-        const std::string &label = labels_[src.model];
+        const std::string &label = labels_[src.model()];
         return (label.empty() ? std::string("plain colour") : label) + " " +
                describe_color(ideal_[index(x, y)]);
     }
     case Kind::model:
-        return models_[src.model]->describe(x, y);
+        return models_[src.model()]->describe(x, y);
     default:
         return "nothing (the reference does not describe this pixel)";
     }
 }
 
+namespace {
+#if GT_REF_AVX2_KERNELS
+// byte_bounds' rounding, four channels at once: ceil (floor), then clamp(v, 0, 255) as
+// max(v, 0) then min(v, 255) (equal for every v but NaN, up to the sign of a zero, which the
+// conversion drops), converted exactly (integers in [0, 255]). A NaN takes the scalar loop.
+// The halves are loaded as they are stored (128 bits each), for store forwarding.
+__attribute__((target("avx2"))) bool round_bytes_avx2(const ColorRange &r, glm::u8vec4 &lo,
+                                                      glm::u8vec4 &hi) {
+    const __m256d l = _mm256_set_m128d(_mm_loadu_pd(&r.lo[2]), _mm_loadu_pd(&r.lo[0]));
+    const __m256d h = _mm256_set_m128d(_mm_loadu_pd(&r.hi[2]), _mm_loadu_pd(&r.hi[0]));
+    if (_mm256_movemask_pd(_mm256_cmp_pd(l, h, _CMP_UNORD_Q)) != 0) return false;
+    const __m256d zero = _mm256_setzero_pd(), top = _mm256_set1_pd(255.0);
+    const __m256d cl = _mm256_min_pd(
+        _mm256_max_pd(_mm256_round_pd(l, _MM_FROUND_TO_POS_INF | _MM_FROUND_NO_EXC), zero), top);
+    const __m256d fh = _mm256_min_pd(
+        _mm256_max_pd(_mm256_round_pd(h, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC), zero), top);
+    const __m128i both = _mm_packus_epi32(_mm256_cvttpd_epi32(cl), _mm256_cvttpd_epi32(fh));
+    const std::uint64_t bytes =
+        static_cast<std::uint64_t>(_mm_cvtsi128_si64(_mm_packus_epi16(both, _mm_setzero_si128())));
+    std::memcpy(&lo, &bytes, 4);
+    std::memcpy(&hi, reinterpret_cast<const unsigned char *>(&bytes) + 4, 4);
+    return true;
+}
+#endif
+} // namespace
+
 void Expectation::byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) const {
     const Source &src = source_[index(x, y)];
     ColorRange r;
-    if (src.kind == Kind::model) {
-        r = models_[src.model]->bounds(x, y);
-    } else if (src.kind == Kind::color) {
+    if (src.kind() == Kind::model) {
+        r = models_[src.model()]->bounds(x, y);
+    } else if (src.kind() == Kind::color) {
         // A float colour: the framebuffer's rounding of the float GL computes for it.
         const Color &c = ideal_[index(x, y)];
         for (int k = 0; k < 4; ++k) {
@@ -223,6 +229,9 @@ void Expectation::byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) co
         hi = glm::u8vec4(0);
         return;
     }
+#if GT_REF_AVX2_KERNELS
+    if (cpu_has_avx2() && round_bytes_avx2(r, lo, hi)) return;
+#endif
     for (int c = 0; c < 4; ++c) {
         lo[c] = static_cast<std::uint8_t>(std::clamp(std::ceil(r.lo[c]), 0.0, 255.0));
         hi[c] = static_cast<std::uint8_t>(std::clamp(std::floor(r.hi[c]), 0.0, 255.0));

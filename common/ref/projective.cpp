@@ -1,6 +1,7 @@
 #include "projective.hpp"
 
 #include "anisotropic.hpp"
+#include "cpu.hpp"
 #include "filter.hpp"
 #include "gl_tokens.hpp"
 #include "precision.hpp"
@@ -17,6 +18,55 @@ namespace {
 double eval(const glm::dvec3 &plane, double x, double y) {
     return plane.x * x + plane.y * y + plane.z;
 }
+
+// How many pixels of a row the 2D ideal takes at once (into arrays on the stack).
+constexpr int kRowChunk = 64;
+
+// The 2D ideal's (s, t) at pixels c0 .. c0 + n - 1 of the row at py, and where lod says,
+// rho^2 (GL's rho = max(|dx|, |dy|) in texels, squared): map.at and map.derivatives inlined.
+// Compiled twice, for baseline x86-64 and for AVX2 (no FMA: the same roundings, so the same
+// bits; the AVX2 clone takes four pixels per instruction where baseline takes two).
+__attribute__((always_inline)) inline void
+row_coordinates_body(const ProjectiveMap &map, glm::ivec3 size, double py, int c0, int n, bool lod,
+                     double *s, double *t, double *rho2) {
+    const double w = size.x, h = size.y;
+    double inv_q[kRowChunk];
+    for (int k = 0; k < n; ++k) {
+        const double fx = c0 + k + 0.5;
+        const double S = map.s.x * fx + map.s.y * py + map.s.z;
+        const double T = map.t.x * fx + map.t.y * py + map.t.z;
+        inv_q[k] = 1 / (map.q.x * fx + map.q.y * py + map.q.z);
+        s[k] = S * inv_q[k];
+        t[k] = T * inv_q[k];
+    }
+    if (!lod) return;
+    for (int k = 0; k < n; ++k) {
+        const double ux = (map.s.x - s[k] * map.q.x) * inv_q[k] * w;
+        const double uy = (map.s.y - s[k] * map.q.y) * inv_q[k] * w;
+        const double vx = (map.t.x - t[k] * map.q.x) * inv_q[k] * h;
+        const double vy = (map.t.y - t[k] * map.q.y) * inv_q[k] * h;
+        rho2[k] = std::max(ux * ux + vx * vx, uy * uy + vy * vy);
+    }
+}
+
+void row_coordinates(const ProjectiveMap &map, glm::ivec3 size, double py, int c0, int n, bool lod,
+                     double *s, double *t, double *rho2) {
+    row_coordinates_body(map, size, py, c0, n, lod, s, t, rho2);
+}
+
+#if GT_REF_AVX2_KERNELS
+__attribute__((target("avx2"))) void row_coordinates_avx2(const ProjectiveMap &map,
+                                                          glm::ivec3 size, double py, int c0,
+                                                          int n, bool lod, double *s, double *t,
+                                                          double *rho2) {
+    row_coordinates_body(map, size, py, c0, n, lod, s, t, rho2);
+}
+#else
+void row_coordinates_avx2(const ProjectiveMap &map, glm::ivec3 size, double py, int c0, int n,
+                          bool lod, double *s, double *t, double *rho2) {
+    row_coordinates_body(map, size, py, c0, n, lod, s, t, rho2);
+}
+#endif
 } // namespace
 
 glm::dvec4 ProjectiveMap::homogeneous(double x, double y) const {
@@ -123,38 +173,77 @@ void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
     // map_.at and map_.derivatives along the row, inlined, in chunks the fast sampler takes at
     // once: this runs for every pixel of every render. The planes are evaluated afresh per
     // pixel (no running sums: exact).
-    const double w = base_size_.x, h = base_size_.y;
     const bool lod = fast_.needs_lambda();
-    constexpr int kChunk = 64;
-    double s[kChunk], t[kChunk], inv_q[kChunk], lambda[kChunk];
-    for (int c0 = x0; c0 < x1; c0 += kChunk) {
-        const int n = std::min(kChunk, x1 - c0);
-        for (int k = 0; k < n; ++k) {
-            const double fx = c0 + k + 0.5;
-            const double S = map_.s.x * fx + map_.s.y * py + map_.s.z;
-            const double T = map_.t.x * fx + map_.t.y * py + map_.t.z;
-            inv_q[k] = 1 / (map_.q.x * fx + map_.q.y * py + map_.q.z);
-            s[k] = S * inv_q[k];
-            t[k] = T * inv_q[k];
-        }
-        if (!lod) {
+    double s[kRowChunk], t[kRowChunk], lambda[kRowChunk];
+    for (int c0 = x0; c0 < x1; c0 += kRowChunk) {
+        const int n = std::min(kRowChunk, x1 - c0);
+        if (cpu_has_avx2())
+            row_coordinates_avx2(map_, base_size_, py, c0, n, lod, s, t, lambda);
+        else
+            row_coordinates(map_, base_size_, py, c0, n, lod, s, t, lambda);
+        if (!lod)
             std::fill(lambda, lambda + n, 0.0);
-        } else {
-            for (int k = 0; k < n; ++k) {
-                const double ux = (map_.s.x - s[k] * map_.q.x) * inv_q[k] * w;
-                const double uy = (map_.s.y - s[k] * map_.q.y) * inv_q[k] * w;
-                const double vx = (map_.t.x - t[k] * map_.q.x) * inv_q[k] * h;
-                const double vy = (map_.t.y - t[k] * map_.q.y) * inv_q[k] * h;
-                // GL's rho = max(|dx|, |dy|) in texels, taken squared.
-                lambda[k] = std::max(ux * ux + vx * vx, uy * uy + vy * vy);
-            }
+        else if (fast_.continuous_in_lambda()) // log2 in float: kProjectiveIdealError
+            lambda_from_rho_squared_fast_n(lambda, n, smp_, lambda);
+        else
             lambda_from_rho_squared_n(lambda, n, smp_, lambda);
-        }
         fast_.sample_n(s, t, lambda, n, out + (c0 - x0));
     }
 }
 
+ColorRange ProjectiveTexture::bounds_2d(int x, int y) const {
+    // The steps of bounds() below with the same expressions, for the s and t axes only: a 2D
+    // texture's lookup reads neither r nor its error (the filters take dims axes, and
+    // derivative candidates leave the third at 0), so leaving out R / Q, its derivatives and
+    // its error (8 of the 24 divisions) changes no bit. ref_lod_tests checks it against the
+    // composed public steps.
+    const double px = x + 0.5, py = y + 0.5;
+    const double S = eval(map_.s, px, py), T = eval(map_.t, px, py), Q = eval(map_.q, px, py);
+    const double vs = S / Q, vt = T / Q;
+    const double x0 = (x & ~1) + 0.5, y0 = (y & ~1) + 0.5;
+    double qs[4], qt[4]; // map_.at at the quad's centres (x0, y0), (x0 + 1, y0), (x0, y0 + 1), ...
+    for (int k = 0; k < 4; ++k) {
+        const double cx = x0 + (k & 1), cy = y0 + (k >> 1);
+        const double cq = eval(map_.q, cx, cy);
+        qs[k] = eval(map_.s, cx, cy) / cq;
+        qt[k] = eval(map_.t, cx, cy) / cq;
+    }
+    // quad_derivative_candidates: the exact derivatives (the quotient rule, as
+    // ProjectiveMap::derivatives), then rows (x) and columns (y) of the quad, in texels.
+    const double w = base_size_.x, h = base_size_.y;
+    TexelDerivatives d[5];
+    d[0].dx.x = (map_.s.x - vs * map_.q.x) / Q * w;
+    d[0].dx.y = (map_.t.x - vt * map_.q.x) / Q * h;
+    d[0].dy.x = (map_.s.y - vs * map_.q.y) / Q * w;
+    d[0].dy.y = (map_.t.y - vt * map_.q.y) / Q * h;
+    const double row_s[2] = {qs[1] - qs[0], qs[3] - qs[2]},
+                 row_t[2] = {qt[1] - qt[0], qt[3] - qt[2]};
+    const double col_s[2] = {qs[2] - qs[0], qs[3] - qs[1]},
+                 col_t[2] = {qt[2] - qt[0], qt[3] - qt[1]};
+    for (int r = 0; r < 2; ++r)
+        for (int c = 0; c < 2; ++c) {
+            TexelDerivatives &e = d[1 + 2 * r + c];
+            e.dx.x = row_s[r] * w;
+            e.dx.y = row_t[r] * h;
+            e.dy.x = col_s[c] * w;
+            e.dy.y = col_t[c] * h;
+        }
+    // coordinate_error_at and quotient_error, s and t.
+    auto magnitude = [&](const glm::dvec3 &p) {
+        return std::abs(p.x * px) + std::abs(p.y * py) + std::abs(p.z);
+    };
+    const double dq = kPlaneEvaluation * magnitude(map_.q);
+    const double es = (kPlaneEvaluation * magnitude(map_.s) + std::abs(vs) * dq) / std::abs(Q) +
+                      std::abs(vs) * kDivision;
+    const double et = (kPlaneEvaluation * magnitude(map_.t) + std::abs(vt) * dq) / std::abs(Q) +
+                      std::abs(vt) * kDivision;
+    const LodRange lod = lambda_range(d, 5, smp_);
+    return sample_lod_range_2d_bordered(*tex_, bordered_, 0, {vs, vt, 0.0}, lod.lo, lod.hi,
+                                        {es, et, 0.0});
+}
+
 ColorRange ProjectiveTexture::bounds(int x, int y) const {
+    if (!anisotropic_ && dims_ == 2) return bounds_2d(x, y);
     // map_.at, map_.derivatives and map_.coordinate_error at the pixel's centre share the
     // homogeneous value h and the quotient v = h / h.w: computed once here with the same
     // expressions as those three (so the same bits), where each would compute them again.
