@@ -121,7 +121,7 @@ double anisotropic_samples(const Footprint &f, double max_anisotropy) {
     return std::max(1.0, std::min(std::ceil(f.p_max / f.p_min), max_anisotropy));
 }
 
-double anisotropic_lambda(const TexelDerivatives &d, const Sampler &smp) {
+double anisotropic_rho(const TexelDerivatives &d, const Sampler &smp) {
     // footprint(d)'s Px and Py, without the axes (which only the criterion reads): the ideal
     // takes this per pixel.
     // hypot(x, +-0) is |x| (C11 F.10.4.3, glibc follows it), the same bits without the call:
@@ -134,7 +134,23 @@ double anisotropic_lambda(const TexelDerivatives &d, const Sampler &smp) {
     f.py = length(d.dy.x, d.dy.y);
     f.p_max = std::max(f.px, f.py);
     f.p_min = std::min(f.px, f.py);
-    return lambda_from_rho(f.p_max / anisotropic_samples(f, smp.max_anisotropy), smp);
+    return f.p_max / anisotropic_samples(f, smp.max_anisotropy);
+}
+
+double anisotropic_lambda(const TexelDerivatives &d, const Sampler &smp) {
+    return lambda_from_rho(anisotropic_rho(d, smp), smp);
+}
+
+bool anisotropic_continuous_in_lambda(const Sampler &smp) {
+    // choose_levels (filter.cpp): one level whatever lambda without mipmaps; with a LINEAR mip
+    // filter the blend weight x - d1 of levels d1, d1 + 1 (x = base + lambda) goes to 1 as x
+    // rises to d1 + 1, where level d1 + 1 takes over with weight 0: continuous across levels,
+    // constant past the last one and both LOD clamps, and from the magnification switch c = 0
+    // (weight x - base = lambda -> 0) down the base level alone. With c = 0.5 (LINEAR mag,
+    // NEAREST_MIPMAP_LINEAR) it jumps from the base level alone to weight 1/2 at 0.5; a
+    // NEAREST mip filter jumps at each level's edge. EWA ignores the filter choose_levels names.
+    if (!is_mipmapped(smp.min_filter)) return true;
+    return linear_between_levels(smp.min_filter) && magnification_switch(smp) == 0;
 }
 
 glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Level &level) {
@@ -497,13 +513,34 @@ void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const
     constexpr int kBatch = 32;
     EwaJob jobs[2 * kBatch];
     Color results[2 * kBatch];
-    double weight_b[kBatch];
+    double weight_b[kBatch], rho2[kBatch], lambda[kBatch];
+    // lambda' by lambda_from_rho_squared_fast_n (log2 in float, eight at a time) where the
+    // ideal is continuous in it: within kFastLambdaError of lambda_from_rho's, so the colour
+    // within 255 kFastLambdaError (kAnisotropicRowError, anisotropic.hpp). rho' in
+    // [2^-60, 2^60] only, so that rho'^2 is a normal float; elsewhere (and NaN) libm's, as the
+    // one-pixel path takes it.
+    const bool fast_lambda = anisotropic_continuous_in_lambda(smp);
+    constexpr double kSquarable = 0x1p60;
     for (int c0 = 0; c0 < n; c0 += kBatch) {
         const int m = std::min(kBatch, n - c0);
+        for (int k = 0; k < m; ++k) {
+            const double rho = anisotropic_rho(d[c0 + k], smp);
+            rho2[k] = rho * rho;
+            if (!fast_lambda || !(rho >= 1 / kSquarable && rho <= kSquarable)) {
+                lambda[k] = lambda_from_rho(rho, smp);
+                rho2[k] = -1; // libm's lambda, kept below
+            }
+        }
+        if (fast_lambda) {
+            double fast[kBatch];
+            lambda_from_rho_squared_fast_n(rho2, m, smp, fast);
+            for (int k = 0; k < m; ++k)
+                if (rho2[k] >= 0) lambda[k] = fast[k];
+        }
         int count = 0;
         for (int k = 0; k < m; ++k) {
             const TexelDerivatives &dk = d[c0 + k];
-            const LevelChoice c = choose_levels(tex, smp, anisotropic_lambda(dk, smp));
+            const LevelChoice c = choose_levels(tex, smp, lambda[k]);
             // GL_CLAMP clamps the coordinate before it becomes a texel position (GL 2.1 3.8.8).
             const glm::dvec2 st(wrap_coordinate(smp.wrap_s, str[c0 + k].x),
                                 wrap_coordinate(smp.wrap_t, str[c0 + k].y));

@@ -66,6 +66,19 @@ double anisotropic_samples(const Footprint &f, double max_anisotropy);
 // lambda' = log2(Pmax / N') with bias and clamps (lod.hpp's lambda_from_rho); for N <= 1 it
 // is log2(Pmax) = log2(rho_exact), the isotropic lambda.
 double anisotropic_lambda(const TexelDerivatives &d, const Sampler &smp);
+// Its argument rho' = Pmax / N' (anisotropic_lambda is lambda_from_rho of it).
+double anisotropic_rho(const TexelDerivatives &d, const Sampler &smp);
+// Whether the ideal (sample_anisotropic) is a continuous function of lambda' for this sampler,
+// moving by at most 255 e for a change e of lambda' (anisotropic.cpp says why): no mipmaps,
+// or a LINEAR mip filter whose magnification switch is 0. Then sample_anisotropic_bordered_n
+// takes lambda' with log2 in float (lambda_from_rho_squared_fast_n, within kFastLambdaError).
+bool anisotropic_continuous_in_lambda(const Sampler &smp);
+// How far sample_anisotropic_bordered_n's colours may lie from sample_anisotropic's (8-bit
+// units): 0 where the ideal is not continuous in lambda' (the same bits); else lambda' within
+// kFastLambdaError moves the blend (1 - w) a + w b of two levels' values (each <= 255) by at
+// most 255 kFastLambdaError, plus both sides' roundings of the blend and of its weight
+// (x = base + lambda' and x - d1, x <= 2^11: 6 * 255 * 2^-53 + 2 * 255 * 2^-42 < 1e-9).
+constexpr double kAnisotropicRowError = 255 * kFastLambdaError + 1e-9;
 
 // J = d(u, v)/d(x, y) on level `level` (columns: d/dx, d/dy), from the base-level derivatives
 // and the sizes of both levels.
