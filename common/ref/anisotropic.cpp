@@ -332,6 +332,7 @@ struct EwaKernel {
         // r^2 by the reciprocal: within 2 u of q / det, so e^(-2 r^2) within 4 u (r^2 <= 1),
         // relative (anisotropic.hpp counts it). Lanes not used may hold anything: the mask
         // zeroes them.
+        if (_mm256_testz_pd(use, use)) return; // no texel: adding zero weights changes no bit
         const __m256d w = _mm256_and_pd(use, exp_ewa4(_mm256_mul_pd(q, minus_two_inv_det)));
         weights = _mm256_add_pd(weights, w);
         const int i = i_lo + 4 * g;
