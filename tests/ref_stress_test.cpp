@@ -330,35 +330,51 @@ TEST(Stress, AnisotropicIdealLiesInsideItsBounds) {
                             d[k].dy = d[0].dy * jitter(rng);
                         }
                         const Color ideal = sample_anisotropic(*tex, smp, str, d[0]);
-                        // The row path (a batch of lookups, two kernels interleaved) gives
-                        // the same bits, so the check below holds for it too.
+                        // The row path (a batch of lookups, two kernels interleaved; eight,
+                        // so that lambda' takes the float log2 where the ideal is continuous
+                        // in it): the same bits where not, within kAnisotropicRowError where
+                        // so; ideal +- 0.5 inside the bounds for both.
                         const glm::dvec2 st(str.x, str.y);
-                        Color batch[3];
-                        const glm::dvec2 sts[3] = {{0.37, 0.61}, st, {-1.3, 2.2}};
-                        const TexelDerivatives ds[3] = {d[4], d[0], d[1]};
+                        Color batch[8];
+                        const glm::dvec2 sts[8] = {{0.37, 0.61}, st,          {-1.3, 2.2},
+                                                   {0.1, 0.2},   {2.5, -0.7}, {-0.4, 0.9},
+                                                   {1.7, 1.1},   {0.05, -2.9}};
+                        const TexelDerivatives ds[8] = {d[4], d[0], d[1], d[2],
+                                                        d[3], d[1], d[2], d[3]};
                         sample_anisotropic_bordered_n(*tex, with_texel_border(*tex, smp), sts, ds,
-                                                      3, batch);
-                        ASSERT_EQ(0, std::memcmp(&batch[1], &ideal, sizeof ideal));
-                        const ColorRange r = sample_anisotropic_range(*tex, smp, str, d, 5);
-                        for (int c = 0; c < 4; ++c) {
-                            ASSERT_LE(r.lo[c], ideal[c] - 0.5)
-                                << "size " << size << " min 0x" << std::hex << min_filter;
-                            ASSERT_GE(r.hi[c], ideal[c] + 0.5)
-                                << "size " << size << " min 0x" << std::hex << min_filter;
+                                                      8, batch);
+                        if (anisotropic_continuous_in_lambda(smp)) {
+                            for (int c = 0; c < 4; ++c)
+                                ASSERT_NEAR(batch[1][c], ideal[c], kAnisotropicRowError);
+                        } else {
+                            ASSERT_EQ(0, std::memcmp(&batch[1], &ideal, sizeof ideal));
                         }
+                        const ColorRange r = sample_anisotropic_range(*tex, smp, str, d, 5);
+                        for (const Color &v : {ideal, batch[1]})
+                            for (int c = 0; c < 4; ++c) {
+                                ASSERT_LE(r.lo[c], v[c] - 0.5)
+                                    << "size " << size << " min 0x" << std::hex << min_filter;
+                                ASSERT_GE(r.hi[c], v[c] + 0.5)
+                                    << "size " << size << " min 0x" << std::hex << min_filter;
+                            }
                     }
                 }
     }
     EXPECT_EQ(cases, 3L * 5 * 5 * 3 * 60);
 }
 
-TEST(Stress, AnisotropicIdealOfARowIsThePixelsComposedStepsBitForBit) {
+TEST(Stress, AnisotropicIdealOfARowIsThePixelsComposedSteps) {
     // ProjectiveTexture::ideal_row's anisotropic branch computes s, t and the derivatives with
     // map.at's and map.derivatives' expressions and takes a row's lookups in batches, two EWA
     // kernels interleaved (sample_anisotropic_bordered_n): the result is sample_anisotropic of
-    // the composed public steps, pixel by pixel, the same bits. Random planes, textures (NPOT
+    // the composed public steps, pixel by pixel, the same bits where the ideal is not
+    // continuous in lambda'; where it is, lambda' takes the float log2 and the result lies
+    // within kAnisotropicRowError (a broken float log2 fails here: an error of 2^-10 in
+    // lambda' moves a blend of two random levels by far more). Random planes, textures (NPOT
     // too), wraps, mipmapped min filters and degrees.
     std::mt19937 rng(21);
+    double worst = 0;
+    long continuous = 0;
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const int mins[] = {GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
                         GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR};
@@ -387,12 +403,25 @@ TEST(Stress, AnisotropicIdealOfARowIsThePixelsComposedStepsBitForBit) {
                 map.derivatives(x + 0.5, y + 0.5, dx, dy);
                 const Color want = sample_anisotropic(*tex, smp, map.at(x + 0.5, y + 0.5),
                                                       texel_derivatives(dx, dy, 2, {w, h, 1}));
-                ASSERT_EQ(0, std::memcmp(&row[x - 3], &want, sizeof want))
-                    << "case " << k << " pixel (" << x << ", " << y << ")";
+                if (anisotropic_continuous_in_lambda(smp)) {
+                    ++continuous;
+                    for (int c = 0; c < 4; ++c) {
+                        worst = std::max(worst, std::abs(row[x - 3][c] - want[c]));
+                        ASSERT_NEAR(row[x - 3][c], want[c], kAnisotropicRowError)
+                            << "case " << k << " pixel (" << x << ", " << y << ")";
+                    }
+                } else {
+                    ASSERT_EQ(0, std::memcmp(&row[x - 3], &want, sizeof want))
+                        << "case " << k << " pixel (" << x << ", " << y << ")";
+                }
             }
         }
     }
     EXPECT_EQ(pixels, 40L * 12 * 70);
+    EXPECT_GT(continuous, 0);
+    EXPECT_LT(continuous, pixels);
+    std::printf("worst |row - pixel| where continuous in lambda' %.3g (derived bound %.3g)\n",
+                worst, kAnisotropicRowError);
 }
 
 TEST(Stress, AnisotropicIdealWithinItsDerivedErrorOfTheDefinition) {
@@ -403,7 +432,7 @@ TEST(Stress, AnisotropicIdealWithinItsDerivedErrorOfTheDefinition) {
     // footprints up to 16:1 at random angles, on every wrap pair and degree.
     std::mt19937 rng(22);
     std::uniform_real_distribution<double> coord(-3, 3), scale(0.01, 3);
-    double worst = 0;
+    double worst = 0, worst_row = 0;
     long cases = 0;
     for (int size : {8, 37, 64}) {
         const auto tex = gt::random_tiles::random_mip_texture(rng, GL_RGBA, size, size);
@@ -418,6 +447,9 @@ TEST(Stress, AnisotropicIdealWithinItsDerivedErrorOfTheDefinition) {
                     smp.max_anisotropy = degree;
                     smp.border = Color(rng() & 255, rng() & 255, rng() & 255, rng() & 255);
                     const Sampler bordered = with_texel_border(*tex, smp);
+                    glm::dvec2 sts[40];
+                    TexelDerivatives ds[40];
+                    Color wants[40];
                     for (int n = 0; n < 40; ++n, ++cases) {
                         const glm::dvec3 str(coord(rng), coord(rng), 0);
                         const double major = scale(rng) * size, minor = major / (1 + rng() % 16);
@@ -445,7 +477,21 @@ TEST(Stress, AnisotropicIdealWithinItsDerivedErrorOfTheDefinition) {
                                 << "size " << size << " wrap 0x" << std::hex << wrap_s << " 0x"
                                 << wrap_t;
                         }
+                        sts[n] = {str.x, str.y};
+                        ds[n] = d;
+                        wants[n] = want;
                     }
+                    // The row path (40 lookups: lambda' by the float log2, this sampler being
+                    // continuous in it) within kEwaIdealError + kAnisotropicRowError.
+                    ASSERT_TRUE(anisotropic_continuous_in_lambda(bordered));
+                    Color rows[40];
+                    sample_anisotropic_bordered_n(*tex, bordered, sts, ds, 40, rows);
+                    for (int n = 0; n < 40; ++n)
+                        for (int ch = 0; ch < 4; ++ch) {
+                            worst_row = std::max(worst_row, std::abs(rows[n][ch] - wants[n][ch]));
+                            ASSERT_NEAR(rows[n][ch], wants[n][ch],
+                                        kEwaIdealError + kAnisotropicRowError + 1e-12);
+                        }
                 }
     }
     EXPECT_EQ(cases, 3L * 5 * 5 * 2 * 40);
@@ -455,7 +501,9 @@ TEST(Stress, AnisotropicIdealWithinItsDerivedErrorOfTheDefinition) {
     if (ewa_exp4(probe, value)) {
         EXPECT_GT(worst, 0.0);
     }
-    std::printf("worst |ideal - definition| %.3g (derived bound %.3g)\n", worst, kEwaIdealError);
+    std::printf("worst |ideal - definition| %.3g (derived bound %.3g), of the row path %.3g "
+                "(%.3g)\n",
+                worst, kEwaIdealError, worst_row, kEwaIdealError + kAnisotropicRowError);
 }
 
 TEST(Stress, FastIdealOfManyPointsEqualsOnePointAtATime) {

@@ -137,8 +137,13 @@ Color sample_anisotropic(const Texture &tex, const Sampler &smp, glm::dvec3 str,
 // look up many pixels with one sampler (the border's conversion is per sampler).
 Color sample_anisotropic_bordered(const Texture &tex, const Sampler &smp, glm::dvec3 str,
                                   const TexelDerivatives &d);
-// The same for n lookups (out[k] from (s, t) = str[k], d[k]), bit for bit: a row of pixels,
-// whose independent EWA lookups the kernel takes two at a time.
+// The same for n lookups (out[k] from (s, t) = str[k], d[k]): a row of pixels, whose
+// independent EWA lookups the kernel takes two at a time. Bit for bit where the ideal is not
+// continuous in lambda' (anisotropic_continuous_in_lambda); where it is, lambda' by the float
+// log2 (eight at a time), within kAnisotropicRowError of sample_anisotropic. Its lambda' lies
+// within kFastLambdaError of the exact one, far inside the LOD latitude that
+// sample_anisotropic_range takes (kLodPrecision), so its levels and value lie in the bounds
+// as sample_anisotropic's do (docs/reference.md).
 void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const glm::dvec2 *str,
                                    const TexelDerivatives *d, int n, Color *out);
 
