@@ -204,7 +204,7 @@ TEST(Stress, ProjectiveIdealWithinItsDerivedErrorOfSampleLod) {
 
 TEST(Stress, EwaKernelExpWithinItsDerivedError) {
     // The AVX2 EWA kernel's exp (anisotropic.cpp) against std::exp on [-2, 0], the range of
-    // -2 r^2 it is used on, to kEwaExpError (2^-31, derived there) relative, plus glibc's own
+    // -2 r^2 it is used on, to kEwaExpError (2^-26, derived there) relative, plus glibc's own
     // error (< 1 ulp, 2^-52). Without AVX2 there is no kernel: ewa_level is ewa_level_exact.
     const double x0[4] = {0, -1, -2, -0.5};
     double probe[4];
@@ -227,6 +227,7 @@ TEST(Stress, EwaKernelExpWithinItsDerivedError) {
             worst = std::max(worst, std::abs(y[k] - std::exp(x[k])) / std::exp(x[k]));
     }
     EXPECT_LE(worst, kEwaExpError + 1.0 / (1LL << 52)) << "worst relative error " << worst;
+    std::printf("EWA exp: worst relative error %.3g (derived bound %.3g)\n", worst, kEwaExpError);
 }
 
 TEST(Stress, EwaCutoffWithoutDivisionIsTheDivisionsTest) {
@@ -261,7 +262,7 @@ TEST(Stress, EwaCutoffWithoutDivisionIsTheDivisionsTest) {
 
 TEST(Stress, FastEwaWithinItsDerivedErrorOfTheExactOne) {
     // ewa_level (the ideal: AVX2, four texels at a time, polynomial exp) against
-    // ewa_level_exact (the definition) to kEwaIdealError (2^-21, derived in anisotropic.hpp
+    // ewa_level_exact (the definition) to kEwaIdealError (2^-16, derived in anisotropic.hpp
     // for up to 2^20 texels; these footprints hold at most a few thousand), on every wrap
     // mode, random positions (far ones included) and random footprints up to 40 texels long.
     std::mt19937 rng(12);

@@ -199,14 +199,15 @@ namespace {
 // |r| <= ln2 / 2 (Cody and Waite's split ln2 = C1 + C2: C1 = 22713/32768 has 15 significant
 // bits, so k C1 is exact and x - k C1 exact by Sterbenz, fused or not; k C2 and the
 // difference round once, fused, 2 u |r| in r, 2 u relative in e^r). e^r by Taylor's series
-// to r^8: the remainder is below |r|^9 / 9! e^|r| < 2.82e-10, 3.98e-10 relative to
-// e^r >= 1/sqrt(2). Estrin's scheme, fused (one rounding per multiply-add), passes each term
-// c_i r^i through at most 16 roundings (r^8 carries 7), so the sum is within
+// to r^7: the remainder is below |r|^8 / 8! e^|r| < 7.30e-9 (|r| <= 0.34658), 1.033e-8
+// relative to e^r >= 1/sqrt(2). Estrin's scheme, fused (one rounding per multiply-add),
+// passes each term c_i r^i through at most 16 roundings, so the sum is within
 // 16 u sum |c_i r^i| <= 16 u e^|r|, 3.6e-15 relative to e^r >= e^-|r| (u = 2^-53). 2^k is
 // exact.
-// In all below 3.99e-10 < 2^-31 (4.66e-10); ref_stress_tests measures it against std::exp.
-// (Degree 8, not more: the weights need far less than double precision, see kEwaIdealError,
-// and each degree costs a multiply-add on every four texels.)
+// In all below 1.034e-8 < 2^-26 (1.49e-8); ref_stress_tests measures it against std::exp.
+// (Degree 7, not more: the weights need far less than double precision, see kEwaIdealError;
+// degree 8 took one squaring and one multiply-add more on the chain of every four texels,
+// and the ideal 2-3% longer on bench_throughput's plane.)
 #define GT_EWA_TARGET __attribute__((target("avx2,fma")))
 #define GT_EWA_INLINE __attribute__((target("avx2,fma"), always_inline)) inline
 GT_EWA_TARGET inline __m256d pair(double a, double b, __m256d r) { // a + b r, fused
@@ -219,14 +220,12 @@ GT_EWA_TARGET inline __m256d exp_ewa4(__m256d x) {
     const __m256d c1 = _mm256_set1_pd(0.693145751953125),
                   c2 = _mm256_set1_pd(1.4286068203094173e-6);
     const __m256d r = _mm256_fnmadd_pd(k, c2, _mm256_fnmadd_pd(k, c1, x));
-    // Estrin's scheme (short dependency chains): c0 + c1 r + ... + c8 r^8, c_i = 1 / i!.
+    // Estrin's scheme (short dependency chains): c0 + c1 r + ... + c7 r^7, c_i = 1 / i!.
     const __m256d r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2);
-    const __m256d r8 = _mm256_mul_pd(r4, r4);
     const __m256d s0 = _mm256_fmadd_pd(pair(1.0 / 2, 1.0 / 6, r), r2, pair(1, 1, r));
     const __m256d s1 =
         _mm256_fmadd_pd(pair(1.0 / 720, 1.0 / 5040, r), r2, pair(1.0 / 24, 1.0 / 120, r));
-    const __m256d t0 = _mm256_fmadd_pd(s1, r4, s0);
-    const __m256d p = _mm256_fmadd_pd(_mm256_set1_pd(1.0 / 40320), r8, t0);
+    const __m256d p = _mm256_fmadd_pd(s1, r4, s0);
     // 2^k: k + 1023 in the exponent field (k >= -3 for x in [-2, 0]; lanes outside it are
     // masked off by the caller, whatever this makes of them).
     const __m256i biased =

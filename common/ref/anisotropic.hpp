@@ -110,9 +110,9 @@ glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Le
 //   exact value relative to the exact weights, so the quotient is within
 //   (2 b / (1 - b) + u) * 255 of the exactly weighted average. ewa_level_exact is within the
 //   same with glibc's exp (< 1 ulp) for kEwaExpError. For n <= 2^20 texels on a level:
-//   255 * (2 * (2^-31 + 2^-33) + 2^-53) + 255 * (2 * (2^-52 + 2^-33) + 2^-53) < 3.6e-7 < 2^-21.
-//   The error grows by 255 * 2^-31 per 2^20 texels and stays far below the 0.5 of latitude at
-//   any n that fits in memory. ref_stress_tests checks both.
+//   255 * (2 * (2^-26 + 2^-33) / (1 - 2^-25) + 2^-53) + 255 * (2 * (2^-52 + 2^-33) + 2^-53)
+//   < 7.73e-6 < 2^-16 (1.53e-5). The error grows by 255 * 2^-31 per 2^20 texels and stays far
+//   below the 0.5 of latitude at any n that fits in memory. ref_stress_tests checks both.
 Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
 Color ewa_level_exact(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
 // The kernel's cutoff: texel skipped where fl(q - det) > det 2^-53, for r^2 = q / det with
@@ -122,8 +122,8 @@ inline bool ewa_outside(double q, double det) {
 }
 // The kernel's exp, relative to e^x on [-2, 0] (derived in anisotropic.cpp), and its distance
 // from ewa_level_exact in 8-bit units for up to 2^20 texels on a level (derived above).
-constexpr double kEwaExpError = 1.0 / (1LL << 31);
-constexpr double kEwaIdealError = 1.0 / (1 << 21);
+constexpr double kEwaExpError = 1.0 / (1LL << 26);
+constexpr double kEwaIdealError = 1.0 / (1 << 16);
 // The kernel's exp on four values in [-2, 0] (for ref_stress_tests); false where the CPU has no
 // AVX2 and FMA (out untouched).
 bool ewa_exp4(const double *x, double *out);
