@@ -178,9 +178,14 @@ TEST(Anisotropic, EwaWeightsByHand) {
         const auto v = static_cast<std::uint8_t>(manhattan == 0 ? 200 : manhattan == 1 ? 100 : 0);
         return Texel(v, v, v, 255);
     });
-    Color c = ewa_level(a.level(0), Sampler{}, {1.5, 1.5}, glm::dmat2(0.0));
-    EXPECT_NEAR(c.r, 164.87856442839393, 1e-9);
-    EXPECT_NEAR(c.a, 255, 1e-9);
+    // ewa_level_exact (glibc's exp, within 1 ulp) to 1e-9; ewa_level (the kernel's exp,
+    // within kEwaExpError = 2^-26) to kEwaIdealError (anisotropic.hpp derives both).
+    for (auto ewa : {ewa_level_exact, ewa_level}) {
+        const double tolerance = ewa == ewa_level ? kEwaIdealError : 1e-9;
+        const Color c = ewa(a.level(0), Sampler{}, {1.5, 1.5}, glm::dmat2(0.0));
+        EXPECT_NEAR(c.r, 164.87856442839393, tolerance);
+        EXPECT_NEAR(c.a, 255, tolerance);
+    }
     // dx = (2, 0) texels: M = [[5, 0], [0, 1]], r^2 = du^2 / 5 + dv^2. Around (3.5, 1.5): row 1
     // holds du = -2..2 (r^2 = 0.8, 0.2, 0, 0.2, 0.8), du = 3 gives 1.8 (out); rows 0 and 2 only
     // du = 0 (r^2 = 1). Only texel (5, 1) is 255: 255 e^-1.6 / (1 + 2 e^-0.4 + 2 e^-1.6 +
@@ -189,8 +194,11 @@ TEST(Anisotropic, EwaWeightsByHand) {
         const auto v = static_cast<std::uint8_t>(i == 5 && j == 1 ? 255 : 0);
         return Texel(v, v, v, 255);
     });
-    c = ewa_level(b.level(0), Sampler{}, {3.5, 1.5}, glm::dmat2(2, 0, 0, 0));
-    EXPECT_NEAR(c.r, 17.075237638418052, 1e-9);
+    for (auto ewa : {ewa_level_exact, ewa_level}) {
+        const double tolerance = ewa == ewa_level ? kEwaIdealError : 1e-9;
+        EXPECT_NEAR(ewa(b.level(0), Sampler{}, {3.5, 1.5}, glm::dmat2(2, 0, 0, 0)).r,
+                    17.075237638418052, tolerance);
+    }
 }
 
 TEST(Anisotropic, IdealReadsTheLevelsOfLambdaPrime) {
