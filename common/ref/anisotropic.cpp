@@ -121,7 +121,7 @@ double anisotropic_samples(const Footprint &f, double max_anisotropy) {
     return std::max(1.0, std::min(std::ceil(f.p_max / f.p_min), max_anisotropy));
 }
 
-double anisotropic_lambda(const TexelDerivatives &d, const Sampler &smp) {
+double anisotropic_rho(const TexelDerivatives &d, const Sampler &smp) {
     // footprint(d)'s Px and Py, without the axes (which only the criterion reads): the ideal
     // takes this per pixel.
     // hypot(x, +-0) is |x| (C11 F.10.4.3, glibc follows it), the same bits without the call:
@@ -134,7 +134,23 @@ double anisotropic_lambda(const TexelDerivatives &d, const Sampler &smp) {
     f.py = length(d.dy.x, d.dy.y);
     f.p_max = std::max(f.px, f.py);
     f.p_min = std::min(f.px, f.py);
-    return lambda_from_rho(f.p_max / anisotropic_samples(f, smp.max_anisotropy), smp);
+    return f.p_max / anisotropic_samples(f, smp.max_anisotropy);
+}
+
+double anisotropic_lambda(const TexelDerivatives &d, const Sampler &smp) {
+    return lambda_from_rho(anisotropic_rho(d, smp), smp);
+}
+
+bool anisotropic_continuous_in_lambda(const Sampler &smp) {
+    // choose_levels (filter.cpp): one level whatever lambda without mipmaps; with a LINEAR mip
+    // filter the blend weight x - d1 of levels d1, d1 + 1 (x = base + lambda) goes to 1 as x
+    // rises to d1 + 1, where level d1 + 1 takes over with weight 0: continuous across levels,
+    // constant past the last one and both LOD clamps, and from the magnification switch c = 0
+    // (weight x - base = lambda -> 0) down the base level alone. With c = 0.5 (LINEAR mag,
+    // NEAREST_MIPMAP_LINEAR) it jumps from the base level alone to weight 1/2 at 0.5; a
+    // NEAREST mip filter jumps at each level's edge. EWA ignores the filter choose_levels names.
+    if (!is_mipmapped(smp.min_filter)) return true;
+    return linear_between_levels(smp.min_filter) && magnification_switch(smp) == 0;
 }
 
 glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Level &level) {
@@ -183,14 +199,15 @@ namespace {
 // |r| <= ln2 / 2 (Cody and Waite's split ln2 = C1 + C2: C1 = 22713/32768 has 15 significant
 // bits, so k C1 is exact and x - k C1 exact by Sterbenz, fused or not; k C2 and the
 // difference round once, fused, 2 u |r| in r, 2 u relative in e^r). e^r by Taylor's series
-// to r^8: the remainder is below |r|^9 / 9! e^|r| < 2.82e-10, 3.98e-10 relative to
-// e^r >= 1/sqrt(2). Estrin's scheme, fused (one rounding per multiply-add), passes each term
-// c_i r^i through at most 16 roundings (r^8 carries 7), so the sum is within
+// to r^7: the remainder is below |r|^8 / 8! e^|r| < 7.30e-9 (|r| <= 0.34658), 1.033e-8
+// relative to e^r >= 1/sqrt(2). Estrin's scheme, fused (one rounding per multiply-add),
+// passes each term c_i r^i through at most 16 roundings, so the sum is within
 // 16 u sum |c_i r^i| <= 16 u e^|r|, 3.6e-15 relative to e^r >= e^-|r| (u = 2^-53). 2^k is
 // exact.
-// In all below 3.99e-10 < 2^-31 (4.66e-10); ref_stress_tests measures it against std::exp.
-// (Degree 8, not more: the weights need far less than double precision, see kEwaIdealError,
-// and each degree costs a multiply-add on every four texels.)
+// In all below 1.034e-8 < 2^-26 (1.49e-8); ref_stress_tests measures it against std::exp.
+// (Degree 7, not more: the weights need far less than double precision, see kEwaIdealError;
+// degree 8 took one squaring and one multiply-add more on the chain of every four texels,
+// and the ideal 2-3% longer on bench_throughput's plane.)
 #define GT_EWA_TARGET __attribute__((target("avx2,fma")))
 #define GT_EWA_INLINE __attribute__((target("avx2,fma"), always_inline)) inline
 GT_EWA_TARGET inline __m256d pair(double a, double b, __m256d r) { // a + b r, fused
@@ -203,14 +220,12 @@ GT_EWA_TARGET inline __m256d exp_ewa4(__m256d x) {
     const __m256d c1 = _mm256_set1_pd(0.693145751953125),
                   c2 = _mm256_set1_pd(1.4286068203094173e-6);
     const __m256d r = _mm256_fnmadd_pd(k, c2, _mm256_fnmadd_pd(k, c1, x));
-    // Estrin's scheme (short dependency chains): c0 + c1 r + ... + c8 r^8, c_i = 1 / i!.
+    // Estrin's scheme (short dependency chains): c0 + c1 r + ... + c7 r^7, c_i = 1 / i!.
     const __m256d r2 = _mm256_mul_pd(r, r), r4 = _mm256_mul_pd(r2, r2);
-    const __m256d r8 = _mm256_mul_pd(r4, r4);
     const __m256d s0 = _mm256_fmadd_pd(pair(1.0 / 2, 1.0 / 6, r), r2, pair(1, 1, r));
     const __m256d s1 =
         _mm256_fmadd_pd(pair(1.0 / 720, 1.0 / 5040, r), r2, pair(1.0 / 24, 1.0 / 120, r));
-    const __m256d t0 = _mm256_fmadd_pd(s1, r4, s0);
-    const __m256d p = _mm256_fmadd_pd(_mm256_set1_pd(1.0 / 40320), r8, t0);
+    const __m256d p = _mm256_fmadd_pd(s1, r4, s0);
     // 2^k: k + 1023 in the exponent field (k >= -3 for x in [-2, 0]; lanes outside it are
     // masked off by the caller, whatever this makes of them).
     const __m256i biased =
@@ -316,6 +331,7 @@ struct EwaKernel {
         // r^2 by the reciprocal: within 2 u of q / det, so e^(-2 r^2) within 4 u (r^2 <= 1),
         // relative (anisotropic.hpp counts it). Lanes not used may hold anything: the mask
         // zeroes them.
+        if (_mm256_testz_pd(use, use)) return; // no texel: adding zero weights changes no bit
         const __m256d w = _mm256_and_pd(use, exp_ewa4(_mm256_mul_pd(q, minus_two_inv_det)));
         weights = _mm256_add_pd(weights, w);
         const int i = i_lo + 4 * g;
@@ -497,13 +513,34 @@ void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const
     constexpr int kBatch = 32;
     EwaJob jobs[2 * kBatch];
     Color results[2 * kBatch];
-    double weight_b[kBatch];
+    double weight_b[kBatch], rho2[kBatch], lambda[kBatch];
+    // lambda' by lambda_from_rho_squared_fast_n (log2 in float, eight at a time) where the
+    // ideal is continuous in it: within kFastLambdaError of lambda_from_rho's, so the colour
+    // within 255 kFastLambdaError (kAnisotropicRowError, anisotropic.hpp). rho' in
+    // [2^-60, 2^60] only, so that rho'^2 is a normal float; elsewhere (and NaN) libm's, as the
+    // one-pixel path takes it.
+    const bool fast_lambda = anisotropic_continuous_in_lambda(smp);
+    constexpr double kSquarable = 0x1p60;
     for (int c0 = 0; c0 < n; c0 += kBatch) {
         const int m = std::min(kBatch, n - c0);
+        for (int k = 0; k < m; ++k) {
+            const double rho = anisotropic_rho(d[c0 + k], smp);
+            rho2[k] = rho * rho;
+            if (!fast_lambda || !(rho >= 1 / kSquarable && rho <= kSquarable)) {
+                lambda[k] = lambda_from_rho(rho, smp);
+                rho2[k] = -1; // libm's lambda, kept below
+            }
+        }
+        if (fast_lambda) {
+            double fast[kBatch];
+            lambda_from_rho_squared_fast_n(rho2, m, smp, fast);
+            for (int k = 0; k < m; ++k)
+                if (rho2[k] >= 0) lambda[k] = fast[k];
+        }
         int count = 0;
         for (int k = 0; k < m; ++k) {
             const TexelDerivatives &dk = d[c0 + k];
-            const LevelChoice c = choose_levels(tex, smp, anisotropic_lambda(dk, smp));
+            const LevelChoice c = choose_levels(tex, smp, lambda[k]);
             // GL_CLAMP clamps the coordinate before it becomes a texel position (GL 2.1 3.8.8).
             const glm::dvec2 st(wrap_coordinate(smp.wrap_s, str[c0 + k].x),
                                 wrap_coordinate(smp.wrap_t, str[c0 + k].y));

@@ -66,6 +66,19 @@ double anisotropic_samples(const Footprint &f, double max_anisotropy);
 // lambda' = log2(Pmax / N') with bias and clamps (lod.hpp's lambda_from_rho); for N <= 1 it
 // is log2(Pmax) = log2(rho_exact), the isotropic lambda.
 double anisotropic_lambda(const TexelDerivatives &d, const Sampler &smp);
+// Its argument rho' = Pmax / N' (anisotropic_lambda is lambda_from_rho of it).
+double anisotropic_rho(const TexelDerivatives &d, const Sampler &smp);
+// Whether the ideal (sample_anisotropic) is a continuous function of lambda' for this sampler,
+// moving by at most 255 e for a change e of lambda' (anisotropic.cpp says why): no mipmaps,
+// or a LINEAR mip filter whose magnification switch is 0. Then sample_anisotropic_bordered_n
+// takes lambda' with log2 in float (lambda_from_rho_squared_fast_n, within kFastLambdaError).
+bool anisotropic_continuous_in_lambda(const Sampler &smp);
+// How far sample_anisotropic_bordered_n's colours may lie from sample_anisotropic's (8-bit
+// units): 0 where the ideal is not continuous in lambda' (the same bits); else lambda' within
+// kFastLambdaError moves the blend (1 - w) a + w b of two levels' values (each <= 255) by at
+// most 255 kFastLambdaError, plus both sides' roundings of the blend and of its weight
+// (x = base + lambda' and x - d1, x <= 2^11: 6 * 255 * 2^-53 + 2 * 255 * 2^-42 < 1e-9).
+constexpr double kAnisotropicRowError = 255 * kFastLambdaError + 1e-9;
 
 // J = d(u, v)/d(x, y) on level `level` (columns: d/dx, d/dy), from the base-level derivatives
 // and the sizes of both levels.
@@ -97,9 +110,9 @@ glm::dmat2 level_jacobian(const TexelDerivatives &d, const Level &base, const Le
 //   exact value relative to the exact weights, so the quotient is within
 //   (2 b / (1 - b) + u) * 255 of the exactly weighted average. ewa_level_exact is within the
 //   same with glibc's exp (< 1 ulp) for kEwaExpError. For n <= 2^20 texels on a level:
-//   255 * (2 * (2^-31 + 2^-33) + 2^-53) + 255 * (2 * (2^-52 + 2^-33) + 2^-53) < 3.6e-7 < 2^-21.
-//   The error grows by 255 * 2^-31 per 2^20 texels and stays far below the 0.5 of latitude at
-//   any n that fits in memory. ref_stress_tests checks both.
+//   255 * (2 * (2^-26 + 2^-33) / (1 - 2^-25) + 2^-53) + 255 * (2 * (2^-52 + 2^-33) + 2^-53)
+//   < 7.73e-6 < 2^-16 (1.53e-5). The error grows by 255 * 2^-31 per 2^20 texels and stays far
+//   below the 0.5 of latitude at any n that fits in memory. ref_stress_tests checks both.
 Color ewa_level(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
 Color ewa_level_exact(const Level &level, const Sampler &smp, glm::dvec2 p, const glm::dmat2 &J);
 // The kernel's cutoff: texel skipped where fl(q - det) > det 2^-53, for r^2 = q / det with
@@ -109,8 +122,8 @@ inline bool ewa_outside(double q, double det) {
 }
 // The kernel's exp, relative to e^x on [-2, 0] (derived in anisotropic.cpp), and its distance
 // from ewa_level_exact in 8-bit units for up to 2^20 texels on a level (derived above).
-constexpr double kEwaExpError = 1.0 / (1LL << 31);
-constexpr double kEwaIdealError = 1.0 / (1 << 21);
+constexpr double kEwaExpError = 1.0 / (1LL << 26);
+constexpr double kEwaIdealError = 1.0 / (1 << 16);
 // The kernel's exp on four values in [-2, 0] (for ref_stress_tests); false where the CPU has no
 // AVX2 and FMA (out untouched).
 bool ewa_exp4(const double *x, double *out);
@@ -124,8 +137,13 @@ Color sample_anisotropic(const Texture &tex, const Sampler &smp, glm::dvec3 str,
 // look up many pixels with one sampler (the border's conversion is per sampler).
 Color sample_anisotropic_bordered(const Texture &tex, const Sampler &smp, glm::dvec3 str,
                                   const TexelDerivatives &d);
-// The same for n lookups (out[k] from (s, t) = str[k], d[k]), bit for bit: a row of pixels,
-// whose independent EWA lookups the kernel takes two at a time.
+// The same for n lookups (out[k] from (s, t) = str[k], d[k]): a row of pixels, whose
+// independent EWA lookups the kernel takes two at a time. Bit for bit where the ideal is not
+// continuous in lambda' (anisotropic_continuous_in_lambda); where it is, lambda' by the float
+// log2 (eight at a time), within kAnisotropicRowError of sample_anisotropic. Its lambda' lies
+// within kFastLambdaError of the exact one, far inside the LOD latitude that
+// sample_anisotropic_range takes (kLodPrecision), so its levels and value lie in the bounds
+// as sample_anisotropic's do (docs/reference.md).
 void sample_anisotropic_bordered_n(const Texture &tex, const Sampler &smp, const glm::dvec2 *str,
                                    const TexelDerivatives *d, int n, Color *out);
 
