@@ -46,7 +46,7 @@
 namespace {
 
 constexpr int kTexture = 256;
-int g_size = 512; // the frame's side; --quick makes it 64
+int g_size = 512;     // the frame's side; --quick makes it 64
 std::string g_filter; // --filter: the one case to run; empty: all
 
 struct FilterCase {

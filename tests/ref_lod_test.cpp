@@ -170,8 +170,9 @@ TEST(Lod, FastLambdaWithinItsDerivedError) {
         constexpr int kCount = 19; // two groups of eight and three left over
         double rho2[kCount], lambda[kCount];
         for (int k = 0; k < kCount; ++k) {
-            const double m = trial % 7 == 0 ? 1.4142135623730951 * (1 + (mantissa(rng) - 1.5) * 1e-6)
-                                            : mantissa(rng);
+            const double m = trial % 7 == 0
+                                 ? 1.4142135623730951 * (1 + (mantissa(rng) - 1.5) * 1e-6)
+                                 : mantissa(rng);
             rho2[k] = std::ldexp(m, static_cast<int>(exponent(rng)));
         }
         if (trial % 50 == 0) rho2[trial % 16] = trial % 100 ? 0.0 : HUGE_VAL;

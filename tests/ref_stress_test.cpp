@@ -164,7 +164,8 @@ TEST(Stress, ProjectiveIdealWithinItsDerivedErrorOfSampleLod) {
         ProjectiveMap map; // Q from 1 to about 1 + 6 across the window: lambda climbs with it
         const double spread = std::exp2(trial % 8 - 3);
         map.q = {unit(rng) * 2.0 / kSize, (3 + unit(rng)) / kSize, 1};
-        map.s = {spread * (1 + unit(rng) * 0.3) / kSize, spread * unit(rng) * 0.2 / kSize, unit(rng)};
+        map.s = {spread * (1 + unit(rng) * 0.3) / kSize, spread * unit(rng) * 0.2 / kSize,
+                 unit(rng)};
         map.t = {spread * unit(rng) * 0.2 / kSize, spread * (3 + unit(rng)) / kSize, unit(rng)};
         for (int min_filter : min_filters)
             for (int mag_filter : kFilters) {
@@ -198,7 +199,8 @@ TEST(Stress, ProjectiveIdealWithinItsDerivedErrorOfSampleLod) {
             }
     }
     EXPECT_EQ(pixels, 24L * 6 * 2 * kSize * kSize);
-    EXPECT_EQ(fast_lambda, 24L * 2); // LINEAR_MIPMAP_LINEAR + LINEAR, NEAREST_MIPMAP_LINEAR + NEAREST
+    EXPECT_EQ(fast_lambda,
+              24L * 2); // LINEAR_MIPMAP_LINEAR + LINEAR, NEAREST_MIPMAP_LINEAR + NEAREST
     std::printf("projective ideal: worst %.3g of %.3g\n", worst, kProjectiveIdealError);
 }
 

@@ -95,8 +95,7 @@ class Expectation {
 
         static constexpr std::uint32_t kIndexLimit = (1u << 30) - 1; // indices below it
         Source() = default;
-        Source(Kind k, std::uint32_t index)
-            : bits(static_cast<std::uint32_t>(k) << 30 | index) {}
+        Source(Kind k, std::uint32_t index) : bits(static_cast<std::uint32_t>(k) << 30 | index) {}
         Kind kind() const { return static_cast<Kind>(bits >> 30); }
         std::uint32_t model() const { return bits & kIndexLimit; } // a model's or a label's
     };

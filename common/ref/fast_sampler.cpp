@@ -355,8 +355,8 @@ __attribute__((target("avx2"))) inline bool FastTexture2D::sample8(const double 
     return true;
 }
 
-__attribute__((target("avx2"), always_inline)) inline void
-FastTexture2D::store8(const Linear8 &v, Color *out) const {
+__attribute__((target("avx2"), always_inline)) inline void FastTexture2D::store8(const Linear8 &v,
+                                                                                 Color *out) const {
     for (int half = 0; half < 2; ++half) { // channel registers to Colors
         __m128 p[4];
         for (int c = 0; c < 4; ++c)

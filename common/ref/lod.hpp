@@ -108,8 +108,7 @@ constexpr double kFastLambdaError = 1.0 / 4194304; // 2^-22
 // not or where a rho^2 is out of float's normal range. For an ideal that is continuous in
 // lambda (FastTexture2D::continuous_in_lambda), where an error e in lambda moves the colour by
 // at most 255 e.
-void lambda_from_rho_squared_fast_n(const double *rho2, int n, const Sampler &smp,
-                                    double *lambda);
+void lambda_from_rho_squared_fast_n(const double *rho2, int n, const Sampler &smp, double *lambda);
 
 struct LodRange {
     double lo, hi;

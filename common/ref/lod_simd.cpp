@@ -81,9 +81,8 @@ __attribute__((target("avx2"))) bool lambda8_float(const double *x, const Sample
     const __m256i bits = _mm256_castps_si256(v);
     // The biased exponent (the sign bit set makes it >= 256: negative zero and NaNs fall back).
     const __m256i biased = _mm256_srli_epi32(bits, 23);
-    const __m256i special =
-        _mm256_or_si256(_mm256_cmpeq_epi32(biased, _mm256_setzero_si256()),
-                        _mm256_cmpgt_epi32(biased, _mm256_set1_epi32(254)));
+    const __m256i special = _mm256_or_si256(_mm256_cmpeq_epi32(biased, _mm256_setzero_si256()),
+                                            _mm256_cmpgt_epi32(biased, _mm256_set1_epi32(254)));
     if (!_mm256_testz_si256(special, special)) return false;
     __m256 m = _mm256_castsi256_ps(_mm256_or_si256(
         _mm256_and_si256(bits, _mm256_set1_epi32(0x007fffff)), _mm256_set1_epi32(0x3f800000)));
@@ -116,8 +115,7 @@ __attribute__((target("avx2"))) bool lambda8_float(const double *x, const Sample
 } // namespace
 #endif
 
-void lambda_from_rho_squared_fast_n(const double *rho2, int n, const Sampler &smp,
-                                    double *lambda) {
+void lambda_from_rho_squared_fast_n(const double *rho2, int n, const Sampler &smp, double *lambda) {
     int k = 0;
 #if GT_REF_AVX2_KERNELS
     if (cpu_has_avx2())

@@ -26,9 +26,10 @@ constexpr int kRowChunk = 64;
 // rho^2 (GL's rho = max(|dx|, |dy|) in texels, squared): map.at and map.derivatives inlined.
 // Compiled twice, for baseline x86-64 and for AVX2 (no FMA: the same roundings, so the same
 // bits; the AVX2 clone takes four pixels per instruction where baseline takes two).
-__attribute__((always_inline)) inline void
-row_coordinates_body(const ProjectiveMap &map, glm::ivec3 size, double py, int c0, int n, bool lod,
-                     double *s, double *t, double *rho2) {
+__attribute__((always_inline)) inline void row_coordinates_body(const ProjectiveMap &map,
+                                                                glm::ivec3 size, double py, int c0,
+                                                                int n, bool lod, double *s,
+                                                                double *t, double *rho2) {
     const double w = size.x, h = size.y;
     double inv_q[kRowChunk];
     for (int k = 0; k < n; ++k) {
@@ -55,10 +56,9 @@ void row_coordinates(const ProjectiveMap &map, glm::ivec3 size, double py, int c
 }
 
 #if GT_REF_AVX2_KERNELS
-__attribute__((target("avx2"))) void row_coordinates_avx2(const ProjectiveMap &map,
-                                                          glm::ivec3 size, double py, int c0,
-                                                          int n, bool lod, double *s, double *t,
-                                                          double *rho2) {
+__attribute__((target("avx2"))) void row_coordinates_avx2(const ProjectiveMap &map, glm::ivec3 size,
+                                                          double py, int c0, int n, bool lod,
+                                                          double *s, double *t, double *rho2) {
     row_coordinates_body(map, size, py, c0, n, lod, s, t, rho2);
 }
 #else
