@@ -26,6 +26,12 @@ namespace {
 const int kWraps[] = {GL_REPEAT, GL_MIRRORED_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE,
                       GL_CLAMP_TO_BORDER};
 const int kFilters[] = {GL_NEAREST, GL_LINEAR};
+const int kMinFilters[] = {GL_NEAREST,
+                           GL_LINEAR,
+                           GL_NEAREST_MIPMAP_NEAREST,
+                           GL_LINEAR_MIPMAP_NEAREST,
+                           GL_NEAREST_MIPMAP_LINEAR,
+                           GL_LINEAR_MIPMAP_LINEAR};
 
 double unit_angle(std::mt19937 &rng) {
     return std::uniform_real_distribution<double>(0, 6.283185307179586)(rng);
@@ -98,12 +104,6 @@ TEST(Stress, FastIdealEqualsTheGenericSampler) {
     // double, its LINEAR lerps in float, so they agree to kFastIdealError (2^-13, derived in
     // fast_sampler.hpp from the float lerps' roundings).
     std::mt19937 rng(3);
-    const int min_filters[] = {GL_NEAREST,
-                               GL_LINEAR,
-                               GL_NEAREST_MIPMAP_NEAREST,
-                               GL_LINEAR_MIPMAP_NEAREST,
-                               GL_NEAREST_MIPMAP_LINEAR,
-                               GL_LINEAR_MIPMAP_LINEAR};
     std::uniform_real_distribution<double> coord(-3, 3), lod(-2, 8);
     long cases = 0;
     // The base format decides how the border converts (border_as_texel), so each size comes in
@@ -114,7 +114,7 @@ TEST(Stress, FastIdealEqualsTheGenericSampler) {
         const Texture tex = *gt::random_tiles::random_mip_texture(rng, formats[format_index++],
                                                                   size, std::max(1, size / 2));
         for (int wrap : kWraps)
-            for (int min_filter : min_filters)
+            for (int min_filter : kMinFilters)
                 for (int mag_filter : kFilters) {
                     Sampler smp;
                     smp.wrap_s = wrap;
@@ -149,12 +149,6 @@ TEST(Stress, ProjectiveIdealWithinItsDerivedErrorOfSampleLod) {
     const Texture tex =
         *gt::random_tiles::random_mip_texture(rng, GL_RGBA, 64, 64); // REPEAT needs 2^n
     const auto shared = std::make_shared<const Texture>(tex);
-    const int min_filters[] = {GL_NEAREST,
-                               GL_LINEAR,
-                               GL_NEAREST_MIPMAP_NEAREST,
-                               GL_LINEAR_MIPMAP_NEAREST,
-                               GL_NEAREST_MIPMAP_LINEAR,
-                               GL_LINEAR_MIPMAP_LINEAR};
     const int wraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_MIRRORED_REPEAT, GL_CLAMP_TO_BORDER};
     constexpr int kSize = 48;
     std::uniform_real_distribution<double> unit(-1, 1);
@@ -167,7 +161,7 @@ TEST(Stress, ProjectiveIdealWithinItsDerivedErrorOfSampleLod) {
         map.s = {spread * (1 + unit(rng) * 0.3) / kSize, spread * unit(rng) * 0.2 / kSize,
                  unit(rng)};
         map.t = {spread * unit(rng) * 0.2 / kSize, spread * (3 + unit(rng)) / kSize, unit(rng)};
-        for (int min_filter : min_filters)
+        for (int min_filter : kMinFilters)
             for (int mag_filter : kFilters) {
                 Sampler smp;
                 smp.min_filter = min_filter;
