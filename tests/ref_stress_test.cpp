@@ -552,9 +552,12 @@ TEST(Stress, FastIdealOfManyPointsEqualsOnePointAtATime) {
                             for (int k = 0; k < kPoints; ++k) {
                                 s[k] = coord(rng);
                                 t[k] = coord(rng);
-                                // Every other group of 8 shares one lambda (one level pair), the
-                                // rest pick theirs.
-                                lambda[k] = (k / 8) % 2 && k % 8 ? lambda[k - 1] : lod(rng);
+                                // The first four groups of 8 and every other one after them
+                                // share one lambda each (one level pair: the kernel; two such
+                                // groups in a row, the two-group trilinear kernel), the rest
+                                // pick theirs.
+                                lambda[k] =
+                                    (k < 32 || (k / 8) % 2) && k % 8 ? lambda[k - 1] : lod(rng);
                             }
                             Color out[kPoints];
                             fast.sample_n(s, t, lambda, kPoints, out);
@@ -574,6 +577,45 @@ TEST(Stress, FastIdealOfManyPointsEqualsOnePointAtATime) {
 // Where GL leaves the result unspecified (a cube map's r = 0, a sphere map's singular
 // reflection: NaN coordinates; rho = 0 or infinite), the reference's ideal and bounds stay
 // finite: any texel of the levels the filters read, their middle as the ideal.
+TEST(Stress, TwoGroupTrilinearKernelEqualsOnePointAtATime) {
+    // Under LINEAR_MIPMAP_LINEAR, sample_n takes two groups of 8 at once where both groups'
+    // lambdas each pick one level pair: bit-identical to sample, for pairs of groups on the
+    // same or different levels, and where the second group spans two pairs (then the groups
+    // of 8 take it).
+    std::mt19937 rng(21);
+    const Texture tex = *gt::random_tiles::random_mip_texture(rng, GL_RGBA, 64, 64);
+    std::uniform_real_distribution<double> coord(-3, 3), within(0.05, 0.95);
+    for (int wrap : {GL_REPEAT, GL_CLAMP_TO_EDGE}) {
+        Sampler smp;
+        smp.min_filter = GL_LINEAR_MIPMAP_LINEAR;
+        smp.wrap_s = smp.wrap_t = wrap;
+        const FastTexture2D fast(tex, smp);
+        ASSERT_TRUE(fast.kernel_applies());
+        for (int trial = 0; trial < 200; ++trial) {
+            constexpr int kPoints = 53;
+            double s[kPoints], t[kPoints], lambda[kPoints];
+            const int level[2] = {static_cast<int>(rng() % 5), static_cast<int>(rng() % 5)};
+            for (int k = 0; k < kPoints; ++k) {
+                s[k] = coord(rng);
+                t[k] = coord(rng);
+                const int group = k / 8;
+                // Groups 0 and 1 on one level pair each; in every fourth trial group 1 spans
+                // two pairs.
+                const bool spans = trial % 4 == 0 && group == 1 && k % 2;
+                lambda[k] =
+                    group < 2 ? level[group] + (spans ? 1 : 0) + within(rng) : 5.5 * within(rng);
+            }
+            Color out[kPoints];
+            fast.sample_n(s, t, lambda, kPoints, out);
+            for (int k = 0; k < kPoints; ++k) {
+                const Color one = fast.sample(s[k], t[k], lambda[k]);
+                for (int c = 0; c < 4; ++c)
+                    ASSERT_EQ(out[k][c], one[c]) << "trial " << trial << " point " << k;
+            }
+        }
+    }
+}
+
 TEST(Stress, NoNanOrInfWhereGlLeavesTheResultUnspecified) {
     std::mt19937 rng(5);
     const Texture tex = *gt::random_tiles::random_mip_texture(rng, GL_RGBA, 8, 8);
