@@ -477,17 +477,29 @@ sample_lod_range_2d(const Texture &tex, const Sampler &smp, int face, glm::dvec3
 } // namespace
 #endif
 
+#if GT_REF_AVX2_KERNELS
+namespace {
+// The fused 2D path where it applies (a 2D texture, AVX2, no NaN): true, with its range in r.
+bool fused_2d_range(const Texture &tex, const Sampler &sampler, int face, glm::dvec3 str,
+                    double lambda_lo, double lambda_hi, glm::dvec3 coord_error, bool rounded,
+                    ColorRange &r) {
+    if (tex.dimensions() != 2 || !cpu_has_avx2()) return false;
+    Sampler scratch;
+    const Sampler &smp = texel_border_sampler(tex, sampler, scratch);
+    if (undefined_lookup(str, 2, lambda_lo, lambda_hi)) return false;
+    r = sample_lod_range_2d(tex, smp, face, str, lambda_lo, lambda_hi, coord_error, rounded);
+    return true;
+}
+} // namespace
+#endif
+
 ColorRange sample_lod_range_unrounded(const Texture &tex, const Sampler &sampler, int face,
                                       glm::dvec3 str, double lambda_lo, double lambda_hi,
                                       glm::dvec3 coord_error) {
 #if GT_REF_AVX2_KERNELS
-    if (tex.dimensions() == 2 && cpu_has_avx2()) {
-        Sampler scratch;
-        const Sampler &smp = texel_border_sampler(tex, sampler, scratch);
-        if (!undefined_lookup(str, 2, lambda_lo, lambda_hi))
-            return sample_lod_range_2d(tex, smp, face, str, lambda_lo, lambda_hi, coord_error,
-                                       false);
-    }
+    ColorRange r;
+    if (fused_2d_range(tex, sampler, face, str, lambda_lo, lambda_hi, coord_error, false, r))
+        return r;
 #endif
     return sample_lod_range_unrounded_generic(tex, sampler, face, str, lambda_lo, lambda_hi,
                                               coord_error);
@@ -507,13 +519,9 @@ ColorRange sample_lod_range_2d_bordered(const Texture &tex, const Sampler &borde
 ColorRange sample_lod_range(const Texture &tex, const Sampler &sampler, int face, glm::dvec3 str,
                             double lambda_lo, double lambda_hi, glm::dvec3 coord_error) {
 #if GT_REF_AVX2_KERNELS
-    if (tex.dimensions() == 2 && cpu_has_avx2()) {
-        Sampler scratch;
-        const Sampler &smp = texel_border_sampler(tex, sampler, scratch);
-        if (!undefined_lookup(str, 2, lambda_lo, lambda_hi))
-            return sample_lod_range_2d(tex, smp, face, str, lambda_lo, lambda_hi, coord_error,
-                                       true);
-    }
+    ColorRange r;
+    if (fused_2d_range(tex, sampler, face, str, lambda_lo, lambda_hi, coord_error, true, r))
+        return r;
 #endif
     return widened(sample_lod_range_unrounded_generic(tex, sampler, face, str, lambda_lo, lambda_hi,
                                                       coord_error),
