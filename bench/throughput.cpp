@@ -354,7 +354,7 @@ int main(int argc, char **argv) try {
                     f.name, one.seconds / all.seconds, one.cpu_seconds / all.cpu_seconds,
                     all.cpu_seconds / all.seconds, one.cpu_seconds / one.seconds);
     }
-    std::printf("wrote %s (plot: bench/plot.py throughput %s)\n", csv.c_str(), csv.c_str());
+    std::printf("wrote %s (plot: bench/plot.py throughput %s)\n", csv.c_str(), dir.c_str());
     return out ? 0 : 1;
 } catch (const std::exception &e) {
     std::fprintf(stderr, "bench_throughput: %s\n", e.what());
