@@ -415,11 +415,6 @@ struct Lookup2D {
     }
 };
 
-// filter_arithmetic (sampling.cpp), inline.
-inline double arithmetic_of(int filter) {
-    return filter == GL_LINEAR ? kLinearArithmetic : kNearestArithmetic;
-}
-
 __attribute__((target("avx2"))) inline ColorRange finished(const Range4 &r, bool rounded) {
     ColorRange out;
     const Range4 w = rounded ? widened4(r, kFramebufferRounding) : r;
@@ -428,7 +423,9 @@ __attribute__((target("avx2"))) inline ColorRange finished(const Range4 &r, bool
 }
 
 // sample_lod_range_unrounded_generic's body after its undefined-lookup test, for dims 2;
-// rounded: widened by kFramebufferRounding, as sample_lod_range widens it.
+// rounded: widened by kFramebufferRounding, as sample_lod_range widens it. Its level choices
+// repeat the generic body's on purpose: the generic body stays the oracle that
+// SamplingRange.Fused2DPathEqualsTheGenericPathBitForBit compares this one with.
 __attribute__((target("avx2"))) ColorRange
 sample_lod_range_2d(const Texture &tex, const Sampler &smp, int face, glm::dvec3 str,
                     double lambda_lo, double lambda_hi, glm::dvec3 coord_error, bool rounded) {
@@ -437,12 +434,13 @@ sample_lod_range_2d(const Texture &tex, const Sampler &smp, int face, glm::dvec3
     const double c = magnification_switch(smp);
     Range4 r{_mm256_set1_pd(HUGE_VAL), _mm256_set1_pd(-HUGE_VAL)};
     if (lambda_lo <= c)
-        include4(r, widened4(k.level_range(base, smp.mag_filter), arithmetic_of(smp.mag_filter)));
+        include4(r,
+                 widened4(k.level_range(base, smp.mag_filter), filter_arithmetic(smp.mag_filter)));
     const double min_switch = 0.0;
     if (lambda_hi <= min_switch) return finished(r, rounded);
     const double lo = std::max(lambda_lo, min_switch);
     const int filter = level_filter(smp.min_filter);
-    const double arithmetic = arithmetic_of(filter);
+    const double arithmetic = filter_arithmetic(filter);
     if (!is_mipmapped(smp.min_filter)) {
         include4(r, widened4(k.level_range(base, filter), arithmetic));
         return finished(r, rounded);

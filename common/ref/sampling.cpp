@@ -342,10 +342,6 @@ ColorRange filter_level_range_at(const Level &level, const Sampler &smp, int dim
 }
 } // namespace
 
-double filter_arithmetic(int filter) {
-    return filter == GL_LINEAR ? kLinearArithmetic : kNearestArithmetic;
-}
-
 Color sample_nearest(const Level &tex, const Sampler &smp, double s, double t) {
     return filter_nearest(tex, smp, 2, {s, t, 0});
 }

@@ -3,6 +3,8 @@
 // between two levels in filter.hpp), and the interval of results over sub-texel precision.
 #pragma once
 
+#include "gl_tokens.hpp"
+#include "precision.hpp"
 #include "texture.hpp"
 #include "wrap.hpp"
 
@@ -87,8 +89,11 @@ ColorRange filter_level_range_by_search(const Level &level, const Sampler &smp, 
                                         int filter, glm::dvec3 str,
                                         glm::dvec3 coord_error = glm::dvec3(0.0));
 
-// The arithmetic slack of one level's filter, 8-bit units (precision.hpp).
-double filter_arithmetic(int filter);
+// The arithmetic slack of one level's filter, 8-bit units (precision.hpp); inline, since the
+// fused 2D bounds (filter.cpp) take it per level.
+inline double filter_arithmetic(int filter) {
+    return filter == GL_LINEAR ? kLinearArithmetic : kNearestArithmetic;
+}
 
 // 2D conveniences on one level.
 Color sample_nearest(const Level &tex, const Sampler &smp, double s, double t);
