@@ -7,7 +7,8 @@ add_library(gltexlab_ref STATIC
   ref/anisotropic.cpp ref/llvmpipe_arithmetic.cpp ref/llvmpipe_profile.cpp ref/screen_quad.cpp
   ref/fast_sampler.cpp ref/scene.cpp ref/projective.cpp ref/c_api.cpp ref/c_api_scene.cpp
   ref/lighting.cpp ref/procedural.cpp ref/c_api_procedural.cpp ref/blend.cpp ref/quad_layer.cpp
-  ref/c_api_blend.cpp ref/row_pool.cpp)
+  ref/c_api_blend.cpp ref/row_pool.cpp
+  ref/freed_memory.cpp)
 target_include_directories(gltexlab_ref PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(gltexlab_ref PUBLIC glm::glm Threads::Threads)
 target_compile_options(gltexlab_ref PRIVATE ${GLTEXLAB_WARNINGS})

@@ -1,5 +1,6 @@
 // The one main() of every demo executable: parse the command line, then a window or headless.
 #include "cli.hpp"
+#include "ref/freed_memory.hpp"
 #include "headless.hpp"
 #include "variants.hpp"
 #include "window.hpp"
@@ -39,6 +40,8 @@ int main(int argc, char **argv) {
     // A file-size limit (ulimit -f) then fails the write with EFBIG, which is reported and
     // named, instead of killing the process.
     signal(SIGXFSZ, SIG_IGN);
+    // Variant after variant allocates the same images and buffers: keep the memory.
+    gt::ref::keep_freed_memory();
     try {
         gt::validate_demo(demo);
         const gt::Settings settings = gt::parse_command_line(demo, argc, argv);
