@@ -3,6 +3,7 @@
 // the worst pixel's value came from, and PNG round trips that replace files atomically.
 #include "image.hpp"
 #include "ref/expectation.hpp"
+#include "ref/freed_memory.hpp"
 #include "ref/gl_tokens.hpp"
 #include "ref/precision.hpp"
 #include "ref/scene.hpp"
@@ -11,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -18,6 +20,10 @@
 #include <random>
 #include <set>
 #include <vector>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 using namespace gt;
 
@@ -93,6 +99,51 @@ TEST(Verify, UnsetPixelsFail) {
     const Verdict v = verify(e, Image(4, 4));
     EXPECT_FALSE(v.pass());
     EXPECT_EQ(v.unset, 16);
+}
+
+namespace {
+// One colour everywhere: a model that writes every pixel of its region.
+class Flat : public ref::PixelModel {
+  public:
+    explicit Flat(double v) : c_(v) {}
+    ref::Color ideal(int, int) const override { return c_; }
+    ref::ColorRange bounds(int, int) const override { return {c_, c_}; }
+
+  private:
+    ref::Color c_;
+};
+} // namespace
+
+TEST(Expectation, UnsetPixelsReadZeroAndTheIdealStartsOnACacheLine) {
+    // The ideal image is raw storage (not zeroed): an unset pixel must still read as zero,
+    // whatever the memory held, and a set pixel what was set. glibc's M_PERTURB fills every
+    // block malloc hands out with a non-zero byte (blocks from the heap: keep_freed_memory puts
+    // 8 MiB there, as the demos do), so raw storage read as a colour is not zero here.
+    ref::keep_freed_memory();
+#if defined(__GLIBC__)
+    mallopt(M_PERTURB, 0x5a);
+#endif
+    ref::Expectation e(512, 512);
+#if defined(__GLIBC__)
+    mallopt(M_PERTURB, 0);
+#endif
+    e.set_color(0, 0, ref::Color(1, 2, 3, 4));
+    e.set_model(5, 5, 2, 2, std::make_shared<Flat>(9.0));
+    for (int y = 0; y < 512; ++y)
+        for (int x = 0; x < 512; ++x) {
+            const bool in_model = x >= 5 && x < 7 && y >= 5 && y < 7;
+            const ref::Color want = x == 0 && y == 0 ? ref::Color(1, 2, 3, 4)
+                                    : in_model       ? ref::Color(9.0)
+                                                     : ref::Color(0.0);
+            ASSERT_EQ(e.ideal(x, y), want) << x << ", " << y;
+        }
+    // The first pixel on a 64-byte line: at malloc's 16 bytes, every other pixel's 32-byte
+    // store straddled two lines where the block happened to start at 16 mod 32.
+    for (int w : {1, 3, 17, 512}) {
+        ref::Expectation one(w, 2);
+        one.set_color(0, 0, ref::Color(0.0));
+        EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&one.ideal(0, 0)) % 64, 0u) << w << " wide";
+    }
 }
 
 namespace {

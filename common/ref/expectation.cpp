@@ -11,10 +11,18 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
+#include <mutex>
+#include <new>
 #include <stdexcept>
 #include <string>
 #include <thread>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+#include <sys/mman.h>
 
 #if GT_REF_AVX2_KERNELS
 #include <immintrin.h>
@@ -30,9 +38,79 @@ void set_ideal_threads(int threads) {
     g_ideal_threads = std::clamp(threads, 0, 8);
 }
 
+namespace {
+constexpr size_t kIdealAlignment = 64;         // a cache line
+constexpr size_t kHugePage = size_t(2) << 20;  // x86-64's transparent huge page
+constexpr size_t kPooledBlocks = 4;            // freed large ideals kept for the next ones
+
+static_assert(std::is_trivially_default_constructible_v<Color> &&
+                  std::is_trivially_destructible_v<Color>,
+              "the ideal image is raw, unwritten storage (see ideal_)");
+
+// Large ideals (from 4 MiB: a 512x512 image is 8 MiB) live in huge pages, asked for with
+// MADV_HUGEPAGE, and a freed one is kept for the next expectation of its size. In 4 KiB pages
+// a frame's 2048 pages each cost a TLB miss, whose page walk under virtualisation (two levels
+// of page tables) made the trilinear ideal twice as slow (10.3 against 4.9 ms a 512x512 frame,
+// one thread, on the 2-core VM of docs/benchmark.md), by which physical pages a process got.
+// Kept, a block's pages are faulted in once per process, not once per variant.
+struct LargeBlocks {
+    std::mutex mutex;
+    std::vector<std::pair<void *, size_t>> free; // block, bytes
+};
+LargeBlocks &large_blocks() {
+    static LargeBlocks *blocks = new LargeBlocks; // never destroyed: freed during exit
+    return *blocks;
+}
+
+size_t ideal_bytes(int width, int height) {
+    if (width < 0 || height < 0) throw std::invalid_argument("reference: negative image size");
+    const size_t pixels = static_cast<size_t>(width) * static_cast<size_t>(height);
+    if (pixels > (SIZE_MAX - kHugePage) / sizeof(Color)) throw std::bad_alloc();
+    const size_t bytes = pixels * sizeof(Color);
+    const size_t unit = bytes >= 2 * kHugePage ? kHugePage : kIdealAlignment;
+    // aligned_alloc wants a multiple of the alignment; at least one line for an empty image.
+    return std::max(unit, (bytes + unit - 1) / unit * unit);
+}
+
+Color *allocate_ideal(size_t bytes) {
+    const bool large = bytes >= 2 * kHugePage;
+    if (large) {
+        LargeBlocks &blocks = large_blocks();
+        const std::lock_guard<std::mutex> lock(blocks.mutex);
+        for (auto it = blocks.free.begin(); it != blocks.free.end(); ++it)
+            if (it->second == bytes) {
+                void *p = it->first;
+                blocks.free.erase(it);
+                return static_cast<Color *>(p);
+            }
+    }
+    void *p = std::aligned_alloc(large ? kHugePage : kIdealAlignment, bytes);
+    if (!p) throw std::bad_alloc();
+#if defined(MADV_HUGEPAGE)
+    if (large) madvise(p, bytes, MADV_HUGEPAGE); // advice: without it, 4 KiB pages still work
+#endif
+    return static_cast<Color *>(p);
+}
+} // namespace
+
+void Expectation::FreeAligned::operator()(Color *p) const {
+    if (bytes >= 2 * kHugePage) {
+        LargeBlocks &blocks = large_blocks();
+        const std::lock_guard<std::mutex> lock(blocks.mutex);
+        if (blocks.free.size() < kPooledBlocks) {
+            blocks.free.emplace_back(p, bytes);
+            return;
+        }
+    }
+    std::free(p);
+}
+
 Expectation::Expectation(int width, int height)
-    : width_(width), height_(height), ideal_(static_cast<size_t>(width) * height),
-      source_(ideal_.size()) {}
+    : width_(width), height_(height),
+      ideal_(nullptr, FreeAligned{ideal_bytes(width, height)}),
+      source_(static_cast<size_t>(width) * static_cast<size_t>(height)) {
+    ideal_.reset(allocate_ideal(ideal_.get_deleter().bytes));
+}
 
 void Expectation::check(int x, int y) const {
     if (x < 0 || y < 0 || x >= width_ || y >= height_)

@@ -79,7 +79,11 @@ class Expectation {
     void set_model(int x0, int y0, int w, int h, std::shared_ptr<const PixelModel> model);
 
     bool is_set(int x, int y) const { return source_[index(x, y)].kind() != Kind::unset; }
-    const Color &ideal(int x, int y) const { return ideal_[index(x, y)]; }
+    // An unset pixel's ideal is zero (its storage is never written, see ideal_).
+    const Color &ideal(int x, int y) const {
+        static const Color unset(0.0);
+        return is_set(x, y) ? ideal_[index(x, y)] : unset;
+    }
     // The bytes a conforming implementation may write at (x, y), per channel, inclusive.
     void byte_bounds(int x, int y, glm::u8vec4 &lo, glm::u8vec4 &hi) const;
     // What (x, y)'s value comes from ("clear colour (0.3, 0.3, 0.3, 1)", a texture unit and
@@ -103,7 +107,16 @@ class Expectation {
     void check(int x, int y) const;
 
     int width_, height_;
-    std::vector<Color> ideal_;
+    // Aligned to a cache line (a Color is 32 bytes: at malloc's 16 bytes every other pixel's
+    // store would straddle two lines), from 4 MiB in huge pages and kept for the next
+    // expectation of its size when freed (expectation.cpp says why). Not zeroed: a frame's
+    // models write every pixel they cover, and an unset pixel's ideal is never read (ideal()
+    // answers zero); zeroing 8 MiB on one thread cost a tenth of a trilinear ideal.
+    struct FreeAligned {
+        size_t bytes = 0;
+        void operator()(Color *p) const;
+    };
+    std::unique_ptr<Color[], FreeAligned> ideal_;
     std::vector<Source> source_;
     std::vector<std::shared_ptr<const PixelModel>> models_;
     std::vector<std::string> labels_{std::string()}; // colour sources; 0: none given
