@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <memory>
@@ -40,6 +41,25 @@ TEST(RowPool, EveryRowExactlyOnceOnAnyThreadCount) {
                 ASSERT_EQ(counts[static_cast<size_t>(row)], 1)
                     << "row " << row << " of " << rows << " on " << threads << " threads";
         }
+}
+
+TEST(RowPool, RowsGoOutInLongRunsNotFourAtATimeInTurn) {
+    // A quarter of what is left at each take on two threads (at least 4 rows): 512 rows go out
+    // in 17 takes whatever the timing, so each thread's rows are mostly consecutive (its cache
+    // holds the texels of the row above). Four rows at a time, in turn, made up to 128 runs.
+    // A run: consecutive rows on one thread; there are at most as many as takes.
+    // Each row takes about 20 us (10 ms in all), so that both threads get rows to take.
+    std::vector<std::thread::id> by(512);
+    run_rows(512, 2, [&](int row) {
+        const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(20);
+        while (std::chrono::steady_clock::now() < until) {
+        }
+        by[static_cast<size_t>(row)] = std::this_thread::get_id();
+    });
+    int runs = 1;
+    for (size_t row = 1; row < by.size(); ++row)
+        runs += by[row] != by[row - 1];
+    EXPECT_LE(runs, 24);
 }
 
 TEST(RowPool, ARowsExceptionReachesTheCallerAndThePoolStaysUsable) {

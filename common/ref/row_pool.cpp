@@ -15,9 +15,12 @@
 namespace gt::ref {
 
 namespace {
-// Rows taken at once: few enough that the last ones even out, enough that the shared counter
-// is not touched per row.
-constexpr int kRowsPerTake = 4;
+// Rows taken at once: a share of what is left (guided scheduling), so that each thread's rows
+// are mostly consecutive, whose texels its own cache still holds from the row above (four
+// rows at a time, interleaved, cost the trilinear ideal a tenth on two cores: each row's
+// texels were in the other core's cache); at least kMinRowsPerTake, so that the last ones
+// even out and the shared counter is not touched per row.
+constexpr int kMinRowsPerTake = 4;
 
 class RowPool {
   public:
@@ -72,9 +75,12 @@ class RowPool {
 
     void take_rows() {
         for (;;) {
-            const int first = next_.fetch_add(kRowsPerTake);
-            if (first >= rows_) return;
-            for (int row = first; row < std::min(rows_, first + kRowsPerTake); ++row) {
+            int first = next_.load(std::memory_order_relaxed), take = 0;
+            do {
+                if (first >= rows_) return;
+                take = std::max(kMinRowsPerTake, (rows_ - first) / (2 * (wanted_ + 1)));
+            } while (!next_.compare_exchange_weak(first, first + take));
+            for (int row = first; row < std::min(rows_, first + take); ++row) {
                 try {
                     (*work_)(row);
                 } catch (...) {
