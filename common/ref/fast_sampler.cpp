@@ -265,6 +265,26 @@ struct FastTexture2D::Gathered8 {
     __m256 a, b;     // the fractions along s and t
 };
 
+namespace {
+// Where every point's texel i + 1 is the next word after texel i (no wrap between them), the
+// two words of each point come in one 64-bit load: eight loads for sixteen words, where two
+// gathers took sixteen. Point k's words are first[k] and second[k].
+__attribute__((target("avx2"), always_inline)) inline void
+load_pairs8(const int *texels, __m256i index, __m256i &first, __m256i &second) {
+    alignas(32) int at[8];
+    _mm256_store_si256(reinterpret_cast<__m256i *>(at), index);
+    auto two = [&](int a, int b) { // [first a, second a, first b, second b]
+        const __m128d lo = _mm_castsi128_pd(
+            _mm_loadl_epi64(reinterpret_cast<const __m128i *>(texels + at[a])));
+        return _mm_castpd_ps(_mm_loadh_pd(lo, reinterpret_cast<const double *>(texels + at[b])));
+    };
+    const __m256 x = _mm256_set_m128(two(4, 5), two(0, 1)); // points 0, 1 | 4, 5
+    const __m256 y = _mm256_set_m128(two(6, 7), two(2, 3)); // points 2, 3 | 6, 7
+    first = _mm256_castps_si256(_mm256_shuffle_ps(x, y, _MM_SHUFFLE(2, 0, 2, 0)));
+    second = _mm256_castps_si256(_mm256_shuffle_ps(x, y, _MM_SHUFFLE(3, 1, 3, 1)));
+}
+} // namespace
+
 __attribute__((target("avx2"), always_inline)) inline bool
 FastTexture2D::gather8(int level, const double *s, const double *t, Gathered8 &out) const {
     const FastLevel &l = levels_[static_cast<size_t>(level)];
@@ -278,6 +298,11 @@ FastTexture2D::gather8(int level, const double *s, const double *t, Gathered8 &o
     const __m256i rb =
         _mm256_mullo_epi32(wrap8(smp_.wrap_t, _mm256_add_epi32(j0, one), l.height), width);
     const int *texels = reinterpret_cast<const int *>(l.texels);
+    if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(ib, _mm256_add_epi32(ia, one))) == -1) {
+        load_pairs8(texels, _mm256_add_epi32(ra, ia), out.word[0], out.word[1]);
+        load_pairs8(texels, _mm256_add_epi32(rb, ia), out.word[2], out.word[3]);
+        return true;
+    }
     out.word[0] = _mm256_i32gather_epi32(texels, _mm256_add_epi32(ra, ia), 4);
     out.word[1] = _mm256_i32gather_epi32(texels, _mm256_add_epi32(ra, ib), 4);
     out.word[2] = _mm256_i32gather_epi32(texels, _mm256_add_epi32(rb, ia), 4);
