@@ -31,7 +31,7 @@ __attribute__((always_inline)) inline void row_coordinates_body(const Projective
                                                                 int n, bool lod, double *s,
                                                                 double *t, double *rho2) {
     const double w = size.x, h = size.y;
-    double inv_q[kRowChunk];
+    alignas(64) double inv_q[kRowChunk]; // aligned: see ideal_row's arrays
     for (int k = 0; k < n; ++k) {
         const double fx = c0 + k + 0.5;
         const double S = map.s.x * fx + map.s.y * py + map.s.z;
@@ -140,8 +140,8 @@ void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
         // the homogeneous value and the quotient, s and t only (2D): this runs for every pixel
         // of every render.
         constexpr int kChunk = 64;
-        glm::dvec2 st[kChunk];
-        TexelDerivatives d[kChunk];
+        alignas(64) glm::dvec2 st[kChunk]; // aligned: see the arrays below
+        alignas(64) TexelDerivatives d[kChunk];
         const double w = base_size_.x, h = base_size_.y;
         for (int c0 = x0; c0 < x1; c0 += kChunk) {
             const int n = std::min(kChunk, x1 - c0);
@@ -174,7 +174,12 @@ void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
     // once: this runs for every pixel of every render. The planes are evaluated afresh per
     // pixel (no running sums: exact).
     const bool lod = fast_.needs_lambda();
-    double s[kRowChunk], t[kRowChunk], lambda[kRowChunk];
+    // Aligned to a cache line: the kernels read and write them 32 bytes at a time, and at the
+    // stack's 16-byte alignment every other access straddled two lines where the frame
+    // happened to sit at 16 mod 32. Which it did depended on the main thread's stack, so on
+    // the length of the command line and the environment: the trilinear ideal took 2.6 or
+    // 4.6 ms a 512x512 frame by that alone.
+    alignas(64) double s[kRowChunk], t[kRowChunk], lambda[kRowChunk];
     for (int c0 = x0; c0 < x1; c0 += kRowChunk) {
         const int n = std::min(kRowChunk, x1 - c0);
         if (cpu_has_avx2())
