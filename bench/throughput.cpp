@@ -16,12 +16,14 @@
 //   bench_throughput --reference-only    the reference alone (for a profiler)
 //   bench_throughput --filter NAME       one filter case only (nearest, linear, trilinear,
 //                                        aniso16), with any of the above
-//   bench_throughput --gl DRIVER         one driver's numbers as CSV lines (internal)
+//   bench_throughput --gl DRIVER         one driver's numbers as CSV lines (internal;
+//                                        DRIVER reference: one round of the reference's)
 #include "backend.hpp"
 #include "bench_args.hpp"
 #include "gl_state.hpp"
 #include "ref/anisotropic.hpp"
 #include "ref/expectation.hpp"
+#include "ref/freed_memory.hpp"
 #include "ref/gl_tokens.hpp"
 #include "ref/mipmap.hpp"
 #include "ref/projective.hpp"
@@ -145,7 +147,7 @@ int run_gl(const std::string &driver, int frames) {
             glFinish();
             if (k >= 3) {
                 times.push_back(seconds_since(t0));
-                cpu.push_back(cpu_seconds() - c0);
+                cpu.push_back(cpu_seconds_settled() - c0); // as the reference's is read
             }
         }
         std::printf("%s,%s,%.6f,%.6f\n", f.name, driver.c_str(), median(times), median(cpu));
@@ -231,6 +233,9 @@ std::vector<Row> run_driver(const char *self, const std::string &driver, int fra
 } // namespace
 
 int main(int argc, char **argv) try {
+    // As every demo process does (common/main.cpp): frame after frame reuses the memory, as a
+    // driver reuses its framebuffer, instead of faulting 8 MiB in again.
+    gt::ref::keep_freed_memory();
     int frames = 20, rounds = 3;
     bool reference_only = false;
     std::string gl_driver, out_dir = GT_BENCH_RESULTS;
@@ -284,6 +289,12 @@ int main(int argc, char **argv) try {
             return 2;
         }
     }
+    if (gl_driver == "reference") { // one round of the reference, as CSV lines (internal)
+        for (const Row &r : run_reference(frames))
+            std::printf("%s,%s,%.6f,%.6f\n", r.filter.c_str(), r.engine.c_str(), r.seconds,
+                        r.cpu_seconds);
+        return 0;
+    }
     if (!gl_driver.empty()) return run_gl(gl_driver, frames);
 
     // Every round measures every engine; each row is the median of its rounds.
@@ -299,7 +310,11 @@ int main(int argc, char **argv) try {
     };
     for (int round = 0; round < rounds; ++round) {
         std::fprintf(stderr, "bench_throughput: round %d of %d\n", round + 1, rounds);
-        add(run_reference(frames));
+        // Each round of each engine in a fresh process, the reference's as the drivers' always
+        // were: no round inherits another's heap, caches or threads. (In the process that had
+        // run the drivers' rounds, the reference's two-thread frames once took twice the CPU
+        // time of its one-thread frames from the second round on.)
+        add(reference_only ? run_reference(frames) : run_driver(argv[0], "reference", frames));
         for (const char *driver : {"llvmpipe", "softpipe"}) {
             if (reference_only) break;
             add(run_driver(argv[0], driver, driver[0] == 'l' ? frames : frames / 4 + 1));
