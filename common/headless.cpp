@@ -233,7 +233,7 @@ VariantResult run_variant(Renderer &renderer, const Settings &s, const Choices &
         if (s.update_references && r.verdict.pass()) {
             try { // a failed write leaves the old golden image as it was
                 make_directories(s.references);
-                write_png(golden, image);
+                write_png(golden, image, PngEncoding::small); // kept in the repository
                 r.golden = "updated";
                 r.golden_ok = true;
             } catch (const std::exception &e) {

@@ -384,7 +384,7 @@ void write_file(const std::string &path, const void *data, size_t size) {
     }
 }
 
-std::vector<std::uint8_t> encode_png(const Image &image) {
+std::vector<std::uint8_t> encode_png(const Image &image, PngEncoding encoding) {
     // In memory, so that every byte reaches the file through write_file's checked calls:
     // OpenImageIO's own PNG file writer reports success on a full disk.
     std::vector<std::uint8_t> bytes;
@@ -396,6 +396,10 @@ std::vector<std::uint8_t> encode_png(const Image &image) {
     spec.attribute("oiio:ioproxy", TypeDesc::PTR, &proxy_ptr);
     // GL's bytes as they are: otherwise OpenImageIO divides color by alpha on the way out.
     spec.attribute("oiio:UnassociatedAlpha", 1);
+    if (encoding == PngEncoding::fast) {
+        spec.attribute("png:compressionLevel", 1);
+        spec.attribute("png:filter", 0x08); // libpng's PNG_FILTER_NONE
+    }
     if (!out->open("memory.png", spec))
         throw std::runtime_error("cannot encode PNG: " + one_line(out->geterror()));
     // GL rows are bottom-up; start at the last row and step backwards.
@@ -407,10 +411,10 @@ std::vector<std::uint8_t> encode_png(const Image &image) {
     return bytes;
 }
 
-void write_png(const std::string &path, const Image &image) {
+void write_png(const std::string &path, const Image &image, PngEncoding encoding) {
     std::vector<std::uint8_t> bytes;
     try {
-        bytes = encode_png(image);
+        bytes = encode_png(image, encoding);
     } catch (const std::bad_alloc &) {
         throw std::runtime_error(path + ": not enough memory to encode a " +
                                  std::to_string(image.width) + "x" + std::to_string(image.height) +

@@ -36,11 +36,18 @@ inline void write_file(const std::string &path, const std::string &bytes) {
     write_file(path, bytes.data(), bytes.size());
 }
 
+// How a PNG is compressed (the pixels are the same either way): fast for what a run writes
+// again every time (renders, expected, difference and mask images: zlib level 1, no row
+// filter, 2-3 ms a 512x512 image where the default took 7-9, 10-40% more bytes), small for
+// what is kept in the repository (golden images: zlib level 6, libpng's adaptive filters).
+enum class PngEncoding { fast, small };
+
 // The image as PNG bytes (top row first, as image files are; alpha stored as it is).
-std::vector<std::uint8_t> encode_png(const Image &image);
+std::vector<std::uint8_t> encode_png(const Image &image, PngEncoding encoding = PngEncoding::fast);
 
 // encode_png, then write_file.
-void write_png(const std::string &path, const Image &image);
+void write_png(const std::string &path, const Image &image,
+               PngEncoding encoding = PngEncoding::fast);
 
 // Reads an 8-bit RGB or RGBA PNG (RGB gets alpha 255), bytes exactly as stored. Anything else
 // (another format, grayscale, palette, 16-bit, a size other than expect_width x expect_height

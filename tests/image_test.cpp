@@ -148,6 +148,23 @@ TEST(ImageWrite, RoundTripKeepsEveryByteAlphaIncluded) {
     }
 }
 
+TEST(ImageWrite, BothEncodingsKeepEveryByteAndTheKeptOneIsSmaller) {
+    // PngEncoding::fast (outputs) and ::small (golden images) differ in zlib level and row
+    // filter only: the same bytes come back from both, and small is smaller on a smooth image
+    // (row filters are what make a gradient compress).
+    Image img(256, 64);
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            for (int c = 0; c < 4; ++c)
+                img.pixel(x, y)[c] = static_cast<std::uint8_t>((x * (c + 1) + y * 3) & 255);
+    const std::vector<std::uint8_t> fast = encode_png(img, PngEncoding::fast);
+    const std::vector<std::uint8_t> small = encode_png(img, PngEncoding::small);
+    EXPECT_EQ(decode_png("fast", fast.data(), fast.size(), img.width, img.height).rgba, img.rgba);
+    EXPECT_EQ(decode_png("small", small.data(), small.size(), img.width, img.height).rgba,
+              img.rgba);
+    EXPECT_LT(small.size(), fast.size());
+}
+
 TEST(ImageWrite, FullDiskLeavesTheOldFileAndNamesTheNewOne) {
     TempDir dir;
     const std::string path = dir / "golden.png";
