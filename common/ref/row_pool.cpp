@@ -16,10 +16,10 @@ namespace gt::ref {
 
 namespace {
 // Rows taken at once: a share of what is left (guided scheduling), so that each thread's rows
-// are mostly consecutive, whose texels its own cache still holds from the row above (four
-// rows at a time, interleaved, cost the trilinear ideal a tenth on two cores: each row's
-// texels were in the other core's cache); at least kMinRowsPerTake, so that the last ones
-// even out and the shared counter is not touched per row.
+// are mostly consecutive and its cache still holds the texels of the row above (the trilinear
+// ideal's work factor on two cores went from 0.89 with four rows at a time in turn to 0.94 to
+// 1.00); at least kMinRowsPerTake, so that the last ones even out and the shared counter is
+// not touched per row.
 constexpr int kMinRowsPerTake = 4;
 
 class RowPool {
