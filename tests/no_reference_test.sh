@@ -5,6 +5,7 @@
 set -uo pipefail
 exe=$1 work=$2
 rm -rf "$work"
+mkdir -p "$(dirname "$work")" # its log sits beside it: the folder may not exist yet when this runs first
 "$exe" --headless --all-variants --out-dir "$work" >"$work.log" 2>&1
 rc=$?
 fail() { echo "no-reference test: $*"; cat "$work.log"; exit 1; }
