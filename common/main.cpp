@@ -1,7 +1,7 @@
 // The one main() of every demo executable: parse the command line, then a window or headless.
 #include "cli.hpp"
-#include "ref/freed_memory.hpp"
 #include "headless.hpp"
+#include "ref/freed_memory.hpp"
 #include "variants.hpp"
 #include "window.hpp"
 

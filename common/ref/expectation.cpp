@@ -39,9 +39,9 @@ void set_ideal_threads(int threads) {
 }
 
 namespace {
-constexpr size_t kIdealAlignment = 64;         // a cache line
-constexpr size_t kHugePage = size_t(2) << 20;  // x86-64's transparent huge page
-constexpr size_t kPooledBlocks = 4;            // freed large ideals kept for the next ones
+constexpr size_t kIdealAlignment = 64;        // a cache line
+constexpr size_t kHugePage = size_t(2) << 20; // x86-64's transparent huge page
+constexpr size_t kPooledBlocks = 4;           // freed large ideals kept for the next ones
 
 static_assert(std::is_trivially_default_constructible_v<Color> &&
                   std::is_trivially_destructible_v<Color>,
@@ -106,8 +106,7 @@ void Expectation::FreeAligned::operator()(Color *p) const {
 }
 
 Expectation::Expectation(int width, int height)
-    : width_(width), height_(height),
-      ideal_(nullptr, FreeAligned{ideal_bytes(width, height)}),
+    : width_(width), height_(height), ideal_(nullptr, FreeAligned{ideal_bytes(width, height)}),
       source_(static_cast<size_t>(width) * static_cast<size_t>(height)) {
     ideal_.reset(allocate_ideal(ideal_.get_deleter().bytes));
 }

@@ -274,8 +274,8 @@ load_pairs8(const int *texels, __m256i index, __m256i &first, __m256i &second) {
     alignas(32) int at[8];
     _mm256_store_si256(reinterpret_cast<__m256i *>(at), index);
     auto two = [&](int a, int b) { // [first a, second a, first b, second b]
-        const __m128d lo = _mm_castsi128_pd(
-            _mm_loadl_epi64(reinterpret_cast<const __m128i *>(texels + at[a])));
+        const __m128d lo =
+            _mm_castsi128_pd(_mm_loadl_epi64(reinterpret_cast<const __m128i *>(texels + at[a])));
         return _mm_castpd_ps(_mm_loadh_pd(lo, reinterpret_cast<const double *>(texels + at[b])));
     };
     const __m256 x = _mm256_set_m128(two(4, 5), two(0, 1)); // points 0, 1 | 4, 5
