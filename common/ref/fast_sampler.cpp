@@ -222,9 +222,10 @@ bool FastTexture2D::level_linear4(int level, const double *s, const double *t,
 #if GT_REF_AVX2_KERNELS
 // Eight points on one level, AVX2, channels in separate registers: level_linear4's math with
 // the same roundings in the same order (floor by roundpd instead of truncation: equal in
-// floor_to_int's range), so its results are bit-identical. The texel words come by gathers.
-// It comes in two halves, gather8 and filter8, so that sample8 issues both levels' gathers
-// before it waits for either (a gather's latency is most of a level's time).
+// floor_to_int's range), so its results are bit-identical. The texel words come in 64-bit
+// pairs where no point wraps between its two columns (load_pairs8), else by gathers.
+// It comes in two halves, gather8 and filter8, so that sample8 issues both levels' loads
+// before it waits for either (their latency is most of a level's time).
 struct FastTexture2D::Linear8 {
     __m256 channel[4]; // R, G, B, A of points 0..7
 };

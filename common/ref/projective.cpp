@@ -175,10 +175,7 @@ void ProjectiveTexture::ideal_row(int y, int x0, int x1, Color *out) const {
     // pixel (no running sums: exact).
     const bool lod = fast_.needs_lambda();
     // Aligned to a cache line: the kernels read and write them 32 bytes at a time, and at the
-    // stack's 16-byte alignment every other access straddled two lines where the frame
-    // happened to sit at 16 mod 32. Which it did depended on the main thread's stack, so on
-    // the length of the command line and the environment: the trilinear ideal took 2.6 or
-    // 4.6 ms a 512x512 frame by that alone.
+    // stack's 16-byte alignment every other access would straddle two lines.
     alignas(64) double s[kRowChunk], t[kRowChunk], lambda[kRowChunk];
     for (int c0 = x0; c0 < x1; c0 += kRowChunk) {
         const int n = std::min(kRowChunk, x1 - c0);
